@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.22)
+project(mrknee VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(MRKNEE_TESTS "Build the test suite" ON)
+option(MRKNEE_BENCH "Build the benchmarks" ON)
+
+find_package(Simbody REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Warnings for project code only (targets link this).
+add_library(mrknee_warnings INTERFACE)
+target_compile_options(mrknee_warnings INTERFACE -Wall -Wextra)
+
+# STACK.md pitfall 1: Debian's Simbody was built without NDEBUG and its State
+# layout depends on it, so every translation unit that sees Simbody headers must
+# be compiled with NDEBUG undefined, whatever the build type.
+add_library(mrknee_simbody INTERFACE)
+target_link_libraries(mrknee_simbody INTERFACE SimTKsimbody SimTKmath SimTKcommon)
+target_include_directories(mrknee_simbody SYSTEM INTERFACE ${Simbody_INCLUDE_DIR})
+target_compile_options(mrknee_simbody INTERFACE -UNDEBUG)
+
+# Simbody.h costs about 2 s a file; one precompiled header shared by every
+# Simbody-using target (they must all compile with the same flags).
+add_library(mrknee_pch OBJECT cmake/pch_dummy.cpp)
+target_link_libraries(mrknee_pch PUBLIC mrknee_simbody Eigen3::Eigen mrknee_warnings)
+target_precompile_headers(mrknee_pch PUBLIC <Simbody.h> <Eigen/Dense> <vector> <string> <cmath>)
+set_target_properties(mrknee_pch PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+
+function(mrknee_use_pch target)
+  target_precompile_headers(${target} REUSE_FROM mrknee_pch)
+endfunction()
+
+add_subdirectory(geometry)
+add_subdirectory(gaits)
+add_subdirectory(actuators)
+add_subdirectory(controllers)
+add_subdirectory(biomech)
+add_subdirectory(viz)
+add_subdirectory(cli)
+
+if(MRKNEE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MRKNEE_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+// actuators/: MR damper laws, their inverses, coil lag, and the Simbody force
+// element that applies them between two hinge stations.
+#pragma once
+
+#include "actuators/damper_element.h"
+#include "actuators/sigmoid.h"

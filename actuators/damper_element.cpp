@@ -1,0 +1,74 @@
+#include "actuators/damper_element.h"
+
+#include <algorithm>
+
+namespace mrknee::actuators {
+
+using namespace SimTK;
+
+MrDamperElement::MrDamperElement(const GeneralForceSubsystem& forces, const MobilizedBody& body_b,
+                                 const Vec3& station_b, const MobilizedBody& body_d, const Vec3& station_d,
+                                 const DamperParams& params)
+    : forces_(forces), body_b_(body_b), body_d_(body_d), station_b_(station_b), station_d_(station_d),
+      params_(params) {}
+
+void MrDamperElement::realizeTopology(State& s) const {
+  const double i0 = std::clamp(params_.initial_current_a, 0.0, params_.i_max_a);
+  current_z_ = forces_.allocateZ(s, Vector(1, i0));
+  // The command only changes the current's derivative, so holding a new one
+  // invalidates the acceleration stage and nothing earlier.
+  command_dv_ = forces_.allocateDiscreteVariable(s, Stage::Acceleration, new Value<Real>(i0));
+}
+
+void MrDamperElement::realizeAcceleration(const State& s) const {
+  const Real i = forces_.getZ(s)[current_z_];
+  const Real cmd = Value<Real>::downcast(forces_.getDiscreteVariable(s, command_dv_));
+  forces_.updZDot(s)[current_z_] = (cmd - i) / params_.tau_s;
+}
+
+double MrDamperElement::current(const State& s) const { return forces_.getZ(s)[current_z_]; }
+
+double MrDamperElement::command(const State& s) const {
+  return Value<Real>::downcast(forces_.getDiscreteVariable(s, command_dv_));
+}
+
+void MrDamperElement::setCommand(State& s, double current_a) const {
+  Value<Real>::updDowncast(forces_.updDiscreteVariable(s, command_dv_)) =
+      std::clamp(current_a, 0.0, params_.i_max_a);
+}
+
+MrDamperElement::Kinematics MrDamperElement::kinematics(const State& s) const {
+  const Vec3 pb = body_b_.findStationLocationInGround(s, station_b_);
+  const Vec3 pd = body_d_.findStationLocationInGround(s, station_d_);
+  const Vec3 vb = body_b_.findStationVelocityInGround(s, station_b_);
+  const Vec3 vd = body_d_.findStationVelocityInGround(s, station_d_);
+  const Vec3 bd = pd - pb;
+  Kinematics k;
+  k.length = bd.norm();
+  k.unit_bd = bd / k.length;
+  k.rate = dot(k.unit_bd, vd - vb);
+  return k;
+}
+
+double MrDamperElement::forceOf(double length_m, double rate_m_s, double current_a) const {
+  // The law's units are mm and mm/s (seed Table 4); SI outside.
+  return sigmoidForce(params_.law, current_a, 1e3 * (length_m - params_.ref_length_m), 1e3 * rate_m_s);
+}
+
+void MrDamperElement::calcForce(const State& s, Vector_<SpatialVec>& body_forces, Vector_<Vec3>&,
+                                Vector&) const {
+  if (!params_.enabled) return;
+  const Kinematics k = kinematics(s);
+  const double f = forceOf(k.length, k.rate, current(s));
+  // F > 0 resists lengthening: it pulls D toward B and B toward D.
+  body_d_.applyForceToBodyPoint(s, station_d_, -f * k.unit_bd, body_forces);
+  body_b_.applyForceToBodyPoint(s, station_b_, f * k.unit_bd, body_forces);
+}
+
+DamperReading MrDamperElement::read(const State& s) const {
+  const Kinematics k = kinematics(s);
+  const double i = current(s);
+  return {k.length, k.rate, params_.enabled ? forceOf(k.length, k.rate, i) : 0.0, i, command(s)};
+}
+
+}  // namespace mrknee::actuators

@@ -1,0 +1,118 @@
+#include "biomech/knee_model.h"
+
+#include "biomech/errors.h"
+
+namespace mrknee::biomech {
+
+using namespace SimTK;
+
+namespace {
+
+// The hip angle as a function of time, with its exact first and second
+// derivatives (Level Position); locked when the scenario holds the thigh still.
+class HipMotion : public Motion::Custom::Implementation {
+ public:
+  explicit HipMotion(const KneeModel& model) : model_(model) {}
+  Motion::Level getLevel(const State&) const override { return Motion::Position; }
+  void calcPrescribedPosition(const State& s, int, Real* q) const override { q[0] = model_.hipDrive(s.getTime()).thigh; }
+  void calcPrescribedPositionDot(const State& s, int, Real* qd) const override {
+    qd[0] = model_.hipDrive(s.getTime()).thigh_d;
+  }
+  void calcPrescribedPositionDotDot(const State& s, int, Real* qdd) const override {
+    qdd[0] = model_.hipDrive(s.getTime()).thigh_dd;
+  }
+
+ private:
+  const KneeModel& model_;
+};
+
+Body::Rigid segmentBody(const SegmentParams& p) {
+  // Planar model: only Izz matters; a uniform inertia about the COM is valid.
+  const Vec3 com(0, -p.com_m, 0);
+  const Inertia about_origin = Inertia(p.inertia_kgm2).shiftFromMassCenter(com, p.mass_kg);
+  return Body::Rigid(MassProperties(p.mass_kg, com, about_origin));
+}
+
+}  // namespace
+
+std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s) {
+  if (s.controller.type == "constant")
+    return std::make_unique<controllers::ConstantCurrentLaw>(s.controller.constant_current_a);
+  if (s.controller.type == "sosmc") return std::make_unique<controllers::SosmcLaw>(s.controller.sosmc, nominalModel(s));
+  throw InputError("key controller.type: unknown controller " + s.controller.type);
+}
+
+KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* observer)
+    : scenario_(scenario),
+      reference_(std::make_unique<gaits::GaitReference>(gaits::builtinGait(scenario.gait.source), scenario.gait.cycle_s)),
+      law_(makeControlLaw(scenario)),
+      matter_(system_),
+      forces_(system_),
+      gravity_(forces_, matter_, -YAxis, scenario.gravity_m_s2) {
+  // Thigh frame: origin at the hip, y up along the segment; the pin's angle is
+  // theta1. Shank frame: origin at the knee C; the knee pin's angle is theta2 - theta1.
+  thigh_ = MobilizedBody::Pin(matter_.Ground(), Transform(), segmentBody(scenario.thigh), Transform());
+  shank_ = MobilizedBody::Pin(thigh_, Transform(Vec3(0, -scenario.thigh.length_m, 0)), segmentBody(scenario.shank),
+                              Transform());
+  Motion::Custom(thigh_, new HipMotion(*this));
+  if (scenario.knee_stops.enabled) {
+    const KneeStops& ks = scenario.knee_stops;
+    // The knee pin's q is -flexion, so the extension stop is its upper bound.
+    Force::MobilityLinearStop(forces_, shank_, MobilizerQIndex(0), ks.stiffness_nm_per_rad, ks.dissipation_s_per_rad,
+                              -ks.flexion_rad, -ks.extension_rad);
+  }
+
+  const geometry::Stations st = geometry::stationsOf(scenario.linkage);
+  const Vec3 station_b(st.b_thigh.x(), -scenario.thigh.length_m + st.b_thigh.y(), 0);
+  const Vec3 station_d(st.d_shank.x(), st.d_shank.y(), 0);
+  auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, scenario.damper);
+  Force::Custom(forces_, damper);
+  damper_ = damper;
+  auto* memory = new controllers::ControllerMemoryElement(forces_);
+  Force::Custom(forces_, memory);
+  memory_ = memory;
+
+  controllers::SampledControllerParts parts{1.0 / scenario.controller.rate_hz,
+                                            law_.get(),
+                                            scenario.sensor,
+                                            reference_.get(),
+                                            damper_,
+                                            memory_,
+                                            thigh_,
+                                            shank_,
+                                            observer};
+  auto* controller = new controllers::SampledController(parts);
+  system_.addEventHandler(controller);
+  controller_ = controller;
+  system_.realizeTopology();
+}
+
+gaits::JointReference KneeModel::hipDrive(double t) const {
+  if (scenario_.hip.motion == "locked") return {scenario_.hip.locked_rad, 0, 0, 0, 0, 0};
+  return reference_->at(t);
+}
+
+double KneeModel::thighAngle(const State& s) const { return thigh_.getOneQ(s, MobilizerQIndex(0)); }
+double KneeModel::kneeFlexion(const State& s) const { return -shank_.getOneQ(s, MobilizerQIndex(0)); }
+double KneeModel::kneeFlexionRate(const State& s) const { return -shank_.getOneU(s, MobilizerUIndex(0)); }
+
+State KneeModel::initialState() const {
+  State s = system_.getDefaultState();
+  s.setTime(0);
+  const gaits::JointReference hip = hipDrive(0);
+  const gaits::JointReference ref = reference_->at(0);
+  // The knee starts on the reference shank angle, whatever the hip does.
+  const double shank_abs = ref.shank(), shank_abs_d = ref.shank_d();
+  shank_.setOneQ(s, MobilizerQIndex(0), shank_abs - hip.thigh);
+  shank_.setOneU(s, MobilizerUIndex(0), shank_abs_d - hip.thigh_d);
+  system_.realize(s, Stage::Time);
+  system_.prescribeQ(s);
+  system_.realize(s, Stage::Position);
+  system_.prescribeU(s);
+  system_.realize(s, Stage::Velocity);
+  // The first command is the controller's sample at t = 0, which the
+  // PeriodicEventHandler takes when the TimeStepper is initialised.
+  return s;
+}
+
+}  // namespace mrknee::biomech

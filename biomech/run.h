@@ -1,0 +1,51 @@
+// Running a scenario: build the system, integrate, record every controller
+// sample, and compute the metrics over the evaluated cycles.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "biomech/scenario.h"
+
+namespace mrknee::biomech {
+
+// One controller sample, in the units of timeseries.csv (ARCHITECTURE.md).
+struct SampleRow {
+  double time_s, gait_percent, thigh_deg, shank_deg, knee_deg, knee_ref_deg, error_deg;
+  double current_cmd_a, current_a, damper_length_mm, damper_velocity_mm_s, damper_force_n;
+  double knee_torque_nm, desired_torque_nm;
+  bool saturated;
+};
+
+struct StrokeEvent {
+  double time_s, gait_percent, length_mm;
+  std::string limit;  // "min" or "max"
+};
+
+struct Metrics {
+  double max_pos_error_deg, max_neg_error_deg, rms_error_deg;
+  double peak_knee_flexion_deg, peak_knee_flexion_pct;
+  double damper_length_min_mm, damper_length_max_mm, peak_damper_force_n;
+  double electrical_energy_j, electrical_energy_per_cycle_j, saturated_fraction;
+  // Error at the seed's checkpoints (Fig. 21: 14 %, 62 % and 77 % of the cycle).
+  double error_at_14pct_deg, error_at_62pct_deg, error_at_77pct_deg;
+  double eval_start_s, eval_end_s;
+};
+
+struct RunResult {
+  std::vector<SampleRow> rows;
+  std::vector<StrokeEvent> stroke_events;
+  Metrics metrics{};
+  bool complete = true;
+  std::string failure;  // why the run stopped early
+  double simulated_s = 0, wall_s = 0;
+  double realtimeFactor() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
+};
+
+// Runs the scenario (validated first). A failing simulation comes back with
+// complete = false and the rows up to the failure; bad input throws InputError.
+RunResult run(const Scenario& scenario);
+
+Metrics computeMetrics(const Scenario& scenario, const std::vector<SampleRow>& rows);
+
+}  // namespace mrknee::biomech

@@ -1,0 +1,91 @@
+// The parameters of one run: validated once, then immutable (MuJoCo's model /
+// data split). Everything inside is SI; the scenario file's keys carry their
+// units (see scenario_keys.h), and the defaults are the seed's bench test.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "actuators/damper_element.h"
+#include "controllers/laws.h"
+#include "controllers/sensor.h"
+#include "geometry/geometry.h"
+
+namespace mrknee::biomech {
+
+struct SegmentParams {
+  double mass_kg, length_m, com_m, inertia_kgm2;  // inertia about the COM (MODEL.md)
+};
+
+struct SimParams {
+  int cycles = 3;           // the first cycles let the controller settle
+  int eval_cycles = 1;      // metrics over the last eval_cycles cycles
+  double accuracy = 1e-6;   // STACK.md: RK-Merson at 1e-6 met 1e-10 rad knee error
+  std::string integrator = "rk-merson";
+};
+
+struct GaitParams {
+  std::string source = "camargo2021-normal";
+  double cycle_s = 1.0;     // the seed's 1 Hz (section 2)
+};
+
+struct HipParams {
+  std::string motion = "gait";  // gait: thigh follows the reference; locked: held at locked_rad
+  double locked_rad = 0.0;
+};
+
+struct ControllerParams {
+  std::string type = "sosmc";  // sosmc | constant
+  double rate_hz = 1000.0;     // commercial MR knees sample at about 1 kHz (MODEL.md)
+  double constant_current_a = 0.0;
+  // Gains (the seed prints none). lambda = 20 1/s puts the sliding surface's
+  // error pole at 3.2 Hz, above the 1 Hz gait and well below the sensor filter's
+  // 50 Hz; eps, mu1 and mu2 are small against what the damper can deliver
+  // (|tau| of a few N m) so that the switching terms refine rather than dominate
+  // the model-based equivalent torque. Chosen by tracking the default scenario.
+  controllers::SosmcGains sosmc{20.0, 2.0, 0.5, 0.2};
+};
+
+// The nominal model of model-based controllers as factors on the plant
+// (all 1: the controller knows the plant exactly).
+struct NominalFactors {
+  double shank_mass = 1.0, shank_com = 1.0, shank_inertia = 1.0, thigh_length = 1.0, damper_force = 1.0;
+};
+
+// The knee's mechanical end stops. The seed's linkage has a toggle at psi = 0
+// (the damper is shortest there and lengthens again past it), so a real knee
+// stops extension mechanically; without a stop the hanging shank of the bench
+// would hyperextend whenever the thigh swings back.
+struct KneeStops {
+  bool enabled = true;
+  double extension_rad = 0.0;               // flexion at the extension stop
+  double flexion_rad = 140.0 * M_PI / 180;  // a typical prosthetic knee's flexion range
+  double stiffness_nm_per_rad = 500.0;      // 0.2 deg under the shank's ~2 N m gravity torque
+  double dissipation_s_per_rad = 2.0;       // Hunt-Crossley-like (Force::MobilityLinearStop)
+};
+
+struct Scenario {
+  std::string name = "seed-bench";
+  SimParams sim;
+  GaitParams gait;
+  HipParams hip;
+  SegmentParams thigh{1.02, 0.460, 0.360, 0.356};  // seed Table 3
+  SegmentParams shank{2.36, 0.430, 0.165, 0.078};  // seed Table 3 (shell, pylon and foot lumped)
+  double gravity_m_s2 = 9.81;
+  KneeStops knee_stops;
+  geometry::LinkageParams linkage;
+  std::string damper_model = "sigmoid";
+  actuators::DamperParams damper;
+  std::string stroke_limit = "report";  // report | error
+  ControllerParams controller;
+  controllers::SensorParams sensor;
+  NominalFactors nominal;
+};
+
+// Checks ranges and combinations; throws InputError naming the key.
+void validate(const Scenario& s);
+
+// The model the controller believes in, from the plant and the factors.
+controllers::NominalModel nominalModel(const Scenario& s);
+
+}  // namespace mrknee::biomech

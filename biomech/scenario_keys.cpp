@@ -1,0 +1,282 @@
+#include "biomech/scenario_keys.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace mrknee::biomech {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDeg = M_PI / 180.0;
+
+// Getters reuse the setters' reference functions on a const Scenario; they only read.
+using RealRef = std::function<double&(Scenario&)>;
+
+// A real key whose stored SI value is the written value times `scale`.
+KeyDef real(std::string key, std::string doc, double min, double max, double scale, RealRef ref) {
+  KeyDef d{std::move(key), KeyKind::Real, std::move(doc), min, max, {}, {}, {}};
+  d.set = [ref, scale](Scenario& s, const KeyValue& v) { ref(s) = std::get<double>(v) * scale; };
+  d.get = [ref, scale](const Scenario& s) -> KeyValue { return ref(const_cast<Scenario&>(s)) / scale; };
+  return d;
+}
+
+KeyDef integer(std::string key, std::string doc, double min, double max, std::function<int&(Scenario&)> ref) {
+  KeyDef d{std::move(key), KeyKind::Int, std::move(doc), min, max, {}, {}, {}};
+  d.set = [ref](Scenario& s, const KeyValue& v) { ref(s) = static_cast<int>(std::get<long long>(v)); };
+  d.get = [ref](const Scenario& s) -> KeyValue { return static_cast<long long>(ref(const_cast<Scenario&>(s))); };
+  return d;
+}
+
+KeyDef boolean(std::string key, std::string doc, std::function<bool&(Scenario&)> ref) {
+  KeyDef d{std::move(key), KeyKind::Bool, std::move(doc), 0, 1, {}, {}, {}};
+  d.set = [ref](Scenario& s, const KeyValue& v) { ref(s) = std::get<bool>(v); };
+  d.get = [ref](const Scenario& s) -> KeyValue { return ref(const_cast<Scenario&>(s)); };
+  return d;
+}
+
+KeyDef text(std::string key, std::string doc, std::vector<std::string> choices,
+            std::function<std::string&(Scenario&)> ref) {
+  KeyDef d{std::move(key), KeyKind::Text, std::move(doc), 0, 0, std::move(choices), {}, {}};
+  d.set = [ref](Scenario& s, const KeyValue& v) { ref(s) = std::get<std::string>(v); };
+  d.get = [ref](const Scenario& s) -> KeyValue { return ref(const_cast<Scenario&>(s)); };
+  return d;
+}
+
+// An optional 2-D station in mm; an empty list means "from the lengths and psi0".
+KeyDef station(std::string key, std::string doc, std::function<geometry::Vec2&(Scenario&)> ref) {
+  KeyDef d{std::move(key), KeyKind::Vec2, std::move(doc), -1000, 1000, {}, {}, {}};
+  d.set = [ref](Scenario& s, const KeyValue& v) {
+    const auto& xy = std::get<std::vector<double>>(v);
+    if (xy.empty()) {
+      s.linkage.use_stations = false;
+      return;
+    }
+    ref(s) = geometry::Vec2(xy[0], xy[1]) * 1e-3;
+    s.linkage.use_stations = true;
+  };
+  d.get = [ref](const Scenario& s) -> KeyValue {
+    if (!s.linkage.use_stations) return std::vector<double>{};
+    const geometry::Vec2 p = ref(const_cast<Scenario&>(s)) * 1e3;
+    return std::vector<double>{p.x(), p.y()};
+  };
+  return d;
+}
+
+std::vector<KeyDef> makeKeys() {
+  std::vector<KeyDef> k;
+  k.push_back(text("name", "a label for the run", {}, [](Scenario& s) -> std::string& { return s.name; }));
+  // sim
+  k.push_back(integer("sim.cycles", "gait cycles simulated", 1, 1000, [](Scenario& s) -> int& { return s.sim.cycles; }));
+  k.push_back(integer("sim.eval_cycles", "last cycles the metrics cover", 1, 1000,
+                      [](Scenario& s) -> int& { return s.sim.eval_cycles; }));
+  k.push_back(real("sim.accuracy", "integrator relative accuracy", 1e-14, 1e-1, 1,
+                   [](Scenario& s) -> double& { return s.sim.accuracy; }));
+  k.push_back(text("sim.integrator", "Simbody integrator", {"rk-merson", "rk3", "rk-feldberg", "verlet", "cpodes"},
+                   [](Scenario& s) -> std::string& { return s.sim.integrator; }));
+  // gait
+  k.push_back(text("gait.source", "built-in reference gait", {}, [](Scenario& s) -> std::string& { return s.gait.source; }));
+  k.push_back(real("gait.cycle_s", "gait cycle duration (s)", 0.2, 10, 1, [](Scenario& s) -> double& { return s.gait.cycle_s; }));
+  // hip
+  k.push_back(text("hip.motion", "gait: thigh follows the reference; locked: thigh held still", {"gait", "locked"},
+                   [](Scenario& s) -> std::string& { return s.hip.motion; }));
+  k.push_back(real("hip.locked_angle_deg", "thigh angle when locked (deg)", -90, 90, kDeg,
+                   [](Scenario& s) -> double& { return s.hip.locked_rad; }));
+  // segments, seed Table 3
+  auto segment = [&k](const std::string& name, SegmentParams Scenario::*seg) {
+    k.push_back(real(name + ".mass_kg", "mass (kg)", 1e-6, 1000, 1, [seg](Scenario& s) -> double& { return (s.*seg).mass_kg; }));
+    k.push_back(real(name + ".length_mm", "joint-to-joint length (mm)", 1e-3, 5000, 1e-3,
+                     [seg](Scenario& s) -> double& { return (s.*seg).length_m; }));
+    k.push_back(real(name + ".com_mm", "COM distance from the proximal joint (mm)", 0, 5000, 1e-3,
+                     [seg](Scenario& s) -> double& { return (s.*seg).com_m; }));
+    k.push_back(real(name + ".inertia_kgm2", "moment of inertia about the COM (kg m^2)", 1e-9, 100, 1,
+                     [seg](Scenario& s) -> double& { return (s.*seg).inertia_kgm2; }));
+  };
+  segment("thigh", &Scenario::thigh);
+  segment("shank", &Scenario::shank);
+  k.push_back(real("world.gravity_m_s2", "gravity (m/s^2, along -y)", 0, 100, 1,
+                   [](Scenario& s) -> double& { return s.gravity_m_s2; }));
+  // knee end stops
+  k.push_back(boolean("knee.stops_enabled", "mechanical end stops of the knee",
+                      [](Scenario& s) -> bool& { return s.knee_stops.enabled; }));
+  k.push_back(real("knee.extension_stop_deg", "knee flexion at the extension stop (deg)", -30, 30, kDeg,
+                   [](Scenario& s) -> double& { return s.knee_stops.extension_rad; }));
+  k.push_back(real("knee.flexion_stop_deg", "knee flexion at the flexion stop (deg)", 10, 180, kDeg,
+                   [](Scenario& s) -> double& { return s.knee_stops.flexion_rad; }));
+  k.push_back(real("knee.stop_stiffness_nm_per_rad", "end stop stiffness (N m/rad)", 0, 1e7, 1,
+                   [](Scenario& s) -> double& { return s.knee_stops.stiffness_nm_per_rad; }));
+  k.push_back(real("knee.stop_dissipation_s_per_rad", "end stop dissipation (s/rad)", 0, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.knee_stops.dissipation_s_per_rad; }));
+  // linkage, seed Fig. 4
+  k.push_back(real("linkage.l_cb_mm", "|CB|, knee axis to the knee-link hinge (mm)", 1e-3, 1000, 1e-3,
+                   [](Scenario& s) -> double& { return s.linkage.l_cb_m; }));
+  k.push_back(real("linkage.l_cd_mm", "|CD|, knee axis to the shell hinge (mm)", 1e-3, 2000, 1e-3,
+                   [](Scenario& s) -> double& { return s.linkage.l_cd_m; }));
+  k.push_back(real("linkage.psi0_deg", "angle BCD at full extension (deg)", -180, 180, kDeg,
+                   [](Scenario& s) -> double& { return s.linkage.psi0_rad; }));
+  k.push_back(station("linkage.b_mm", "[x, y] of B from C in the thigh frame (mm); [] = from l_cb and psi0",
+                      [](Scenario& s) -> geometry::Vec2& { return s.linkage.b_thigh_m; }));
+  k.push_back(station("linkage.d_mm", "[x, y] of D from C in the shank frame (mm); [] = from l_cd",
+                      [](Scenario& s) -> geometry::Vec2& { return s.linkage.d_shank_m; }));
+  // damper, seed section 3 and MODEL.md
+  k.push_back(boolean("damper.enabled", "false removes the damper", [](Scenario& s) -> bool& { return s.damper.enabled; }));
+  k.push_back(text("damper.model", "force law", {"sigmoid"}, [](Scenario& s) -> std::string& { return s.damper_model; }));
+  k.push_back(real("damper.tau_s", "coil current lag (s)", 1e-6, 10, 1, [](Scenario& s) -> double& { return s.damper.tau_s; }));
+  k.push_back(real("damper.i_max_a", "maximum coil current (A)", 1e-6, 100, 1, [](Scenario& s) -> double& { return s.damper.i_max_a; }));
+  k.push_back(real("damper.initial_current_a", "coil current at t = 0 (A)", 0, 100, 1,
+                   [](Scenario& s) -> double& { return s.damper.initial_current_a; }));
+  k.push_back(real("damper.length_min_mm", "shortest length the stroke allows (mm)", 0, 5000, 1e-3,
+                   [](Scenario& s) -> double& { return s.damper.length_min_m; }));
+  k.push_back(real("damper.length_max_mm", "longest length the stroke allows (mm)", 0, 5000, 1e-3,
+                   [](Scenario& s) -> double& { return s.damper.length_max_m; }));
+  k.push_back(real("damper.ref_length_mm", "length at which the law's x = 0 (mm)", 0, 5000, 1e-3,
+                   [](Scenario& s) -> double& { return s.damper.ref_length_m; }));
+  k.push_back(real("damper.coil_resistance_ohm", "coil resistance for I^2 R (ohm)", 0, 1e4, 1,
+                   [](Scenario& s) -> double& { return s.damper.coil_resistance_ohm; }));
+  k.push_back(text("damper.stroke_limit", "report: an event in the metrics; error: stop the run (exit 3)",
+                   {"report", "error"}, [](Scenario& s) -> std::string& { return s.stroke_limit; }));
+  k.push_back(real("damper.sigmoid.a_s_per_mm", "sigmoid steepness a (s/mm)", 1e-9, 100, 1,
+                   [](Scenario& s) -> double& { return s.damper.law.a_s_per_mm; }));
+  k.push_back(real("damper.sigmoid.k_per_s", "hysteresis width k (1/s)", -1e3, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.damper.law.k_per_s; }));
+  k.push_back(real("damper.sigmoid.c0_ns_per_mm", "viscous coefficient C0 (N s/mm)", 0, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.damper.law.c0_ns_per_mm; }));
+  k.push_back(real("damper.sigmoid.b1_n_per_a", "Fm = b1 I + c1: b1 (N/A)", -1e5, 1e5, 1,
+                   [](Scenario& s) -> double& { return s.damper.law.b1_n_per_a; }));
+  k.push_back(real("damper.sigmoid.c1_n", "Fm = b1 I + c1: c1 (N)", -1e5, 1e5, 1, [](Scenario& s) -> double& { return s.damper.law.c1_n; }));
+  k.push_back(real("damper.sigmoid.b2_n_per_a", "f0 = b2 I + c2: b2 (N/A)", -1e5, 1e5, 1,
+                   [](Scenario& s) -> double& { return s.damper.law.b2_n_per_a; }));
+  k.push_back(real("damper.sigmoid.c2_n", "f0 = b2 I + c2: c2 (N)", -1e5, 1e5, 1, [](Scenario& s) -> double& { return s.damper.law.c2_n; }));
+  // controller
+  k.push_back(text("controller.type", "control law", {"sosmc", "constant"},
+                   [](Scenario& s) -> std::string& { return s.controller.type; }));
+  k.push_back(real("controller.rate_hz", "sample rate (Hz)", 1, 1e5, 1, [](Scenario& s) -> double& { return s.controller.rate_hz; }));
+  k.push_back(real("controller.constant.current_a", "the current of controller.type constant (A)", 0, 100, 1,
+                   [](Scenario& s) -> double& { return s.controller.constant_current_a; }));
+  k.push_back(real("controller.sosmc.lambda_per_s", "sliding surface S = lambda e + e' (1/s)", 0, 1e4, 1,
+                   [](Scenario& s) -> double& { return s.controller.sosmc.lambda_per_s; }));
+  k.push_back(real("controller.sosmc.eps_rad_s2", "switching gain eps of eq. 17 (rad/s^2)", 0, 1e6, 1,
+                   [](Scenario& s) -> double& { return s.controller.sosmc.eps_rad_s2; }));
+  k.push_back(real("controller.sosmc.mu1_nm_per_s", "super-twisting integral gain mu1 (N m/s)", 0, 1e6, 1,
+                   [](Scenario& s) -> double& { return s.controller.sosmc.mu1_nm_per_s; }));
+  k.push_back(real("controller.sosmc.mu2_nm", "super-twisting root gain mu2 (N m per sqrt(rad/s))", 0, 1e6, 1,
+                   [](Scenario& s) -> double& { return s.controller.sosmc.mu2_nm; }));
+  // sensor
+  k.push_back(integer("sensor.adc_bits", "knee potentiometer ADC bits (0 = ideal)", 0, 32,
+                      [](Scenario& s) -> int& { return s.sensor.adc_bits; }));
+  k.push_back(real("sensor.range_deg", "potentiometer full scale (deg)", 1, 3600, kDeg,
+                   [](Scenario& s) -> double& { return s.sensor.range_rad; }));
+  k.push_back(real("sensor.velocity_cutoff_hz", "low-pass cutoff of the knee rate (Hz)", 1e-3, 1e5, 1,
+                   [](Scenario& s) -> double& { return s.sensor.velocity_cutoff_hz; }));
+  // nominal model of the controller, as factors on the plant
+  k.push_back(real("nominal.shank_mass_factor", "nominal m2 / plant m2", 1e-3, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.nominal.shank_mass; }));
+  k.push_back(real("nominal.shank_com_factor", "nominal r2 / plant r2", 1e-3, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.nominal.shank_com; }));
+  k.push_back(real("nominal.shank_inertia_factor", "nominal I2 / plant I2", 1e-3, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.nominal.shank_inertia; }));
+  k.push_back(real("nominal.thigh_length_factor", "nominal l1 / plant l1", 1e-3, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.nominal.thigh_length; }));
+  k.push_back(real("nominal.damper_force_factor", "nominal damper force / plant force", 1e-3, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.nominal.damper_force; }));
+  return k;
+}
+
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+const std::vector<KeyDef>& scenarioKeys() {
+  static const std::vector<KeyDef> keys = makeKeys();
+  return keys;
+}
+
+const KeyDef* findKey(const std::string& key) {
+  for (const auto& d : scenarioKeys())
+    if (d.key == key) return &d;
+  return nullptr;
+}
+
+std::string closestKey(const std::string& key) {
+  std::string best;
+  size_t best_d = std::max<size_t>(3, key.size() / 3) + 1;
+  for (const auto& d : scenarioKeys()) {
+    // Compare the whole key and its last part, so "cycle" finds "sim.cycles".
+    const std::string tail = d.key.substr(d.key.rfind('.') + 1);
+    const size_t dist = std::min(editDistance(key, d.key), editDistance(key, tail) + 1);
+    if (dist < best_d) {
+      best_d = dist;
+      best = d.key;
+    }
+  }
+  return best;
+}
+
+std::string formatValue(const KeyValue& v) {
+  std::ostringstream o;
+  o.precision(12);
+  if (auto d = std::get_if<double>(&v)) o << *d;
+  else if (auto i = std::get_if<long long>(&v)) o << *i;
+  else if (auto b = std::get_if<bool>(&v)) o << (*b ? "true" : "false");
+  else if (auto s = std::get_if<std::string>(&v)) o << *s;
+  else {
+    const auto& xs = std::get<std::vector<double>>(v);
+    o << '[';
+    for (size_t i = 0; i < xs.size(); ++i) o << (i ? ", " : "") << xs[i];
+    o << ']';
+  }
+  return o.str();
+}
+
+std::string checkValue(const KeyDef& def, const KeyValue& v) {
+  std::ostringstream o;
+  switch (def.kind) {
+    case KeyKind::Real: {
+      const double x = std::get<double>(v);
+      if (!std::isfinite(x) || x < def.min || x > def.max)
+        o << "expected a number in [" << def.min << ", " << def.max << "], found " << formatValue(v);
+      break;
+    }
+    case KeyKind::Int: {
+      const long long x = std::get<long long>(v);
+      if (x < def.min || x > def.max)
+        o << "expected an integer in [" << def.min << ", " << def.max << "], found " << x;
+      break;
+    }
+    case KeyKind::Text: {
+      const auto& s = std::get<std::string>(v);
+      if (!def.choices.empty() && std::find(def.choices.begin(), def.choices.end(), s) == def.choices.end()) {
+        o << "expected one of";
+        for (const auto& c : def.choices) o << ' ' << c;
+        o << ", found " << s;
+      }
+      break;
+    }
+    case KeyKind::Vec2: {
+      const auto& xs = std::get<std::vector<double>>(v);
+      if (!(xs.empty() || xs.size() == 2) || !std::all_of(xs.begin(), xs.end(), [](double x) { return std::isfinite(x); }))
+        o << "expected [] or [x, y] in mm, found " << formatValue(v);
+      break;
+    }
+    case KeyKind::Bool:
+      break;
+  }
+  return o.str();
+}
+
+}  // namespace mrknee::biomech

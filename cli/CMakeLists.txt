@@ -1,0 +1,11 @@
+add_library(mrknee_cli_lib STATIC scenario_yaml.cpp outputs.cpp summary.cpp commands.cpp)
+target_include_directories(mrknee_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(mrknee_cli_lib PUBLIC MRKNEE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(mrknee_cli_lib PUBLIC mrknee_biomech yaml-cpp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+                      PRIVATE mrknee_warnings)
+mrknee_use_pch(mrknee_cli_lib)
+
+add_executable(mrknee main.cpp)
+target_link_libraries(mrknee PRIVATE mrknee_cli_lib mrknee_warnings)
+# The quick start and the tests expect the program at build/mrknee.
+set_target_properties(mrknee PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

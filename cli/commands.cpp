@@ -1,0 +1,95 @@
+#include "cli/commands.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <ctime>
+#include <iostream>
+
+#include "biomech/biomech.h"
+#include "cli/outputs.h"
+#include "cli/scenario_yaml.h"
+#include "cli/summary.h"
+#include "cli/version.h"
+
+namespace mrknee::cli {
+
+namespace {
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+}  // namespace
+
+int simulateCommand(const SimulateOptions& o) {
+  biomech::Scenario s;
+  biomech::RunResult r;
+  std::string dir;
+  try {
+    s = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
+    for (const auto& set : o.sets) applySet(s, set);
+    biomech::validate(s);
+    dir = o.out_dir.empty() ? "runs/" + s.name : o.out_dir;
+    const std::string start = utcNow();
+    r = biomech::run(s);
+    writeRunDirectory(dir, s, r, start);
+  } catch (const InputError& e) {
+    std::cerr << "mrknee: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {  // from the libraries' own checks (gait names, ...)
+    std::cerr << "mrknee: " << (o.scenario_file.empty() ? "scenario" : o.scenario_file) << ": " << e.what() << "\n";
+    return 2;
+  }
+  if (!r.complete) {
+    std::cerr << "mrknee: simulation failed " << r.failure << "\n"
+              << "mrknee: the time series up to the failure is in " << dir << " (metrics.json: complete false)\n";
+    return 3;
+  }
+  if (!o.quiet) std::cout << summaryTable(s, r) << "  files in " << dir << "\n";
+  return 0;
+}
+
+int scenarioShowCommand() {
+  std::cout << "# mrknee default scenario: the seed's bench test (Zuo et al. 2021). Edit and run with\n"
+               "#   mrknee simulate FILE.yaml\n"
+            << scenarioToYaml(biomech::Scenario{});
+  return 0;
+}
+
+int scenarioKeysCommand() {
+  for (const auto& k : biomech::scenarioKeys()) std::cout << fmt::format("{:<34} {}\n", k.key, k.doc);
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"mrknee: a simulator of magnetorheological prosthetic knees"};
+  app.set_version_flag("--version", kVersion);
+  app.require_subcommand(1);
+
+  SimulateOptions sim;
+  auto* simulate = app.add_subcommand("simulate", "run a scenario (default: the seed's bench test) and print its metrics");
+  simulate->add_option("scenario", sim.scenario_file, "scenario YAML file")->check(CLI::ExistingFile);
+  simulate->add_option("--set", sim.sets, "override a key: --set controller.rate_hz=200 (repeatable)");
+  simulate->add_option("--out", sim.out_dir, "run directory (default runs/<scenario name>)");
+  simulate->add_flag("--quiet", sim.quiet, "print nothing on success");
+
+  auto* scenario = app.add_subcommand("scenario", "the scenario format");
+  scenario->require_subcommand(1);
+  auto* show = scenario->add_subcommand("show", "print the built-in default scenario as YAML");
+  auto* keys = scenario->add_subcommand("keys", "list every scenario key with its unit");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  if (simulate->parsed()) return simulateCommand(sim);
+  if (show->parsed()) return scenarioShowCommand();
+  if (keys->parsed()) return scenarioKeysCommand();
+  return 2;
+}
+
+}  // namespace mrknee::cli

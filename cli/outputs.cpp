@@ -1,0 +1,109 @@
+#include "cli/outputs.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli/scenario_yaml.h"
+#include "cli/version.h"
+
+namespace mrknee::cli {
+
+namespace fs = std::filesystem;
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+  }
+  fs::rename(tmp, path);
+}
+
+std::string timeseriesCsv(const biomech::RunResult& r) {
+  std::string s =
+      "time_s,gait_percent,thigh_deg,shank_deg,knee_deg,knee_ref_deg,error_deg,current_cmd_A,current_A,"
+      "damper_length_mm,damper_velocity_mm_s,damper_force_N,knee_torque_Nm,desired_torque_Nm\n";
+  auto back = std::back_inserter(s);
+  for (const auto& x : r.rows) {
+    // NaN desired torque (a law that asks for no torque) is written empty.
+    const std::string desired = std::isnan(x.desired_torque_nm) ? "" : fmt::format("{:.6f}", x.desired_torque_nm);
+    fmt::format_to(back, "{:.6f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n",
+                   x.time_s, x.gait_percent, x.thigh_deg, x.shank_deg, x.knee_deg, x.knee_ref_deg, x.error_deg,
+                   x.current_cmd_a, x.current_a, x.damper_length_mm, x.damper_velocity_mm_s, x.damper_force_n,
+                   x.knee_torque_nm, desired);
+  }
+  return s;
+}
+
+std::string motionMot(const biomech::RunResult& r) {
+  // OpenSim storage format. The hip is fixed and the pelvis upright, so hip
+  // flexion is the thigh angle; knee_angle follows gait2392's sign (flexion negative).
+  std::string s = fmt::format("mrknee\nversion=1\nnRows={}\nnColumns=3\ninDegrees=yes\nendheader\n", r.rows.size());
+  s += "time\thip_flexion_r\tknee_angle_r\n";
+  auto back = std::back_inserter(s);
+  for (const auto& x : r.rows) fmt::format_to(back, "{:.6f}\t{:.6f}\t{:.6f}\n", x.time_s, x.thigh_deg, -x.knee_deg);
+  return s;
+}
+
+std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r) {
+  const auto& m = r.metrics;
+  nlohmann::ordered_json j;
+  j["complete"] = r.complete;
+  if (!r.complete) j["failure"] = r.failure;
+  j["evaluated_cycles"] = s.sim.eval_cycles;
+  j["eval_start_s"] = m.eval_start_s;
+  j["eval_end_s"] = m.eval_end_s;
+  j["max_pos_error_deg"] = m.max_pos_error_deg;
+  j["max_neg_error_deg"] = m.max_neg_error_deg;
+  j["rms_error_deg"] = m.rms_error_deg;
+  j["error_at_14pct_deg"] = m.error_at_14pct_deg;
+  j["error_at_62pct_deg"] = m.error_at_62pct_deg;
+  j["error_at_77pct_deg"] = m.error_at_77pct_deg;
+  j["peak_knee_flexion_deg"] = m.peak_knee_flexion_deg;
+  j["peak_knee_flexion_pct"] = m.peak_knee_flexion_pct;
+  j["damper_length_min_mm"] = m.damper_length_min_mm;
+  j["damper_length_max_mm"] = m.damper_length_max_mm;
+  j["peak_damper_force_N"] = m.peak_damper_force_n;
+  j["electrical_energy_J"] = m.electrical_energy_j;
+  j["electrical_energy_per_cycle_J"] = m.electrical_energy_per_cycle_j;
+  j["saturated_fraction"] = m.saturated_fraction;
+  auto events = nlohmann::ordered_json::array();
+  for (const auto& e : r.stroke_events)
+    events.push_back({{"time_s", e.time_s}, {"gait_percent", e.gait_percent}, {"length_mm", e.length_mm}, {"limit", e.limit}});
+  j["stroke_limit_events"] = events;
+  j["mrknee_version"] = kVersion;
+  return j.dump(2) + "\n";
+}
+
+std::string runJson(const biomech::RunResult& r, const std::string& start_time_utc) {
+  char host[256] = "";
+  ::gethostname(host, sizeof host - 1);
+  nlohmann::ordered_json j;
+  j["mrknee_version"] = kVersion;
+  j["host"] = host;
+  j["start_time_utc"] = start_time_utc;
+  j["wall_time_s"] = r.wall_s;
+  j["simulated_s"] = r.simulated_s;
+  j["realtime_factor"] = r.realtimeFactor();
+  return j.dump(2) + "\n";
+}
+
+void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const biomech::RunResult& r,
+                       const std::string& start_time_utc) {
+  fs::create_directories(dir);
+  const fs::path d(dir);
+  writeFileAtomically((d / "scenario.yaml").string(), scenarioToYaml(s));
+  writeFileAtomically((d / "timeseries.csv").string(), timeseriesCsv(r));
+  writeFileAtomically((d / "motion.mot").string(), motionMot(r));
+  writeFileAtomically((d / "metrics.json").string(), metricsJson(s, r));
+  writeFileAtomically((d / "run.json").string(), runJson(r, start_time_utc));
+}
+
+}  // namespace mrknee::cli

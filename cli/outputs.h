@@ -1,0 +1,22 @@
+// The files a run writes (ARCHITECTURE.md, "What a run writes"). Each file is
+// written to a temporary name and renamed, so a killed run leaves whole files.
+#pragma once
+
+#include <string>
+
+#include "biomech/run.h"
+
+namespace mrknee::cli {
+
+void writeFileAtomically(const std::string& path, const std::string& content);
+
+std::string timeseriesCsv(const biomech::RunResult& r);
+std::string motionMot(const biomech::RunResult& r);
+std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r);
+std::string runJson(const biomech::RunResult& r, const std::string& start_time_utc);
+
+// Writes every file of the run into dir (created if needed).
+void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const biomech::RunResult& r,
+                       const std::string& start_time_utc);
+
+}  // namespace mrknee::cli

@@ -1,0 +1,43 @@
+#include "cli/summary.h"
+
+#include <fmt/format.h>
+
+#include "actuators/sigmoid.h"
+
+namespace mrknee::cli {
+
+std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r) {
+  const auto& m = r.metrics;
+  std::string out = fmt::format("{} | {} cycles, metrics over the last {} ({:.2f} to {:.2f} s) | {} at {:g} Hz\n",
+                                s.name, s.sim.cycles, s.sim.eval_cycles, m.eval_start_s, m.eval_end_s,
+                                s.controller.type, s.controller.rate_hz);
+  auto row = [&out](const std::string& what, const std::string& ours, const std::string& seed) {
+    out += fmt::format("  {:<34} {:>12}   {}\n", what, ours, seed);
+  };
+  row("metric", "mrknee", "seed (Zuo et al. 2021)");
+  row("max positive knee error (deg)", fmt::format("{:+.2f}", m.max_pos_error_deg), "+9.4 at 62 % (Fig. 21)");
+  row("max negative knee error (deg)", fmt::format("{:+.2f}", m.max_neg_error_deg), "-4.7 at 14 % (Fig. 21)");
+  row("error at 77 % (deg)", fmt::format("{:+.2f}", m.error_at_77pct_deg), "-3.8 (Fig. 21)");
+  row("RMS knee error (deg)", fmt::format("{:.2f}", m.rms_error_deg), "-");
+  row("peak knee flexion (deg @ %)", fmt::format("{:.1f} @ {:.0f}", m.peak_knee_flexion_deg, m.peak_knee_flexion_pct),
+      "reference gait: Camargo 66.0 @ 71 %");
+  row("damper length min (mm)", fmt::format("{:.1f}", m.damper_length_min_mm),
+      "193.7 at 100 % (psi0 = 0 allows no less than 195)");
+  row("damper length max (mm)", fmt::format("{:.1f}", m.damper_length_max_mm), "227 at 72 %");
+  row("peak damper force (N)", fmt::format("{:.1f}", m.peak_damper_force_n), "-");
+  row("electrical energy per cycle (J)", fmt::format("{:.3f}", m.electrical_energy_per_cycle_j), "-");
+  row("saturated fraction", fmt::format("{:.3f}", m.saturated_fraction), "-");
+  row("stroke limit events", fmt::format("{}", r.stroke_events.size()), "-");
+  const auto& law = s.damper.law;
+  auto test = [&law](double i) {
+    const auto e = actuators::sinusoidalForceExtremes(law, i, 15, 1);
+    return fmt::format("{:+.1f}/{:+.1f}", e.max_n, e.min_n);
+  };
+  row("damper test 15 mm, 1 Hz, 0 A (N)", test(0.0), "22.4 (Fig. 9; the model cannot match it, MODEL.md)");
+  row("damper test 15 mm, 1 Hz, 2 A (N)", test(2.0), "147.7 (Fig. 9)");
+  out += fmt::format("  real-time factor {:.1f}x ({:.2f} s simulated in {:.3f} s)\n", r.realtimeFactor(), r.simulated_s,
+                     r.wall_s);
+  return out;
+}
+
+}  // namespace mrknee::cli

@@ -1,0 +1,10 @@
+#pragma once
+
+#include <string>
+
+#include "biomech/run.h"
+
+namespace mrknee::cli {
+// The metrics beside the seed's figures (Zuo et al. 2021), as a printed table.
+std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r);
+}  // namespace mrknee::cli

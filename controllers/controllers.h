@@ -1,0 +1,6 @@
+// controllers/: control laws of a measurement and the sampled-controller adapter.
+#pragma once
+
+#include "controllers/laws.h"
+#include "controllers/sampled_controller.h"
+#include "controllers/sensor.h"

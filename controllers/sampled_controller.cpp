@@ -1,0 +1,56 @@
+#include "controllers/sampled_controller.h"
+
+namespace mrknee::controllers {
+
+using namespace SimTK;
+
+void ControllerMemoryElement::realizeTopology(State& s) const {
+  // Memory changes nothing the integrator computes, so it invalidates only Report.
+  memory_dv_ = forces_.allocateDiscreteVariable(s, Stage::Report, new Value<ControllerMemory>());
+}
+
+const ControllerMemory& ControllerMemoryElement::get(const State& s) const {
+  return Value<ControllerMemory>::downcast(forces_.getDiscreteVariable(s, memory_dv_));
+}
+
+ControllerMemory& ControllerMemoryElement::upd(State& s) const {
+  return Value<ControllerMemory>::updDowncast(forces_.updDiscreteVariable(s, memory_dv_));
+}
+
+SampledController::SampledController(const SampledControllerParts& parts)
+    : PeriodicEventHandler(parts.period_s), parts_(parts) {}
+
+void SampledController::handleEvent(State& s, Real, bool& should_terminate) const {
+  if (!sample(s)) should_terminate = true;
+}
+
+bool SampledController::sample(State& s) const {
+  ControllerMemory& mem = parts_.memory->upd(s);
+  const double t = s.getTime();
+  const double dt = mem.sensor.started ? t - mem.last_t : parts_.period_s;
+  mem.last_t = t;
+
+  // Knee flexion = theta1 - theta2; the knee pin's coordinate is theta2 - theta1.
+  const double true_knee = -parts_.shank.getOneQ(s, MobilizerQIndex(0));
+  const KneeReading knee = senseKnee(parts_.sensor, mem.sensor, true_knee, dt);
+  const gaits::JointReference ref = parts_.reference->at(t);
+
+  Measurement m;
+  m.t_s = t;
+  m.dt_s = parts_.period_s;
+  m.thigh_rad = ref.thigh;
+  m.thigh_d = ref.thigh_d;
+  m.thigh_dd = ref.thigh_dd;
+  m.knee_rad = knee.angle_rad;
+  m.knee_d = knee.rate_rad_s;
+  m.shank_ref_rad = ref.shank();
+  m.shank_ref_d = ref.shank_d();
+  m.shank_ref_dd = ref.shank_dd();
+
+  const ControlOutput out = parts_.law->compute(m, mem.law);
+  const bool go_on = !parts_.observer || parts_.observer->onSample(s, m, out);
+  parts_.damper->setCommand(s, out.current_cmd_a);
+  return go_on;
+}
+
+}  // namespace mrknee::controllers

@@ -1,0 +1,35 @@
+#include "gaits/gait_reference.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace mrknee::gaits {
+
+namespace {
+constexpr double kDegToRad = 0.017453292519943295769236907684886;
+}
+
+GaitReference::GaitReference(GaitCurves curves, double cycle_s) : curves_(std::move(curves)), cycle_s_(cycle_s) {
+    if (!(cycle_s > 0.0) || !std::isfinite(cycle_s))
+        throw std::invalid_argument("GaitReference: cycle time must be finite and > 0 s, got " +
+                                    std::to_string(cycle_s));
+}
+
+double GaitReference::phase(double t) const {
+    double p = std::fmod(t / cycle_s_, 1.0);  // in (-1, 1), sign of t
+    if (p < 0.0) p += 1.0;
+    if (p >= 1.0) p = 0.0;  // -tiny + 1 rounds to 1
+    return p;
+}
+
+JointReference GaitReference::at(double t) const {
+    // d/dt = (1/cycle_s) d/dp, so the k-th time derivative scales by cycle_s^-k.
+    const double p = phase(t);
+    const double s1 = kDegToRad / cycle_s_, s2 = s1 / cycle_s_;
+    const FourierSeries::Eval th = curves_.thigh_deg.eval(p), kn = curves_.knee_deg.eval(p);
+    return {th.value * kDegToRad, th.d1 * s1, th.d2 * s2, kn.value * kDegToRad, kn.d1 * s1, kn.d2 * s2};
+}
+
+}  // namespace mrknee::gaits

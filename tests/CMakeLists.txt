@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One lean test binary: every tests/test_*.cpp is a suite of it.
+file(GLOB MRKNEE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(mrknee_tests ${MRKNEE_TEST_SOURCES})
+target_link_libraries(mrknee_tests PRIVATE mrknee_biomech mrknee_cli_lib GTest::gtest_main mrknee_warnings)
+mrknee_use_pch(mrknee_tests)
+# Tests that compare against measured data read it from the shared folder beside
+# the checkout when it exists, and skip otherwise.
+target_compile_definitions(mrknee_tests PRIVATE
+  MRKNEE_GAIT_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data/gait"
+  MRKNEE_BINARY="$<TARGET_FILE:mrknee>")
+add_dependencies(mrknee_tests mrknee)
+gtest_discover_tests(mrknee_tests DISCOVERY_TIMEOUT 60)
