@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -81,6 +82,19 @@ void applyNode(biomech::Scenario& s, const YAML::Node& node, const std::string& 
   }
 }
 
+// The shortest of 15 to 17 significant digits that, read back through the key's
+// unit conversion, gives the same stored value: rerunning the file is exact.
+std::string roundTripText(const KeyDef& def, const biomech::Scenario& s, double value) {
+  char buf[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, value);
+    biomech::Scenario trial = s;
+    def.set(trial, std::strtod(buf, nullptr));
+    if (std::get<double>(def.get(trial)) == value) break;
+  }
+  return buf;
+}
+
 }  // namespace
 
 void applyYaml(biomech::Scenario& s, const std::string& text, const std::string& origin) {
@@ -148,9 +162,7 @@ std::string scenarioToYaml(const biomech::Scenario& s) {
     out << YAML::Key << parts.back() << YAML::Value;
     const KeyValue v = def.get(s);
     if (const auto* d = std::get_if<double>(&v)) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.15g", *d);
-      out << buf;
+      out << roundTripText(def, s, *d);
     } else if (const auto* xs = std::get_if<std::vector<double>>(&v)) {
       out << YAML::Flow << *xs;
     } else if (const auto* b = std::get_if<bool>(&v)) {

@@ -1,0 +1,136 @@
+// Test 6: end to end through the program, and the scenario format.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "biomech/errors.h"
+#include "biomech/scenario_keys.h"
+#include "cli/scenario_yaml.h"
+
+namespace fs = std::filesystem;
+using namespace mrknee;
+
+namespace {
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result runProgram(const std::string& args) {
+  const std::string cmd = std::string(MRKNEE_BINARY) + " " + args + " 2>&1";
+  Result r{-1, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("mrknee_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+}  // namespace
+
+TEST(Cli, SimulateDefaultWritesEveryFileWithPlausibleMetrics) {
+  const fs::path out = tempDir("default");
+  const Result r = runProgram("simulate --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("max positive knee error"), std::string::npos);
+  for (const char* f : {"scenario.yaml", "timeseries.csv", "motion.mot", "metrics.json", "run.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+
+  const std::string csv = slurp(out / "timeseries.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header,
+            "time_s,gait_percent,thigh_deg,shank_deg,knee_deg,knee_ref_deg,error_deg,current_cmd_A,current_A,"
+            "damper_length_mm,damper_velocity_mm_s,damper_force_N,knee_torque_Nm,desired_torque_Nm");
+  // Header and one row per 1 kHz sample over 3 cycles of 1 s: t = 0 to 2.999 s
+  // (the run ends at 3 s, before the sample there).
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3000);
+
+  const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  for (const char* k : {"max_pos_error_deg", "max_neg_error_deg", "rms_error_deg", "peak_knee_flexion_deg",
+                        "peak_knee_flexion_pct", "damper_length_min_mm", "damper_length_max_mm", "peak_damper_force_N",
+                        "electrical_energy_J", "saturated_fraction"})
+    EXPECT_TRUE(m.contains(k)) << k;
+  // The reference peaks at 66 deg at 71 % (Camargo normal); the brake follows it.
+  EXPECT_GE(m["peak_knee_flexion_deg"].get<double>(), 50.0);
+  EXPECT_LE(m["peak_knee_flexion_deg"].get<double>(), 75.0);
+  EXPECT_NEAR(m["peak_knee_flexion_pct"].get<double>(), 70.0, 8.0);
+  EXPECT_TRUE(m["complete"].get<bool>());
+  const double sat = m["saturated_fraction"].get<double>();
+  EXPECT_GE(sat, 0.0);
+  EXPECT_LE(sat, 1.0);
+
+  // The resolved scenario reruns to the same metrics.
+  const fs::path again = tempDir("again");
+  const Result r2 = runProgram("simulate " + (out / "scenario.yaml").string() + " --quiet --out " + again.string());
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  EXPECT_EQ(slurp(again / "metrics.json"), slurp(out / "metrics.json"));
+  EXPECT_NE(slurp(out / "motion.mot").find("endheader\ntime\thip_flexion_r\tknee_angle_r"), std::string::npos);
+  fs::remove_all(out);
+  fs::remove_all(again);
+}
+
+TEST(Cli, BadKeyIsExitTwoWithFileLineAndSuggestion) {
+  const fs::path dir = tempDir("bad");
+  fs::create_directories(dir);
+  const fs::path file = dir / "bad.yaml";
+  std::ofstream(file) << "sim:\n  cycles: 2\n  cycels: 3\n";
+  const Result r = runProgram("simulate " + file.string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("bad.yaml:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sim.cycels"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("did you mean sim.cycles"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "run"));  // nothing written on bad input
+  fs::remove_all(dir);
+}
+
+TEST(Cli, SetWithABadValueIsExitTwo) {
+  const Result r = runProgram("simulate --set controller.rate_hz=fast --out /nonexistent/never");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("controller.rate_hz"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("expected a number"), std::string::npos) << r.output;
+}
+
+TEST(ScenarioFormat, ResolvedYamlRoundTripsEveryKey) {
+  biomech::Scenario changed;
+  changed.controller.rate_hz = 200;
+  changed.linkage.psi0_rad = 0.1;
+  changed.damper.tau_s = 0.004;
+  const std::string yaml = cli::scenarioToYaml(changed);
+  biomech::Scenario back;
+  cli::applyYaml(back, yaml, "roundtrip");
+  for (const auto& k : biomech::scenarioKeys())
+    EXPECT_EQ(biomech::formatValue(k.get(back)), biomech::formatValue(k.get(changed))) << k.key;
+}
+
+TEST(ScenarioFormat, OutOfRangeAndWrongTypeNameTheKeyAndLine) {
+  biomech::Scenario s;
+  try {
+    cli::applyYaml(s, "damper:\n  tau_s: -1\n", "x.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.yaml:2: key damper.tau_s: expected a number in"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(cli::applyYaml(s, "sim: {cycles: two}\n", "x.yaml"), InputError);
+  EXPECT_THROW(cli::applyYaml(s, "controller: {type: pid}\n", "x.yaml"), InputError);
+  EXPECT_THROW(cli::applyYaml(s, "[1, 2]\n", "x.yaml"), InputError);
+  EXPECT_THROW(cli::applyYaml(s, "a: [\n", "x.yaml"), InputError);
+}

@@ -1,0 +1,67 @@
+// The SOSMC law (seed eq. 16-19) and the sensor, without Simbody.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controllers/laws.h"
+#include "controllers/sensor.h"
+
+using namespace mrknee::controllers;
+
+TEST(Sosmc, OnTheReferenceTheTorqueIsTheInverseDynamics) {
+  // e = e' = 0: S = 0, sgn(S) = 0 and the integral stays 0, so eq. 16 reduces
+  // to M21 theta1'' + M22 theta2d'' + C2 + G2 of MODEL.md.
+  const NominalModel nom;
+  const SosmcLaw law({20, 2, 0.5, 0.2}, nom);
+  Measurement m;
+  m.dt_s = 1e-3;
+  m.thigh_rad = 0.3, m.thigh_d = -1.2, m.thigh_dd = 4.0;
+  m.knee_rad = 0.5, m.knee_d = 2.0;
+  m.shank_ref_rad = m.shank_rad(), m.shank_ref_d = m.shank_d(), m.shank_ref_dd = -7.0;
+  LawMemory mem;
+  const double th2 = 0.3 - 0.5;
+  const double m2 = 2.36, r2 = 0.165, l1 = 0.46;
+  const double expected = m2 * l1 * r2 * std::cos(0.5) * 4.0 + (0.078 + m2 * r2 * r2) * -7.0 -
+                          m2 * l1 * r2 * std::sin(0.5) * 1.44 + m2 * 9.81 * r2 * std::sin(th2);
+  EXPECT_NEAR(law.torque(m, mem), expected, 1e-12);
+  EXPECT_EQ(mem.sgn_integral_s, 0.0);
+}
+
+TEST(Sosmc, SwitchingTermsPushTheShankTowardTheReference) {
+  // Shank behind its reference (e > 0): the torque must exceed the on-reference
+  // torque by eps M22 + mu2 sqrt(S) + mu1 dt, the terms of eq. 17 and 19.
+  const NominalModel nom;
+  const SosmcGains g{20, 2, 0.5, 0.2};
+  const SosmcLaw law(g, nom);
+  Measurement m;
+  m.dt_s = 1e-3;
+  m.knee_rad = 0.4;
+  m.shank_ref_rad = m.shank_rad() + 0.01;
+  LawMemory mem0, mem1;
+  Measurement on = m;
+  on.shank_ref_rad = on.shank_rad();
+  const double base = law.torque(on, mem0);
+  const double t = law.torque(m, mem1);
+  const double m22 = 0.078 + 2.36 * 0.165 * 0.165, s = 20 * 0.01;
+  // The nominal G2 is evaluated at the measured shank angle in both, so the
+  // difference is the switching terms alone.
+  EXPECT_NEAR(t - base, g.eps_rad_s2 * m22 + g.mu2_nm * std::sqrt(s) + g.mu1_nm_per_s * 1e-3, 1e-12);
+  EXPECT_NEAR(mem1.sgn_integral_s, 1e-3, 1e-15);
+}
+
+TEST(Sensor, QuantisationIsWithinHalfAnLsb) {
+  const SensorParams p;  // 12 bits over one turn
+  const double lsb = 2 * M_PI / 4096;
+  for (double a = -1.0; a < 2.0; a += 0.001234) EXPECT_LE(std::abs(quantise(p, a) - a), lsb / 2 + 1e-15);
+}
+
+TEST(Sensor, FilteredRateOfARampConvergesToItsSlope) {
+  // A first-order filter of a constant rate has no steady-state error; after ten
+  // time constants (3.2 ms each at 50 Hz) the residue is the quantisation noise.
+  SensorParams p;
+  p.adc_bits = 0;
+  SensorMemory mem;
+  KneeReading r{};
+  for (int k = 0; k <= 100; ++k) r = senseKnee(p, mem, 0.2 + 1.5 * k * 1e-3, 1e-3);
+  EXPECT_NEAR(r.rate_rad_s, 1.5, 1.5 * std::exp(-10.0));
+}
