@@ -101,7 +101,9 @@ RunResult run(const Scenario& scenario) {
   recorder.attach(&model);
 
   const auto t0 = std::chrono::steady_clock::now();
-  State state = model.initialState();  // records the sample at t = 0
+  // The PeriodicEventHandler takes its first sample, at t = 0, when the stepper
+  // is initialised; the run ends at `duration`, before the sample there.
+  State state = model.initialState();
   auto integ = makeIntegrator(scenario.sim.integrator, model.system());
   integ->setAccuracy(scenario.sim.accuracy);
   integ->setMaximumStepSize(1.0 / scenario.controller.rate_hz);
@@ -118,6 +120,9 @@ RunResult run(const Scenario& scenario) {
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.simulated_s = stepper.getState().getTime();
+  out.integrator_steps = integ->getNumStepsTaken();
+  out.realizations = integ->getNumRealizations();
+  out.step_failures = integ->getNumErrorTestFailures();
   if (out.complete && !out.rows.empty()) out.metrics = computeMetrics(scenario, out.rows);
   return out;
 }

@@ -39,6 +39,7 @@ struct RunResult {
   bool complete = true;
   std::string failure;  // why the run stopped early
   double simulated_s = 0, wall_s = 0;
+  long long integrator_steps = 0, realizations = 0, step_failures = 0;  // where the time goes
   double realtimeFactor() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
 };
 

@@ -92,6 +92,9 @@ std::string runJson(const biomech::RunResult& r, const std::string& start_time_u
   j["wall_time_s"] = r.wall_s;
   j["simulated_s"] = r.simulated_s;
   j["realtime_factor"] = r.realtimeFactor();
+  j["integrator_steps"] = r.integrator_steps;
+  j["realizations"] = r.realizations;
+  j["step_error_test_failures"] = r.step_failures;
   return j.dump(2) + "\n";
 }
 

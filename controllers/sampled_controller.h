@@ -61,8 +61,7 @@ class SampledController : public SimTK::PeriodicEventHandler {
  public:
   explicit SampledController(const SampledControllerParts& parts);
   void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& should_terminate) const override;
-  // The same sample, for the initial state (Simbody's first periodic event is at one period).
-  // Returns false when the observer asked to stop.
+  // One sample: sense, compute, hold. Returns false when the observer asked to stop.
   bool sample(SimTK::State& s) const;
 
  private:
