@@ -14,16 +14,24 @@ class HipMotion : public Motion::Custom::Implementation {
  public:
   explicit HipMotion(const KneeModel& model) : model_(model) {}
   Motion::Level getLevel(const State&) const override { return Motion::Position; }
-  void calcPrescribedPosition(const State& s, int, Real* q) const override { q[0] = model_.hipDrive(s.getTime()).thigh; }
-  void calcPrescribedPositionDot(const State& s, int, Real* qd) const override {
-    qd[0] = model_.hipDrive(s.getTime()).thigh_d;
-  }
-  void calcPrescribedPositionDotDot(const State& s, int, Real* qdd) const override {
-    qdd[0] = model_.hipDrive(s.getTime()).thigh_dd;
-  }
+  void calcPrescribedPosition(const State& s, int, Real* q) const override { q[0] = at(s.getTime()).value; }
+  void calcPrescribedPositionDot(const State& s, int, Real* qd) const override { qd[0] = at(s.getTime()).d1; }
+  void calcPrescribedPositionDotDot(const State& s, int, Real* qdd) const override { qdd[0] = at(s.getTime()).d2; }
 
  private:
+  // Simbody asks for q, q' and q'' at the same time in three realize stages; the
+  // Fourier series is evaluated once per time. A memo of a pure function of t:
+  // it changes no result, only the cost.
+  const gaits::FourierSeries::Eval& at(double t) const {
+    if (t != memo_t_) {
+      memo_ = model_.hipDriveThigh(t);
+      memo_t_ = t;
+    }
+    return memo_;
+  }
   const KneeModel& model_;
+  mutable double memo_t_ = NAN;
+  mutable gaits::FourierSeries::Eval memo_{};
 };
 
 Body::Rigid segmentBody(const SegmentParams& p) {
@@ -90,6 +98,11 @@ KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* obse
 gaits::JointReference KneeModel::hipDrive(double t) const {
   if (scenario_.hip.motion == "locked") return {scenario_.hip.locked_rad, 0, 0, 0, 0, 0};
   return reference_->at(t);
+}
+
+gaits::FourierSeries::Eval KneeModel::hipDriveThigh(double t) const {
+  if (scenario_.hip.motion == "locked") return {scenario_.hip.locked_rad, 0, 0};
+  return reference_->thighAt(t);
 }
 
 double KneeModel::thighAngle(const State& s) const { return thigh_.getOneQ(s, MobilizerQIndex(0)); }

@@ -40,6 +40,7 @@ class KneeModel {
   double kneeFlexionRate(const SimTK::State& s) const;
   // The hip-prescribed thigh angle and derivatives at time t.
   gaits::JointReference hipDrive(double t) const;
+  gaits::FourierSeries::Eval hipDriveThigh(double t) const;  // the thigh part alone
 
  private:
   Scenario scenario_;

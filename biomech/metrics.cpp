@@ -16,8 +16,10 @@ Metrics computeMetrics(const Scenario& s, const std::vector<SampleRow>& rows) {
   m.damper_length_min_mm = INFINITY;
   m.damper_length_max_mm = -INFINITY;
   m.peak_knee_flexion_deg = -INFINITY;
-  double sq = 0, energy = 0;
-  size_t n = 0, saturated = 0;
+  m.swing_max_pos_error_deg = -INFINITY;
+  m.swing_max_neg_error_deg = INFINITY;
+  double sq = 0, swing_sq = 0, energy = 0;
+  size_t n = 0, swing_n = 0, saturated = 0;
   const SampleRow* prev = nullptr;
   // The seed's checkpoints: the sample nearest each gait percent in the last cycle.
   const double checkpoints[3] = {14, 62, 77};
@@ -31,6 +33,12 @@ Metrics computeMetrics(const Scenario& s, const std::vector<SampleRow>& rows) {
       ++n;
       sq += r.error_deg * r.error_deg;
       saturated += r.saturated;
+    }
+    if (r.gait_percent >= s.gait.toe_off_pct && last_cycle_point) {
+      ++swing_n;
+      swing_sq += r.error_deg * r.error_deg;
+      m.swing_max_pos_error_deg = std::max(m.swing_max_pos_error_deg, r.error_deg);
+      m.swing_max_neg_error_deg = std::min(m.swing_max_neg_error_deg, r.error_deg);
     }
     m.max_pos_error_deg = std::max(m.max_pos_error_deg, r.error_deg);
     m.max_neg_error_deg = std::min(m.max_neg_error_deg, r.error_deg);
@@ -57,6 +65,7 @@ Metrics computeMetrics(const Scenario& s, const std::vector<SampleRow>& rows) {
     }
   }
   m.rms_error_deg = n ? std::sqrt(sq / n) : 0;
+  m.swing_rms_error_deg = swing_n ? std::sqrt(swing_sq / swing_n) : 0;
   m.saturated_fraction = n ? static_cast<double>(saturated) / n : 0;
   m.electrical_energy_j = energy;
   m.electrical_energy_per_cycle_j = energy / s.sim.eval_cycles;

@@ -29,6 +29,10 @@ struct Metrics {
   double electrical_energy_j, electrical_energy_per_cycle_j, saturated_fraction;
   // Error at the seed's checkpoints (Fig. 21: 14 %, 62 % and 77 % of the cycle).
   double error_at_14pct_deg, error_at_62pct_deg, error_at_77pct_deg;
+  // The same over the swing phase alone (toe-off to heel strike), the phase the
+  // seed's bench tracks: on a bench with the hip fixed and no ground, the brake
+  // cannot produce stance flexion, so stance errors say little about control.
+  double swing_max_pos_error_deg, swing_max_neg_error_deg, swing_rms_error_deg;
   double eval_start_s, eval_end_s;
 };
 

@@ -27,6 +27,7 @@ struct SimParams {
 struct GaitParams {
   std::string source = "camargo2021-normal";
   double cycle_s = 1.0;     // the seed's 1 Hz (section 2)
+  double toe_off_pct = 60;  // start of swing, for the swing metrics (MODEL.md: near 60 %)
 };
 
 struct HipParams {

@@ -79,6 +79,8 @@ std::vector<KeyDef> makeKeys() {
   // gait
   k.push_back(text("gait.source", "built-in reference gait", {}, [](Scenario& s) -> std::string& { return s.gait.source; }));
   k.push_back(real("gait.cycle_s", "gait cycle duration (s)", 0.2, 10, 1, [](Scenario& s) -> double& { return s.gait.cycle_s; }));
+  k.push_back(real("gait.toe_off_pct", "gait percent where swing begins (swing metrics)", 1, 99, 1,
+                   [](Scenario& s) -> double& { return s.gait.toe_off_pct; }));
   // hip
   k.push_back(text("hip.motion", "gait: thigh follows the reference; locked: thigh held still", {"gait", "locked"},
                    [](Scenario& s) -> std::string& { return s.hip.motion; }));

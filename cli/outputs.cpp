@@ -56,13 +56,22 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
   const auto& m = r.metrics;
   nlohmann::ordered_json j;
   j["complete"] = r.complete;
-  if (!r.complete) j["failure"] = r.failure;
+  if (!r.complete) {
+    // No metrics of a run that did not finish: they would describe a different run.
+    j["failure"] = r.failure;
+    j["samples_recorded"] = r.rows.size();
+    j["mrknee_version"] = kVersion;
+    return j.dump(2) + "\n";
+  }
   j["evaluated_cycles"] = s.sim.eval_cycles;
   j["eval_start_s"] = m.eval_start_s;
   j["eval_end_s"] = m.eval_end_s;
   j["max_pos_error_deg"] = m.max_pos_error_deg;
   j["max_neg_error_deg"] = m.max_neg_error_deg;
   j["rms_error_deg"] = m.rms_error_deg;
+  j["swing_max_pos_error_deg"] = m.swing_max_pos_error_deg;
+  j["swing_max_neg_error_deg"] = m.swing_max_neg_error_deg;
+  j["swing_rms_error_deg"] = m.swing_rms_error_deg;
   j["error_at_14pct_deg"] = m.error_at_14pct_deg;
   j["error_at_62pct_deg"] = m.error_at_62pct_deg;
   j["error_at_77pct_deg"] = m.error_at_77pct_deg;

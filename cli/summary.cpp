@@ -19,6 +19,9 @@ std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r
   row("max negative knee error (deg)", fmt::format("{:+.2f}", m.max_neg_error_deg), "-4.7 at 14 % (Fig. 21)");
   row("error at 77 % (deg)", fmt::format("{:+.2f}", m.error_at_77pct_deg), "-3.8 (Fig. 21)");
   row("RMS knee error (deg)", fmt::format("{:.2f}", m.rms_error_deg), "-");
+  row("swing: max +/- error (deg)", fmt::format("{:+.2f}/{:+.2f}", m.swing_max_pos_error_deg, m.swing_max_neg_error_deg),
+      "+9.4 at 62 % / -3.8 at 77 %");
+  row("swing: RMS error (deg)", fmt::format("{:.2f}", m.swing_rms_error_deg), "-");
   row("peak knee flexion (deg @ %)", fmt::format("{:.1f} @ {:.0f}", m.peak_knee_flexion_deg, m.peak_knee_flexion_pct),
       "reference gait: Camargo 66.0 @ 71 %");
   row("damper length min (mm)", fmt::format("{:.1f}", m.damper_length_min_mm),

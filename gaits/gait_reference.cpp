@@ -32,4 +32,10 @@ JointReference GaitReference::at(double t) const {
     return {th.value * kDegToRad, th.d1 * s1, th.d2 * s2, kn.value * kDegToRad, kn.d1 * s1, kn.d2 * s2};
 }
 
+FourierSeries::Eval GaitReference::thighAt(double t) const {
+    const double s1 = kDegToRad / cycle_s_, s2 = s1 / cycle_s_;
+    const FourierSeries::Eval th = curves_.thigh_deg.eval(phase(t));
+    return {th.value * kDegToRad, th.d1 * s1, th.d2 * s2};
+}
+
 }  // namespace mrknee::gaits

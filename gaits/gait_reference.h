@@ -25,6 +25,8 @@ public:
     double phase(double t) const;  // in [0, 1)
     double gaitPercent(double t) const { return 100.0 * phase(t); }
     JointReference at(double t) const;
+    // The thigh alone (rad, rad/s, rad/s^2): what a hip Motion needs, at half the cost of at().
+    FourierSeries::Eval thighAt(double t) const;
 
     double cycleTime() const { return cycle_s_; }
     const GaitCurves& curves() const { return curves_; }

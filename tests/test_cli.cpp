@@ -134,3 +134,25 @@ TEST(ScenarioFormat, OutOfRangeAndWrongTypeNameTheKeyAndLine) {
   EXPECT_THROW(cli::applyYaml(s, "[1, 2]\n", "x.yaml"), InputError);
   EXPECT_THROW(cli::applyYaml(s, "a: [\n", "x.yaml"), InputError);
 }
+
+TEST(Cli, StrokeLimitIsReportedOrAnError) {
+  // The default run reaches about 225 mm near 71 % (Geometry tests); a 220 mm
+  // limit is passed once per swing.
+  const fs::path out = tempDir("stroke");
+  const Result rep = runProgram("simulate --quiet --set damper.length_max_mm=220 --out " + out.string());
+  ASSERT_EQ(rep.status, 0) << rep.output;
+  const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  ASSERT_EQ(m["stroke_limit_events"].size(), 3u);  // one per cycle
+  for (const auto& e : m["stroke_limit_events"]) {
+    EXPECT_EQ(e["limit"], "max");
+    EXPECT_GT(e["length_mm"].get<double>(), 220.0);
+    EXPECT_NEAR(e["gait_percent"].get<double>(), 66, 6);
+  }
+  const Result err = runProgram("simulate --set damper.length_max_mm=220 --set damper.stroke_limit=error --out " +
+                                (out / "err").string());
+  EXPECT_EQ(err.status, 3) << err.output;
+  EXPECT_NE(err.output.find("beyond its stroke limit (max 220 mm)"), std::string::npos) << err.output;
+  const auto me = nlohmann::json::parse(slurp(out / "err" / "metrics.json"));
+  EXPECT_FALSE(me["complete"].get<bool>());
+  fs::remove_all(out);
+}

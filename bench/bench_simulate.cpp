@@ -1,0 +1,82 @@
+// Speed of the default scenario and of its variants, to find where the time
+// goes (STACK.md baseline: about 23x real time with a 1 kHz controller).
+// Run: build/bench/mrknee_bench  (one core; reports realtime_factor).
+#include <benchmark/benchmark.h>
+
+#include "biomech/knee_model.h"
+#include "biomech/run.h"
+
+using namespace mrknee;
+
+namespace {
+void runScenario(benchmark::State& st, const biomech::Scenario& s) {
+  double simulated = 0, wall = 0, realizations = 0;
+  for (auto _ : st) {
+    const auto r = biomech::run(s);
+    if (!r.complete) st.SkipWithError(r.failure.c_str());
+    simulated += r.simulated_s;
+    wall += r.wall_s;
+    realizations += static_cast<double>(r.realizations);
+  }
+  st.counters["realtime_factor"] = simulated / wall;
+  st.counters["realizations_per_sim_ms"] = realizations / (simulated * 1e3);
+  st.counters["us_per_realization"] = 1e6 * wall / realizations;
+}
+
+biomech::Scenario base() {
+  biomech::Scenario s;
+  s.sim.cycles = 3;
+  return s;
+}
+}  // namespace
+
+static void DefaultScenario(benchmark::State& st) { runScenario(st, base()); }
+BENCHMARK(DefaultScenario)->Unit(benchmark::kMillisecond);
+
+static void ConstantCurrent1kHz(benchmark::State& st) {
+  auto s = base();
+  s.controller.type = "constant";
+  runScenario(st, s);
+}
+BENCHMARK(ConstantCurrent1kHz)->Unit(benchmark::kMillisecond);
+
+static void Sosmc200Hz(benchmark::State& st) {
+  auto s = base();
+  s.controller.rate_hz = 200;
+  runScenario(st, s);
+}
+BENCHMARK(Sosmc200Hz)->Unit(benchmark::kMillisecond);
+
+static void Sosmc50Hz(benchmark::State& st) {
+  auto s = base();
+  s.controller.rate_hz = 50;
+  runScenario(st, s);
+}
+BENCHMARK(Sosmc50Hz)->Unit(benchmark::kMillisecond);
+
+static void Integrator(benchmark::State& st, const char* name, double accuracy) {
+  auto s = base();
+  s.sim.integrator = name;
+  s.sim.accuracy = accuracy;
+  runScenario(st, s);
+}
+BENCHMARK_CAPTURE(Integrator, rk3_1e-6, "rk3", 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Integrator, verlet_1e-3, "verlet", 1e-3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Integrator, rk_merson_1e-3, "rk-merson", 1e-3)->Unit(benchmark::kMillisecond);
+
+// One full realization of the model after the state changed: the unit of cost
+// of every integrator stage.
+static void OneRealization(benchmark::State& st) {
+  const biomech::KneeModel model(base());
+  SimTK::State s = model.initialState();
+  double t = 0;
+  for (auto _ : st) {
+    t += 1e-6;
+    s.setTime(t);  // invalidates Time and above, as an integrator stage does
+    model.system().realize(s, SimTK::Stage::Acceleration);
+    benchmark::DoNotOptimize(s.getUDot()[0]);
+  }
+}
+BENCHMARK(OneRealization)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
