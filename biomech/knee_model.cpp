@@ -1,5 +1,7 @@
 #include "biomech/knee_model.h"
 
+#include <cmath>
+
 #include "biomech/errors.h"
 
 namespace mrknee::biomech {
@@ -41,19 +43,55 @@ Body::Rigid segmentBody(const SegmentParams& p) {
   return Body::Rigid(MassProperties(p.mass_kg, com, about_origin));
 }
 
+// Sends the command to the MR damper (a current) or to the ideal actuator (the torque).
+class DamperPort : public controllers::ActuatorPort {
+ public:
+  explicit DamperPort(const actuators::MrDamperElement& d) : d_(d) {}
+  void hold(State& s, const controllers::ControlOutput& out) const override { d_.setCommand(s, out.current_cmd_a); }
+
+ private:
+  const actuators::MrDamperElement& d_;
+};
+
+class IdealTorquePort : public controllers::ActuatorPort {
+ public:
+  explicit IdealTorquePort(const KneeTorqueElement& k) : k_(k) {}
+  void hold(State& s, const controllers::ControlOutput& out) const override {
+    k_.holdTorque(s, std::isnan(out.desired_torque_nm) ? 0.0 : out.desired_torque_nm);
+  }
+
+ private:
+  const KneeTorqueElement& k_;
+};
+
 }  // namespace
 
-std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s) {
-  if (s.controller.type == "constant")
-    return std::make_unique<controllers::ConstantCurrentLaw>(s.controller.constant_current_a);
-  if (s.controller.type == "sosmc") return std::make_unique<controllers::SosmcLaw>(s.controller.sosmc, nominalModel(s));
-  throw InputError("key controller.type: unknown controller " + s.controller.type);
+std::unique_ptr<actuators::BpnnInverse> makeBpnn(const Scenario& s) {
+  actuators::BpnnConfig cfg;
+  if (s.controller.bpnn_hidden > 0) cfg.hidden = s.controller.bpnn_hidden;
+  cfg.seed = static_cast<unsigned>(s.controller.bpnn_seed);
+  const controllers::NominalModel nominal = nominalModel(s);
+  return std::make_unique<actuators::BpnnInverse>(actuators::BpnnInverse::trainOrLoad(
+      nominal.damper.law, nominal.damper.i_max_a, cfg, actuators::defaultBpnnCacheDir()));
+}
+
+std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const controllers::InverseModel& inverse) {
+  const auto& c = s.controller;
+  const controllers::NominalModel nominal = nominalModel(s);
+  if (c.type == "constant") return std::make_unique<controllers::ConstantCurrentLaw>(c.constant_current_a);
+  if (c.type == "sosmc") return std::make_unique<controllers::SosmcLaw>(c.sosmc, nominal, inverse);
+  if (c.type == "smc") return std::make_unique<controllers::SmcLaw>(c.smc, nominal, inverse);
+  if (c.type == "pd") return std::make_unique<controllers::PdLaw>(c.pd, nominal, inverse);
+  if (c.type == "pd-ct") return std::make_unique<controllers::PdCtLaw>(c.pd_ct, nominal, inverse);
+  if (c.type == "fsm") return std::make_unique<controllers::FsmLaw>(c.fsm);
+  throw InputError("key controller.type: unknown controller " + c.type);
 }
 
 KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* observer)
     : scenario_(scenario),
       reference_(std::make_unique<gaits::GaitReference>(gaits::builtinGait(scenario.gait.source), scenario.gait.cycle_s)),
-      law_(makeControlLaw(scenario)),
+      bpnn_(scenario.controller.inverse == "bpnn" ? makeBpnn(scenario) : nullptr),
+      law_(makeControlLaw(scenario, controllers::InverseModel{bpnn_.get()})),
       matter_(system_),
       forces_(system_),
       gravity_(forces_, matter_, -YAxis, scenario.gravity_m_s2) {
@@ -76,17 +114,24 @@ KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* obse
   auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, scenario.damper);
   Force::Custom(forces_, damper);
   damper_ = damper;
+  auto* knee_torque = new KneeTorqueElement(forces_, shank_, scenario.disturbance);
+  Force::Custom(forces_, knee_torque);
+  knee_torque_ = knee_torque;
   auto* memory = new controllers::ControllerMemoryElement(forces_);
   Force::Custom(forces_, memory);
   memory_ = memory;
+  if (scenario.controller.actuator == "ideal-torque")
+    port_ = std::make_unique<IdealTorquePort>(*knee_torque_);
+  else
+    port_ = std::make_unique<DamperPort>(*damper_);
 
   controllers::SampledControllerParts parts{1.0 / scenario.controller.rate_hz,
                                             law_.get(),
                                             scenario.sensor,
                                             reference_.get(),
-                                            damper_,
+                                            [this](double t) { return hipDriveThigh(t); },
+                                            port_.get(),
                                             memory_,
-                                            thigh_,
                                             shank_,
                                             observer};
   auto* controller = new controllers::SampledController(parts);
@@ -114,8 +159,9 @@ State KneeModel::initialState() const {
   s.setTime(0);
   const gaits::JointReference hip = hipDrive(0);
   const gaits::JointReference ref = reference_->at(0);
-  // The knee starts on the reference shank angle, whatever the hip does.
-  const double shank_abs = ref.shank(), shank_abs_d = ref.shank_d();
+  // The knee starts on its reference flexion (plus the scenario's offset), whatever the hip does.
+  const double shank_abs = hip.thigh - (ref.knee + scenario_.initial_knee_offset_rad);
+  const double shank_abs_d = hip.thigh_d - ref.knee_d;
   shank_.setOneQ(s, MobilizerQIndex(0), shank_abs - hip.thigh);
   shank_.setOneU(s, MobilizerUIndex(0), shank_abs_d - hip.thigh_d);
   system_.realize(s, Stage::Time);

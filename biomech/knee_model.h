@@ -8,7 +8,9 @@
 
 #include <memory>
 
+#include "actuators/bpnn.h"
 #include "actuators/damper_element.h"
+#include "biomech/knee_torque.h"
 #include "biomech/scenario.h"
 #include "controllers/sampled_controller.h"
 #include "gaits/gaits.h"
@@ -29,6 +31,8 @@ class KneeModel {
   const SimTK::MobilizedBody::Pin& thigh() const { return thigh_; }
   const SimTK::MobilizedBody::Pin& shank() const { return shank_; }
   const actuators::MrDamperElement& damper() const { return *damper_; }
+  const KneeTorqueElement& kneeTorque() const { return *knee_torque_; }
+  const actuators::BpnnInverse* bpnn() const { return bpnn_.get(); }
   const controllers::SampledController& controller() const { return *controller_; }
 
   // t = 0, the shank on its reference angle and rate.
@@ -45,17 +49,22 @@ class KneeModel {
  private:
   Scenario scenario_;
   std::unique_ptr<gaits::GaitReference> reference_;
+  std::unique_ptr<actuators::BpnnInverse> bpnn_;  // when controller.inverse is bpnn
   std::unique_ptr<controllers::ControlLaw> law_;
+  std::unique_ptr<controllers::ActuatorPort> port_;
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   SimTK::Force::Gravity gravity_;
   SimTK::MobilizedBody::Pin thigh_, shank_;
   const actuators::MrDamperElement* damper_ = nullptr;       // owned by forces_
+  const KneeTorqueElement* knee_torque_ = nullptr;           // owned by forces_
   const controllers::ControllerMemoryElement* memory_ = nullptr;  // owned by forces_
   const controllers::SampledController* controller_ = nullptr;    // owned by system_
 };
 
-std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s);
+std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const controllers::InverseModel& inverse);
+// The seed's BP network for the scenario's nominal damper (trained, or loaded from the cache).
+std::unique_ptr<actuators::BpnnInverse> makeBpnn(const Scenario& s);
 
 }  // namespace mrknee::biomech

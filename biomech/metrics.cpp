@@ -18,7 +18,7 @@ Metrics computeMetrics(const Scenario& s, const std::vector<SampleRow>& rows) {
   m.peak_knee_flexion_deg = -INFINITY;
   m.swing_max_pos_error_deg = -INFINITY;
   m.swing_max_neg_error_deg = INFINITY;
-  double sq = 0, swing_sq = 0, energy = 0;
+  double sq = 0, swing_sq = 0, energy = 0, tv = 0;
   size_t n = 0, swing_n = 0, saturated = 0;
   const SampleRow* prev = nullptr;
   // The seed's checkpoints: the sample nearest each gait percent in the last cycle.
@@ -49,7 +49,9 @@ Metrics computeMetrics(const Scenario& s, const std::vector<SampleRow>& rows) {
     m.damper_length_min_mm = std::min(m.damper_length_min_mm, r.damper_length_mm);
     m.damper_length_max_mm = std::max(m.damper_length_max_mm, r.damper_length_mm);
     m.peak_damper_force_n = std::max(m.peak_damper_force_n, std::abs(r.damper_force_n));
-    if (prev) {  // trapezoid rule for the coil's I^2 R
+    if (prev) {
+      tv += std::abs(r.current_cmd_a - prev->current_cmd_a);
+      // Trapezoid rule for the coil's I^2 R.
       const double p0 = prev->current_a * prev->current_a, p1 = r.current_a * r.current_a;
       energy += 0.5 * (p0 + p1) * s.damper.coil_resistance_ohm * (r.time_s - prev->time_s);
     }
@@ -68,6 +70,7 @@ Metrics computeMetrics(const Scenario& s, const std::vector<SampleRow>& rows) {
   m.swing_rms_error_deg = swing_n ? std::sqrt(swing_sq / swing_n) : 0;
   m.saturated_fraction = n ? static_cast<double>(saturated) / n : 0;
   m.electrical_energy_j = energy;
+  m.current_cmd_tv_per_cycle_a = tv / s.sim.eval_cycles;
   m.electrical_energy_per_cycle_j = energy / s.sim.eval_cycles;
   return m;
 }

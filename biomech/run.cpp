@@ -39,8 +39,9 @@ class Recorder : public controllers::SampleObserver {
                 d.length_m * 1e3,
                 d.velocity_m_s * 1e3,
                 d.force_n,
-                d.force_n * arm,
+                d.force_n * arm + model_->kneeTorque().heldTorque(s),
                 c.desired_torque_nm,
+                c.sliding_surface,
                 c.saturated};
     out_.rows.push_back(r);
     if (!std::isfinite(knee) || !std::isfinite(model_->kneeFlexionRate(s)) || !std::isfinite(d.current_a)) {

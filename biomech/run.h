@@ -14,6 +14,7 @@ struct SampleRow {
   double time_s, gait_percent, thigh_deg, shank_deg, knee_deg, knee_ref_deg, error_deg;
   double current_cmd_a, current_a, damper_length_mm, damper_velocity_mm_s, damper_force_n;
   double knee_torque_nm, desired_torque_nm;
+  double sliding_surface;  // S of sliding-mode laws (rad/s), NaN for the others
   bool saturated;
 };
 
@@ -27,6 +28,8 @@ struct Metrics {
   double peak_knee_flexion_deg, peak_knee_flexion_pct;
   double damper_length_min_mm, damper_length_max_mm, peak_damper_force_n;
   double electrical_energy_j, electrical_energy_per_cycle_j, saturated_fraction;
+  // Chattering: total variation of the commanded current, per evaluated cycle.
+  double current_cmd_tv_per_cycle_a;
   // Error at the seed's checkpoints (Fig. 21: 14 %, 62 % and 77 % of the cycle).
   double error_at_14pct_deg, error_at_62pct_deg, error_at_77pct_deg;
   // The same over the swing phase alone (toe-off to heel strike), the phase the

@@ -28,6 +28,8 @@ void validate(const Scenario& s) {
   require(d.initial_current_a <= d.i_max_a, "damper.initial_current_a", "must not exceed damper.i_max_a");
   require(s.controller.constant_current_a <= d.i_max_a, "controller.constant.current_a",
           "must not exceed damper.i_max_a");
+  require(!(s.controller.type == "fsm" || s.controller.type == "constant") || s.controller.actuator == "mr-damper",
+          "controller.actuator", "ideal-torque needs a torque law (sosmc, smc, pd, pd-ct), not " + s.controller.type);
   // A sampled controller needs the integrator to stop at every sample; far above
   // the dynamics' bandwidth nothing is gained and the run only slows.
   require(s.controller.rate_hz * s.gait.cycle_s >= 10, "controller.rate_hz", "fewer than 10 samples per gait cycle");

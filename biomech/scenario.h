@@ -7,7 +7,9 @@
 #include <string>
 
 #include "actuators/damper_element.h"
+#include "controllers/fsm_law.h"
 #include "controllers/laws.h"
+#include "controllers/tracking_laws.h"
 #include "controllers/sensor.h"
 #include "geometry/geometry.h"
 
@@ -36,7 +38,11 @@ struct HipParams {
 };
 
 struct ControllerParams {
-  std::string type = "sosmc";  // sosmc | constant
+  std::string type = "sosmc";  // sosmc | smc | pd | pd-ct | fsm | constant
+  std::string inverse = "exact";       // exact | bpnn (the seed's network, section 3.4)
+  std::string actuator = "mr-damper";  // mr-damper | ideal-torque (applies the wanted torque exactly)
+  int bpnn_hidden = 0;                 // 0: the network's default size
+  long long bpnn_seed = 1;
   double rate_hz = 1000.0;     // commercial MR knees sample at about 1 kHz (MODEL.md)
   double constant_current_a = 0.0;
   // Gains (the seed prints none). lambda = 20 1/s puts the sliding surface's
@@ -45,6 +51,24 @@ struct ControllerParams {
   // (|tau| of a few N m) so that the switching terms refine rather than dominate
   // the model-based equivalent torque. Chosen by tracking the default scenario.
   controllers::SosmcGains sosmc{20.0, 2.0, 0.5, 0.2};
+  // First-order SMC: the same surface; k and the boundary layer set so that the
+  // switching torque reaches the damper's few N m within |S| = 0.5 rad/s, which
+  // tracks as well as the SOSMC and so shows the chattering the super-twisting
+  // term removes (Fu et al. 2017 use a boundary layer likewise).
+  controllers::SmcGains smc{20.0, 3.0, 0.5};
+  // PD: kp = 30 N m/rad gives 0.5 N m per degree, about what the damper can
+  // supply; kd = 1 N m s/rad damps it at the shank's M22 ~ 0.14 kg m^2.
+  controllers::PdGains pd{30.0, 1.0};
+  // PD with computed torque: error poles at about 2 x 3.2 Hz (kp = 400, kd = 40),
+  // critically damped, well inside the 1 kHz sampling.
+  controllers::PdCtGains pd_ct{400.0, 40.0};
+  controllers::FsmParams fsm;
+};
+
+// An external torque on the knee (positive toward extension), for robustness studies.
+struct DisturbanceParams {
+  std::string type = "none";  // none | step | pulse | sine
+  double amplitude_nm = 0.0, start_s = 0.0, duration_s = 0.05, frequency_hz = 1.0;
 };
 
 // The nominal model of model-based controllers as factors on the plant
@@ -81,6 +105,8 @@ struct Scenario {
   ControllerParams controller;
   controllers::SensorParams sensor;
   NominalFactors nominal;
+  DisturbanceParams disturbance;
+  double initial_knee_offset_rad = 0.0;  // the knee starts this far from its reference
 };
 
 // Checks ranges and combinations; throws InputError naming the key.

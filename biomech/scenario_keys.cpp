@@ -30,6 +30,14 @@ KeyDef integer(std::string key, std::string doc, double min, double max, std::fu
   return d;
 }
 
+// A 64-bit integer key (seeds).
+KeyDef integer64(std::string key, std::string doc, double min, double max, std::function<long long&(Scenario&)> ref) {
+  KeyDef d{std::move(key), KeyKind::Int, std::move(doc), min, max, {}, {}, {}};
+  d.set = [ref](Scenario& s, const KeyValue& v) { ref(s) = std::get<long long>(v); };
+  d.get = [ref](const Scenario& s) -> KeyValue { return ref(const_cast<Scenario&>(s)); };
+  return d;
+}
+
 KeyDef boolean(std::string key, std::string doc, std::function<bool&(Scenario&)> ref) {
   KeyDef d{std::move(key), KeyKind::Bool, std::move(doc), 0, 1, {}, {}, {}};
   d.set = [ref](Scenario& s, const KeyValue& v) { ref(s) = std::get<bool>(v); };
@@ -76,6 +84,8 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.sim.accuracy; }));
   k.push_back(text("sim.integrator", "Simbody integrator", {"rk-merson", "rk3", "rk-feldberg", "verlet", "cpodes"},
                    [](Scenario& s) -> std::string& { return s.sim.integrator; }));
+  k.push_back(real("sim.initial_knee_offset_deg", "the knee starts this far from its reference (deg)", -90, 90, kDeg,
+                   [](Scenario& s) -> double& { return s.initial_knee_offset_rad; }));
   // gait
   k.push_back(text("gait.source", "built-in reference gait", {}, [](Scenario& s) -> std::string& { return s.gait.source; }));
   k.push_back(real("gait.cycle_s", "gait cycle duration (s)", 0.2, 10, 1, [](Scenario& s) -> double& { return s.gait.cycle_s; }));
@@ -152,8 +162,16 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.damper.law.b2_n_per_a; }));
   k.push_back(real("damper.sigmoid.c2_n", "f0 = b2 I + c2: c2 (N)", -1e5, 1e5, 1, [](Scenario& s) -> double& { return s.damper.law.c2_n; }));
   // controller
-  k.push_back(text("controller.type", "control law", {"sosmc", "constant"},
+  k.push_back(text("controller.type", "control law", {"sosmc", "smc", "pd", "pd-ct", "fsm", "constant"},
                    [](Scenario& s) -> std::string& { return s.controller.type; }));
+  k.push_back(text("controller.inverse", "force to current: exact closed form or the seed's BP network",
+                   {"exact", "bpnn"}, [](Scenario& s) -> std::string& { return s.controller.inverse; }));
+  k.push_back(text("controller.actuator", "mr-damper, or ideal-torque (applies the wanted torque exactly; for tests)",
+                   {"mr-damper", "ideal-torque"}, [](Scenario& s) -> std::string& { return s.controller.actuator; }));
+  k.push_back(integer("controller.bpnn.hidden", "neurons per hidden layer of the BP network (0 = default)", 0, 256,
+                      [](Scenario& s) -> int& { return s.controller.bpnn_hidden; }));
+  k.push_back(integer64("controller.bpnn.seed", "seed of the network's training", 0, 1e15,
+                        [](Scenario& s) -> long long& { return s.controller.bpnn_seed; }));
   k.push_back(real("controller.rate_hz", "sample rate (Hz)", 1, 1e5, 1, [](Scenario& s) -> double& { return s.controller.rate_hz; }));
   k.push_back(real("controller.constant.current_a", "the current of controller.type constant (A)", 0, 100, 1,
                    [](Scenario& s) -> double& { return s.controller.constant_current_a; }));
@@ -165,11 +183,50 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.controller.sosmc.mu1_nm_per_s; }));
   k.push_back(real("controller.sosmc.mu2_nm", "super-twisting root gain mu2 (N m per sqrt(rad/s))", 0, 1e6, 1,
                    [](Scenario& s) -> double& { return s.controller.sosmc.mu2_nm; }));
+  k.push_back(real("controller.smc.lambda_per_s", "SMC surface S = lambda e + e' (1/s)", 0, 1e4, 1,
+                   [](Scenario& s) -> double& { return s.controller.smc.lambda_per_s; }));
+  k.push_back(real("controller.smc.k_nm", "SMC switching gain (N m)", 0, 1e4, 1,
+                   [](Scenario& s) -> double& { return s.controller.smc.k_nm; }));
+  k.push_back(real("controller.smc.boundary_rad_s", "SMC boundary layer width in S (rad/s)", 1e-9, 1e4, 1,
+                   [](Scenario& s) -> double& { return s.controller.smc.boundary_rad_s; }));
+  k.push_back(real("controller.pd.kp_nm_per_rad", "PD proportional gain (N m/rad)", 0, 1e5, 1,
+                   [](Scenario& s) -> double& { return s.controller.pd.kp_nm_per_rad; }));
+  k.push_back(real("controller.pd.kd_nms_per_rad", "PD derivative gain (N m s/rad)", 0, 1e4, 1,
+                   [](Scenario& s) -> double& { return s.controller.pd.kd_nms_per_rad; }));
+  k.push_back(real("controller.pd_ct.kp_per_s2", "computed-torque PD: kp (1/s^2)", 0, 1e7, 1,
+                   [](Scenario& s) -> double& { return s.controller.pd_ct.kp_per_s2; }));
+  k.push_back(real("controller.pd_ct.kd_per_s", "computed-torque PD: kd (1/s)", 0, 1e5, 1,
+                   [](Scenario& s) -> double& { return s.controller.pd_ct.kd_per_s; }));
+  auto fsm = [&k](const std::string& name, const std::string& doc, double lo, double hi, double scale,
+                  double controllers::FsmParams::*f) {
+    k.push_back(real("controller.fsm." + name, doc, lo, hi, scale, [f](Scenario& s) -> double& { return s.controller.fsm.*f; }));
+  };
+  fsm("stance_flexion_a", "FSM current in stance flexion (A)", 0, 100, 1, &controllers::FsmParams::stance_flexion_a);
+  fsm("stance_extension_a", "FSM current in stance extension (A)", 0, 100, 1, &controllers::FsmParams::stance_extension_a);
+  fsm("early_swing_a", "FSM current in early swing (A)", 0, 100, 1, &controllers::FsmParams::early_swing_a);
+  fsm("late_swing_a", "FSM current in late swing (A)", 0, 100, 1, &controllers::FsmParams::late_swing_a);
+  fsm("swing_start_pct", "FSM: gait percent where swing starts", 1, 99, 1, &controllers::FsmParams::swing_start_pct);
+  fsm("extension_rate_deg_s", "FSM: knee extension rate that ends stance flexion (deg/s)", 0, 1e4, kDeg,
+      &controllers::FsmParams::extension_rate_rad_s);
+  fsm("swing_min_flexion_deg", "FSM: flexion before late swing may start (deg)", 0, 180, kDeg,
+      &controllers::FsmParams::swing_min_flexion_rad);
   // sensor
   k.push_back(integer("sensor.adc_bits", "knee potentiometer ADC bits (0 = ideal)", 0, 32,
                       [](Scenario& s) -> int& { return s.sensor.adc_bits; }));
   k.push_back(real("sensor.range_deg", "potentiometer full scale (deg)", 1, 3600, kDeg,
                    [](Scenario& s) -> double& { return s.sensor.range_rad; }));
+  k.push_back(real("sensor.noise_deg", "knee angle noise, standard deviation (deg)", 0, 90, kDeg,
+                   [](Scenario& s) -> double& { return s.sensor.noise_rad; }));
+  k.push_back(integer("sensor.delay_samples", "knee angle delay (samples)", 0, controllers::kMaxSensorDelay,
+                      [](Scenario& s) -> int& { return s.sensor.delay_samples; }));
+  k.push_back(integer64("sensor.seed", "seed of every noise draw", 0, 1e15,
+                        [](Scenario& s) -> long long& { return s.sensor.seed; }));
+  k.push_back(text("sensor.thigh_source", "reference: the rig's own trajectory; imu: angle and gyro with noise",
+                   {"reference", "imu"}, [](Scenario& s) -> std::string& { return s.sensor.thigh_source; }));
+  k.push_back(real("sensor.imu_angle_noise_deg", "IMU thigh angle noise (deg)", 0, 90, kDeg,
+                   [](Scenario& s) -> double& { return s.sensor.imu_angle_noise_rad; }));
+  k.push_back(real("sensor.imu_rate_noise_deg_s", "IMU gyro noise (deg/s)", 0, 1e4, kDeg,
+                   [](Scenario& s) -> double& { return s.sensor.imu_rate_noise_rad_s; }));
   k.push_back(real("sensor.velocity_cutoff_hz", "low-pass cutoff of the knee rate (Hz)", 1e-3, 1e5, 1,
                    [](Scenario& s) -> double& { return s.sensor.velocity_cutoff_hz; }));
   // nominal model of the controller, as factors on the plant
@@ -183,6 +240,16 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.nominal.thigh_length; }));
   k.push_back(real("nominal.damper_force_factor", "nominal damper force / plant force", 1e-3, 1e3, 1,
                    [](Scenario& s) -> double& { return s.nominal.damper_force; }));
+  // disturbance torque on the knee
+  k.push_back(text("disturbance.type", "external knee torque profile", {"none", "step", "pulse", "sine"},
+                   [](Scenario& s) -> std::string& { return s.disturbance.type; }));
+  k.push_back(real("disturbance.amplitude_nm", "its amplitude, positive toward extension (N m)", -1e3, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.disturbance.amplitude_nm; }));
+  k.push_back(real("disturbance.start_s", "when it starts (s)", 0, 1e6, 1, [](Scenario& s) -> double& { return s.disturbance.start_s; }));
+  k.push_back(real("disturbance.duration_s", "pulse length (s)", 0, 1e6, 1,
+                   [](Scenario& s) -> double& { return s.disturbance.duration_s; }));
+  k.push_back(real("disturbance.frequency_hz", "sine frequency (Hz)", 0, 1e4, 1,
+                   [](Scenario& s) -> double& { return s.disturbance.frequency_hz; }));
   return k;
 }
 

@@ -1,7 +1,8 @@
-add_library(mrknee_cli_lib STATIC scenario_yaml.cpp outputs.cpp summary.cpp commands.cpp)
+add_library(mrknee_cli_lib STATIC scenario_yaml.cpp outputs.cpp summary.cpp compare.cpp commands.cpp)
 target_include_directories(mrknee_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(mrknee_cli_lib PUBLIC MRKNEE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(mrknee_cli_lib PUBLIC mrknee_biomech yaml-cpp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+find_package(Threads REQUIRED)
+target_link_libraries(mrknee_cli_lib PUBLIC mrknee_biomech Threads::Threads yaml-cpp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE mrknee_warnings)
 mrknee_use_pch(mrknee_cli_lib)
 

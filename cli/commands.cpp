@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "biomech/biomech.h"
+#include "cli/compare.h"
 #include "cli/outputs.h"
 #include "cli/scenario_yaml.h"
 #include "cli/summary.h"
@@ -75,6 +76,16 @@ int main(int argc, char** argv) {
   simulate->add_option("--out", sim.out_dir, "run directory (default runs/<scenario name>)");
   simulate->add_flag("--quiet", sim.quiet, "print nothing on success");
 
+  CompareOptions cmp;
+  auto* compare = app.add_subcommand("compare", "run one scenario under several controllers and tabulate them");
+  compare->add_option("scenario", cmp.scenario_file, "scenario YAML file")->check(CLI::ExistingFile);
+  compare->add_option("--controllers", cmp.controllers, "comma-separated: sosmc,smc,pd,pd-ct,fsm,constant")
+      ->delimiter(',');
+  compare->add_option("--set", cmp.sets, "override a key for every controller (repeatable)");
+  compare->add_option("--out", cmp.out_dir, "directory (default runs/compare-<scenario name>)");
+  compare->add_option("--jobs", cmp.jobs, "parallel runs (default 1)")->check(CLI::PositiveNumber);
+  compare->add_flag("--quiet", cmp.quiet, "print nothing on success");
+
   auto* scenario = app.add_subcommand("scenario", "the scenario format");
   scenario->require_subcommand(1);
   auto* show = scenario->add_subcommand("show", "print the built-in default scenario as YAML");
@@ -87,6 +98,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   if (simulate->parsed()) return simulateCommand(sim);
+  if (compare->parsed()) return compareCommand(cmp);
   if (show->parsed()) return scenarioShowCommand();
   if (keys->parsed()) return scenarioKeysCommand();
   return 2;

@@ -83,6 +83,7 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
   j["electrical_energy_J"] = m.electrical_energy_j;
   j["electrical_energy_per_cycle_J"] = m.electrical_energy_per_cycle_j;
   j["saturated_fraction"] = m.saturated_fraction;
+  j["current_cmd_tv_per_cycle_A"] = m.current_cmd_tv_per_cycle_a;
   auto events = nlohmann::ordered_json::array();
   for (const auto& e : r.stroke_events)
     events.push_back({{"time_s", e.time_s}, {"gait_percent", e.gait_percent}, {"length_mm", e.length_mm}, {"limit", e.limit}});

@@ -9,12 +9,17 @@
 #include "actuators/damper_element.h"
 #include "geometry/geometry.h"
 
+namespace mrknee::actuators {
+class BpnnInverse;
+}
+
 namespace mrknee::controllers {
 
 // What the controller knows at one sample.
 struct Measurement {
   double t_s = 0, dt_s = 0;
-  double thigh_rad = 0, thigh_d = 0, thigh_dd = 0;  // theta1 and derivatives (from the rig on the bench)
+  double gait_percent = 0;                          // from the gait clock
+  double thigh_rad = 0, thigh_d = 0, thigh_dd = 0;  // theta1 and derivatives (the rig, or an IMU)
   double knee_rad = 0, knee_d = 0;                  // knee flexion from the potentiometer, filtered rate
   double shank_ref_rad = 0, shank_ref_d = 0, shank_ref_dd = 0;  // theta2d
   double shank_rad() const { return thigh_rad - knee_rad; }
@@ -39,15 +44,31 @@ struct ShankDynamicsTerms {
 };
 ShankDynamicsTerms shankTerms(const NominalModel& m, double theta1, double theta2, double theta1_d);
 
+// What a law remembers between samples (lives in the Simbody State).
 struct LawMemory {
   double sgn_integral_s = 0.0;  // SOSMC: integral of sgn(S) dt
+  int fsm_state = 0;            // FSM: the current state
+  double last_gait_percent = 0.0;
 };
 
 struct ControlOutput {
   double current_cmd_a = 0.0;
-  double desired_torque_nm = std::numeric_limits<double>::quiet_NaN();  // NaN: law wants no torque
+  double desired_torque_nm = std::numeric_limits<double>::quiet_NaN();  // NaN: the law asks for no torque
+  double sliding_surface = std::numeric_limits<double>::quiet_NaN();    // S of sliding-mode laws (rad/s)
   bool saturated = false;  // the wanted torque was out of the damper's reach
 };
+
+// How a wanted damper force becomes a current: the closed-form inverse, or the
+// seed's back-propagation network trained on the forward model.
+struct InverseModel {
+  const actuators::BpnnInverse* bpnn = nullptr;  // null: exact
+};
+
+// Torque on the shank (positive = toward theta2 increasing, i.e. extending) to a
+// current, through the nominal geometry, the inverse and the passivity decision.
+ControlOutput torqueToCurrent(const NominalModel& nominal, const InverseModel& inverse, double torque_nm,
+                              double knee_rad, double knee_d);
+ControlOutput torqueToCurrent(const NominalModel& nominal, double torque_nm, double knee_rad, double knee_d);
 
 class ControlLaw {
  public:
@@ -65,26 +86,21 @@ class ConstantCurrentLaw : public ControlLaw {
   double current_a_;
 };
 
-struct SosmcGains {
-  double lambda_per_s, eps_rad_s2, mu1_nm_per_s, mu2_nm;
-};
-
-// The seed's second-order sliding mode controller, eq. 16 to 19, with the
-// commanded torque turned into a current through the nominal damper's exact
-// inverse and the passivity decision (MODEL.md).
-class SosmcLaw : public ControlLaw {
+// A law that wants a knee torque; the current follows from the inverse.
+class TorqueLaw : public ControlLaw {
  public:
-  SosmcLaw(const SosmcGains& gains, const NominalModel& nominal) : gains_(gains), nominal_(nominal) {}
+  TorqueLaw(const NominalModel& nominal, const InverseModel& inverse) : nominal_(nominal), inverse_(inverse) {}
   ControlOutput compute(const Measurement& m, LawMemory& mem) const override;
-  double torque(const Measurement& m, LawMemory& mem) const;  // eq. 16, and updates the integral
+  // The wanted torque; may update the memory and set out.sliding_surface.
+  virtual double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const = 0;
+  double torque(const Measurement& m, LawMemory& mem) const {
+    ControlOutput ignored;
+    return torque(m, mem, ignored);
+  }
 
- private:
-  SosmcGains gains_;
+ protected:
   NominalModel nominal_;
+  InverseModel inverse_;
 };
-
-// Torque on the shank (positive = toward theta2 increasing, i.e. extending) to a
-// current, through the nominal geometry and damper inverse.
-ControlOutput torqueToCurrent(const NominalModel& nominal, double torque_nm, double knee_rad, double knee_d);
 
 }  // namespace mrknee::controllers

@@ -33,14 +33,17 @@ bool SampledController::sample(State& s) const {
   // Knee flexion = theta1 - theta2; the knee pin's coordinate is theta2 - theta1.
   const double true_knee = -parts_.shank.getOneQ(s, MobilizerQIndex(0));
   const KneeReading knee = senseKnee(parts_.sensor, mem.sensor, true_knee, dt);
+  const gaits::FourierSeries::Eval th = parts_.thigh_truth(t);
+  const ThighReading thigh = senseThigh(parts_.sensor, mem.sensor, th.value, th.d1, th.d2, dt);
   const gaits::JointReference ref = parts_.reference->at(t);
 
   Measurement m;
   m.t_s = t;
   m.dt_s = parts_.period_s;
-  m.thigh_rad = ref.thigh;
-  m.thigh_d = ref.thigh_d;
-  m.thigh_dd = ref.thigh_dd;
+  m.gait_percent = parts_.reference->gaitPercent(t);
+  m.thigh_rad = thigh.angle_rad;
+  m.thigh_d = thigh.rate_rad_s;
+  m.thigh_dd = thigh.acc_rad_s2;
   m.knee_rad = knee.angle_rad;
   m.knee_d = knee.rate_rad_s;
   m.shank_ref_rad = ref.shank();
@@ -49,7 +52,7 @@ bool SampledController::sample(State& s) const {
 
   const ControlOutput out = parts_.law->compute(m, mem.law);
   const bool go_on = !parts_.observer || parts_.observer->onSample(s, m, out);
-  parts_.damper->setCommand(s, out.current_cmd_a);
+  parts_.actuator->hold(s, out);
   return go_on;
 }
 

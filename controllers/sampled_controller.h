@@ -6,9 +6,9 @@
 
 #include <Simbody.h>
 
+#include <functional>
 #include <memory>
 
-#include "actuators/damper_element.h"
 #include "controllers/laws.h"
 #include "controllers/sensor.h"
 #include "gaits/gaits.h"
@@ -46,14 +46,26 @@ class SampleObserver {
   virtual bool onSample(const SimTK::State& s, const Measurement& m, const ControlOutput& out) = 0;
 };
 
+// Where the command goes: the MR damper's held current, or (for tests of the
+// laws alone) an ideal actuator that applies the wanted torque exactly.
+class ActuatorPort {
+ public:
+  virtual ~ActuatorPort() = default;
+  virtual void hold(SimTK::State& s, const ControlOutput& out) const = 0;
+};
+
+// The thigh's true angle, rate and acceleration at a time (the hip drive).
+using ThighTruth = std::function<gaits::FourierSeries::Eval(double t)>;
+
 struct SampledControllerParts {
   double period_s;
   const ControlLaw* law;                       // owned by the caller, outlives the system
   SensorParams sensor;
-  const gaits::GaitReference* reference;       // thigh (the rig) and shank reference
-  const actuators::MrDamperElement* damper;
+  const gaits::GaitReference* reference;       // the shank reference and the gait clock
+  ThighTruth thigh_truth;                      // what the thigh sensor reads
+  const ActuatorPort* actuator;
   const ControllerMemoryElement* memory;
-  SimTK::MobilizedBody thigh, shank;           // for the true knee angle the sensor reads
+  SimTK::MobilizedBody shank;                  // for the true knee angle the sensor reads
   SampleObserver* observer = nullptr;
 };
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "controllers/laws.h"
+#include "controllers/tracking_laws.h"
 #include "controllers/sensor.h"
 
 using namespace mrknee::controllers;

@@ -1,0 +1,36 @@
+#include "biomech/knee_torque.h"
+
+#include <cmath>
+
+namespace mrknee::biomech {
+
+using namespace SimTK;
+
+double disturbanceTorque(const DisturbanceParams& d, double t) {
+  if (d.type == "none" || t < d.start_s) return 0.0;
+  if (d.type == "step") return d.amplitude_nm;
+  if (d.type == "pulse") return t < d.start_s + d.duration_s ? d.amplitude_nm : 0.0;
+  return d.amplitude_nm * std::sin(2.0 * M_PI * d.frequency_hz * (t - d.start_s));  // sine
+}
+
+void KneeTorqueElement::realizeTopology(State& s) const {
+  // The held torque enters the forces, so changing it invalidates Dynamics.
+  torque_dv_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<Real>(0.0));
+}
+
+void KneeTorqueElement::holdTorque(State& s, double torque_nm) const {
+  Value<Real>::updDowncast(forces_.updDiscreteVariable(s, torque_dv_)) = torque_nm;
+}
+
+double KneeTorqueElement::heldTorque(const State& s) const {
+  return Value<Real>::downcast(forces_.getDiscreteVariable(s, torque_dv_));
+}
+
+void KneeTorqueElement::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobility_forces) const {
+  // The knee pin's coordinate is theta2 - theta1: with the thigh prescribed, a
+  // generalized force on it is a torque on the shank about C (MODEL.md's Q2).
+  const double tau = heldTorque(s) + disturbanceTorque(disturbance_, s.getTime());
+  if (tau != 0.0) shank_.applyOneMobilityForce(s, MobilizerUIndex(0), tau, mobility_forces);
+}
+
+}  // namespace mrknee::biomech

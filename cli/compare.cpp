@@ -1,0 +1,112 @@
+#include "cli/compare.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "biomech/errors.h"
+#include "cli/outputs.h"
+#include "cli/scenario_yaml.h"
+
+namespace mrknee::cli {
+
+namespace {
+struct Column {
+  const char* name;
+  double (*get)(const biomech::Metrics&);
+};
+// The columns of the comparison (ARCHITECTURE.md metric names).
+const Column kColumns[] = {
+    {"max_pos_error_deg", [](const biomech::Metrics& m) { return m.max_pos_error_deg; }},
+    {"max_neg_error_deg", [](const biomech::Metrics& m) { return m.max_neg_error_deg; }},
+    {"rms_error_deg", [](const biomech::Metrics& m) { return m.rms_error_deg; }},
+    {"swing_max_pos_error_deg", [](const biomech::Metrics& m) { return m.swing_max_pos_error_deg; }},
+    {"swing_max_neg_error_deg", [](const biomech::Metrics& m) { return m.swing_max_neg_error_deg; }},
+    {"swing_rms_error_deg", [](const biomech::Metrics& m) { return m.swing_rms_error_deg; }},
+    {"error_at_14pct_deg", [](const biomech::Metrics& m) { return m.error_at_14pct_deg; }},
+    {"error_at_62pct_deg", [](const biomech::Metrics& m) { return m.error_at_62pct_deg; }},
+    {"error_at_77pct_deg", [](const biomech::Metrics& m) { return m.error_at_77pct_deg; }},
+    {"saturated_fraction", [](const biomech::Metrics& m) { return m.saturated_fraction; }},
+    {"electrical_energy_per_cycle_J", [](const biomech::Metrics& m) { return m.electrical_energy_per_cycle_j; }},
+    {"current_cmd_tv_per_cycle_A", [](const biomech::Metrics& m) { return m.current_cmd_tv_per_cycle_a; }},
+};
+}  // namespace
+
+std::string compareCsv(const std::vector<CompareRow>& rows) {
+  std::string s = "controller,status";
+  for (const auto& c : kColumns) s += std::string(",") + c.name;
+  s += "\n";
+  for (const auto& r : rows) {
+    s += r.controller + (r.result.complete ? ",ok" : ",failed");
+    for (const auto& c : kColumns) s += r.result.complete ? fmt::format(",{:.6g}", c.get(r.result.metrics)) : ",";
+    s += "\n";
+  }
+  return s;
+}
+
+std::string compareTable(const std::vector<CompareRow>& rows) {
+  std::string s = fmt::format("{:<9} {:>7} {:>7} {:>6} | {:>7} {:>7} {:>6} | {:>6} {:>6} {:>6} | {:>5} {:>6} {:>7}\n",
+                              "", "max+", "max-", "rms", "sw.max+", "sw.max-", "sw.rms", "@14%", "@62%", "@77%", "sat",
+                              "E/cyc", "TV(I)");
+  s += fmt::format("{:<9} {:>22} | {:>22} | {:>20} | {:>5} {:>6} {:>7}\n", "", "whole cycle (deg)", "swing (deg)",
+                   "checkpoints (deg)", "frac", "J", "A/cyc");
+  for (const auto& r : rows) {
+    if (!r.result.complete) {
+      s += fmt::format("{:<9} failed: {}\n", r.controller, r.result.failure);
+      continue;
+    }
+    const auto& m = r.result.metrics;
+    s += fmt::format("{:<9} {:>+7.2f} {:>+7.2f} {:>6.2f} | {:>+7.2f} {:>+7.2f} {:>6.2f} | {:>+6.2f} {:>+6.2f} {:>+6.2f} | "
+                     "{:>5.2f} {:>6.2f} {:>7.1f}\n",
+                     r.controller, m.max_pos_error_deg, m.max_neg_error_deg, m.rms_error_deg, m.swing_max_pos_error_deg,
+                     m.swing_max_neg_error_deg, m.swing_rms_error_deg, m.error_at_14pct_deg, m.error_at_62pct_deg,
+                     m.error_at_77pct_deg, m.saturated_fraction, m.electrical_energy_per_cycle_j,
+                     m.current_cmd_tv_per_cycle_a);
+  }
+  s += fmt::format("{:<9} {:>+7.2f} {:>+7.2f} {:>6} | (Zuo et al. 2021, Fig. 21: +9.4 at 62 %, -4.7 at 14 %, -3.8 at 77 %)\n",
+                   "seed", 9.4, -4.7, "-");
+  return s;
+}
+
+int compareCommand(const CompareOptions& o) {
+  std::vector<biomech::Scenario> scenarios;
+  std::string dir;
+  try {
+    biomech::Scenario base = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
+    for (const auto& set : o.sets) applySet(base, set);
+    dir = o.out_dir.empty() ? "runs/compare-" + base.name : o.out_dir;
+    for (const auto& c : o.controllers) {
+      biomech::Scenario s = base;
+      applySet(s, "controller.type=" + c);
+      biomech::validate(s);
+      scenarios.push_back(s);
+    }
+  } catch (const InputError& e) {
+    std::cerr << "mrknee: " << e.what() << "\n";
+    return 2;
+  }
+  // Each condition builds its own Simbody system: nothing mutable is shared.
+  std::vector<CompareRow> rows(scenarios.size());
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i; (i = next++) < scenarios.size();) rows[i] = {o.controllers[i], biomech::run(scenarios[i])};
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < std::max(1, o.jobs); ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+
+  std::filesystem::create_directories(dir);
+  for (size_t i = 0; i < rows.size(); ++i)
+    writeRunDirectory((std::filesystem::path(dir) / rows[i].controller).string(), scenarios[i], rows[i].result, "");
+  writeFileAtomically((std::filesystem::path(dir) / "compare.csv").string(), compareCsv(rows));
+  if (!o.quiet) std::cout << compareTable(rows) << "  files in " << dir << "\n";
+  for (const auto& r : rows)
+    if (!r.result.complete) return 3;
+  return 0;
+}
+
+}  // namespace mrknee::cli

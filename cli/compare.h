@@ -1,0 +1,30 @@
+// `mrknee compare`: the same scenario under several controllers, on equal terms
+// (same plant, sensors and damper), as one table.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "biomech/run.h"
+
+namespace mrknee::cli {
+
+struct CompareOptions {
+  std::string scenario_file;
+  std::vector<std::string> sets;
+  std::vector<std::string> controllers{"sosmc", "smc", "pd", "pd-ct", "fsm"};
+  std::string out_dir;  // "" = runs/compare-<scenario name>
+  int jobs = 1;
+  bool quiet = false;
+};
+
+struct CompareRow {
+  std::string controller;
+  biomech::RunResult result;
+};
+
+std::string compareCsv(const std::vector<CompareRow>& rows);
+std::string compareTable(const std::vector<CompareRow>& rows);
+int compareCommand(const CompareOptions& o);
+
+}  // namespace mrknee::cli

@@ -1,0 +1,53 @@
+#include "controllers/tracking_laws.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mrknee::controllers {
+
+namespace {
+double sgn(double x) { return (x > 0.0) - (x < 0.0); }
+
+struct Errors {
+  double e, e_d;
+};
+Errors shankErrors(const Measurement& m) { return {m.shank_ref_rad - m.shank_rad(), m.shank_ref_d - m.shank_d()}; }
+
+// M21 theta1'' + M22 a + C2 + G2: the torque that gives the shank acceleration a.
+double inverseDynamics(const NominalModel& nominal, const Measurement& m, double shank_acc) {
+  const ShankDynamicsTerms t = shankTerms(nominal, m.thigh_rad, m.shank_rad(), m.thigh_d);
+  return t.m21 * m.thigh_dd + t.m22 * shank_acc + t.c2 + t.g2;
+}
+}  // namespace
+
+double SosmcLaw::torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const {
+  const auto [e, e_d] = shankErrors(m);
+  const double s = g_.lambda_per_s * e + e_d;  // eq. 18
+  out.sliding_surface = s;
+  // Zero-order hold of sgn(S) over the coming period: the discrete integral.
+  mem.sgn_integral_s += sgn(s) * m.dt_s;
+  const double tau_eq =
+      inverseDynamics(nominal_, m, g_.eps_rad_s2 * sgn(s) + g_.lambda_per_s * e_d + m.shank_ref_dd);  // eq. 17
+  const double tau_dis = g_.mu1_nm_per_s * mem.sgn_integral_s + g_.mu2_nm * std::sqrt(std::abs(s)) * sgn(s);  // eq. 19
+  return tau_eq + tau_dis;  // eq. 16
+}
+
+double SmcLaw::torque(const Measurement& m, LawMemory&, ControlOutput& out) const {
+  const auto [e, e_d] = shankErrors(m);
+  const double s = g_.lambda_per_s * e + e_d;
+  out.sliding_surface = s;
+  const double sat = std::clamp(s / g_.boundary_rad_s, -1.0, 1.0);
+  return inverseDynamics(nominal_, m, g_.lambda_per_s * e_d + m.shank_ref_dd) + g_.k_nm * sat;
+}
+
+double PdLaw::torque(const Measurement& m, LawMemory&, ControlOutput&) const {
+  const auto [e, e_d] = shankErrors(m);
+  return g_.kp_nm_per_rad * e + g_.kd_nms_per_rad * e_d;
+}
+
+double PdCtLaw::torque(const Measurement& m, LawMemory&, ControlOutput&) const {
+  const auto [e, e_d] = shankErrors(m);
+  return inverseDynamics(nominal_, m, m.shank_ref_dd + g_.kp_per_s2 * e + g_.kd_per_s * e_d);
+}
+
+}  // namespace mrknee::controllers

@@ -1,0 +1,72 @@
+// Trajectory-tracking laws of the field (seed Table 1): the seed's SOSMC, a
+// first-order SMC, PD, and PD with computed torque. Each wants a shank torque.
+#pragma once
+
+#include "controllers/laws.h"
+
+namespace mrknee::controllers {
+
+struct SosmcGains {
+  double lambda_per_s, eps_rad_s2, mu1_nm_per_s, mu2_nm;
+};
+
+// The seed's second-order sliding mode controller, eq. 16 to 19.
+class SosmcLaw : public TorqueLaw {
+ public:
+  SosmcLaw(const SosmcGains& g, const NominalModel& nominal, const InverseModel& inverse = {})
+      : TorqueLaw(nominal, inverse), g_(g) {}
+  using TorqueLaw::torque;
+  double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const override;
+
+ private:
+  SosmcGains g_;
+};
+
+// First-order sliding mode with a boundary layer (Fu et al. 2017 style): the
+// equivalent torque plus k sat(S / phi). The switching term is what chatters.
+struct SmcGains {
+  double lambda_per_s, k_nm, boundary_rad_s;
+};
+class SmcLaw : public TorqueLaw {
+ public:
+  SmcLaw(const SmcGains& g, const NominalModel& nominal, const InverseModel& inverse = {})
+      : TorqueLaw(nominal, inverse), g_(g) {}
+  using TorqueLaw::torque;
+  double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const override;
+
+ private:
+  SmcGains g_;
+};
+
+// PD on the shank angle error (Nandi; Park): tau = kp e + kd e'.
+struct PdGains {
+  double kp_nm_per_rad, kd_nms_per_rad;
+};
+class PdLaw : public TorqueLaw {
+ public:
+  PdLaw(const PdGains& g, const NominalModel& nominal, const InverseModel& inverse = {})
+      : TorqueLaw(nominal, inverse), g_(g) {}
+  using TorqueLaw::torque;
+  double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const override;
+
+ private:
+  PdGains g_;
+};
+
+// PD plus computed torque from the nominal model (Cong; Kim):
+// tau = M22 (theta2d'' + kp e + kd e') + M21 theta1'' + C2 + G2.
+struct PdCtGains {
+  double kp_per_s2, kd_per_s;
+};
+class PdCtLaw : public TorqueLaw {
+ public:
+  PdCtLaw(const PdCtGains& g, const NominalModel& nominal, const InverseModel& inverse = {})
+      : TorqueLaw(nominal, inverse), g_(g) {}
+  using TorqueLaw::torque;
+  double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const override;
+
+ private:
+  PdCtGains g_;
+};
+
+}  // namespace mrknee::controllers
