@@ -111,7 +111,10 @@ KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* obse
   const geometry::Stations st = geometry::stationsOf(scenario.linkage);
   const Vec3 station_b(st.b_thigh.x(), -scenario.thigh.length_m + st.b_thigh.y(), 0);
   const Vec3 station_d(st.d_shank.x(), st.d_shank.y(), 0);
-  auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, scenario.damper);
+  // The ideal actuator replaces the damper: the knee then feels only what the law asks for.
+  actuators::DamperParams damper_params = scenario.damper;
+  if (scenario.controller.actuator == "ideal-torque") damper_params.enabled = false;
+  auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, damper_params);
   Force::Custom(forces_, damper);
   damper_ = damper;
   auto* knee_torque = new KneeTorqueElement(forces_, shank_, scenario.disturbance);

@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <functional>
+#include <set>
 #include <sstream>
+#include <yaml-cpp/yaml.h>
 
 #include "biomech/errors.h"
 #include "biomech/scenario_keys.h"
@@ -155,4 +158,38 @@ TEST(Cli, StrokeLimitIsReportedOrAnError) {
   const auto me = nlohmann::json::parse(slurp(out / "err" / "metrics.json"));
   EXPECT_FALSE(me["complete"].get<bool>());
   fs::remove_all(out);
+}
+
+TEST(Cli, CompareWritesOneRowPerControllerAndRefusesUnknownOnes) {
+  const fs::path out = tempDir("compare");
+  const Result r = runProgram("compare --controllers sosmc,fsm --jobs 2 --set sim.cycles=2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("sosmc"), std::string::npos);
+  const std::string csv = slurp(out / "compare.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_NE(csv.find("\nsosmc,ok,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nfsm,ok,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(out / "fsm" / "timeseries.csv"));
+  // The same scenario as simulate: the compare run of sosmc is the simulate run.
+  const fs::path single = tempDir("single");
+  ASSERT_EQ(runProgram("simulate --quiet --set sim.cycles=2 --out " + single.string()).status, 0);
+  EXPECT_EQ(slurp(single / "timeseries.csv"), slurp(out / "sosmc" / "timeseries.csv"));
+  const Result bad = runProgram("compare --controllers sosmc,lqr --out " + (out / "bad").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("controller.type"), std::string::npos) << bad.output;
+  fs::remove_all(out);
+  fs::remove_all(single);
+}
+
+TEST(ScenarioFormat, EverySectionAppearsOnce) {
+  // A section opened twice would make the second silently replace the first.
+  const YAML::Node root = YAML::Load(cli::scenarioToYaml(biomech::Scenario{}));
+  std::set<std::string> seen;
+  for (const auto& kv : root) EXPECT_TRUE(seen.insert(kv.first.as<std::string>()).second) << kv.first.as<std::string>();
+  size_t keys = 0;
+  std::function<void(const YAML::Node&)> count = [&](const YAML::Node& n) {
+    for (const auto& kv : n) kv.second.IsMap() ? count(kv.second) : void(++keys);
+  };
+  count(root);
+  EXPECT_EQ(keys, biomech::scenarioKeys().size() + 1);  // + mrknee_version
 }
