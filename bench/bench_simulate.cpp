@@ -79,4 +79,44 @@ static void OneRealization(benchmark::State& st) {
 }
 BENCHMARK(OneRealization)->Unit(benchmark::kMicrosecond);
 
+// The floor: Simbody alone on the same two-pin pendulum (gravity only, no Motion,
+// no damper), with a 1 kHz PeriodicEventHandler that does nothing. What this
+// costs is Simbody's, whatever the model adds.
+namespace {
+class NoOpHandler : public SimTK::PeriodicEventHandler {
+ public:
+  NoOpHandler() : SimTK::PeriodicEventHandler(1e-3) {}
+  void handleEvent(SimTK::State&, SimTK::Real, bool&) const override {}
+};
+}  // namespace
+static void BareSimbodyPendulum(benchmark::State& st, bool events) {
+  using namespace SimTK;
+  MultibodySystem sys;
+  SimbodyMatterSubsystem matter(sys);
+  GeneralForceSubsystem forces(sys);
+  Force::Gravity(forces, matter, -YAxis, 9.81);
+  const Body::Rigid body(MassProperties(1.0, Vec3(0, -0.3, 0), Inertia(0.05).shiftFromMassCenter(Vec3(0, -0.3, 0), 1.0)));
+  MobilizedBody::Pin thigh(matter.Ground(), Transform(), body, Transform());
+  MobilizedBody::Pin shank(thigh, Transform(Vec3(0, -0.46, 0)), body, Transform());
+  if (events) sys.addEventHandler(new NoOpHandler);
+  sys.realizeTopology();
+  double simulated = 0, realizations = 0;
+  for (auto _ : st) {
+    State s = sys.getDefaultState();
+    thigh.setOneQ(s, MobilizerQIndex(0), 0.5);
+    RungeKuttaMersonIntegrator integ(sys);
+    integ.setAccuracy(1e-6);
+    if (events) integ.setMaximumStepSize(1e-3);  // as run() does at 1 kHz
+    TimeStepper ts(sys, integ);
+    ts.initialize(s);
+    ts.stepTo(3.0);
+    simulated += 3.0;
+    realizations += static_cast<double>(integ.getNumRealizations());
+  }
+  st.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  st.counters["realizations_per_sim_ms"] = realizations / (simulated * 1e3);
+}
+BENCHMARK_CAPTURE(BareSimbodyPendulum, events_1kHz, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BareSimbodyPendulum, no_events, false)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_MAIN();
