@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
+#include <stdexcept>
 
 namespace mrknee::actuators {
 
@@ -83,8 +83,10 @@ Eigen::MatrixXd jacobian(const std::vector<int>& s, const double* w, const std::
   return J;
 }
 
-// Levenberg-Marquardt on the squared output error (as MATLAB's trainlm, the
-// usual trainer of BP nets like the seed's): mu down 10x on success, up 10x on failure.
+// Levenberg-Marquardt on the squared output error, with MATLAB trainlm's
+// schedule (the seed does not name its trainer): mu down 10x on a step that
+// lowers the error, up 10x and retry on one that does not. Single-threaded
+// Eigen, fixed order: the same bits on every run.
 void trainLm(const std::vector<int>& s, std::vector<double>& w, const Eigen::MatrixXd& in, const Eigen::RowVectorXd& y,
              int iterations) {
   std::vector<Eigen::MatrixXd> acts;
@@ -112,7 +114,6 @@ void trainLm(const std::vector<int>& s, std::vector<double>& w, const Eigen::Mat
         w.swap(trial);
         e = et;
         mu = std::max(mu * 0.1, 1e-12);
-        if (std::getenv("BPNN_TRACE")) std::fprintf(stderr, "it %d rms %.5f mu %.1e\n", it, std::sqrt(e / y.size()), mu);
         break;
       }
       mu *= 10;
@@ -143,16 +144,18 @@ bool readDouble(std::istream& is, double& d) {
   d = std::strtod(tok.c_str(), &end);
   return end == tok.c_str() + tok.size() && std::isfinite(d);
 }
-}  // namespace
 
-namespace {
+// Where |dF/dI| = |b1 S + b2| is small (u = x' + k x near the root of
+// b1 tanh(a u/2) + b2 = 0, u = 0.31 mm/s for the seed's law) every current in
+// [0, Imax] gives nearly the same force: the current is ill-determined by the
+// force. With the default 20 N/A, one newton of force error (the seed's law
+// fits its measurements no better) is already 0.05 A there, so points with a
+// smaller gain (|u - 0.3| < about 2 mm/s) are out of the domain. With
+// probability `focus`, u is drawn uniform over |a u / 2| < 3, where S
+// switches sign and the inverse bends most: a few percent of the domain that
+// uniform draws would leave too thinly sampled for the net to learn.
 std::vector<BpnnSample> drawSamples(const SigmoidParams& p, double i_max_a, const BpnnConfig& cfg, int n,
                                     unsigned stream, double focus, double min_gain) {
-  // Where |dF/dI| = |b1 S + b2| is small (u = x' + k x near where b1 tanh(a u/2)
-  // + b2 = 0, a fraction of a mm/s for the seed's law) all currents in [0, Imax]
-  // give nearly the same force: the current is ill-determined by the force, a
-  // newton of model or sensor error is many amperes there, and no inverse,
-  // exact or learned, helps. Such points are left out, in training and testing.
   Stream rs(cfg.seed, stream);
   std::vector<BpnnSample> out;
   out.reserve(n);
@@ -160,8 +163,7 @@ std::vector<BpnnSample> drawSamples(const SigmoidParams& p, double i_max_a, cons
     const double x = rs.uniform(-cfg.x_range_mm, cfg.x_range_mm);
     double v = rs.uniform(-cfg.v_range_mm_s, cfg.v_range_mm_s);
     if (rs.uniform(0, 1) < focus) v = rs.uniform(-6, 6) / p.a_s_per_mm - p.k_per_s * x;
-    if (std::abs(v) > cfg.v_range_mm_s) continue;
-    if (std::abs(gainAt(p, x, v)) < min_gain) continue;
+    if (std::abs(v) > cfg.v_range_mm_s || std::abs(gainAt(p, x, v)) < min_gain) continue;
     const double i = rs.uniform(0, i_max_a);
     out.push_back({x, v, sigmoidForce(p, i, x, v), i});
   }
@@ -217,6 +219,8 @@ struct BpnnAccess {
 
 BpnnInverse BpnnInverse::trainOrLoad(const SigmoidParams& p, double i_max_a, const BpnnConfig& cfg,
                                      const std::string& cache_dir) {
+  if (cfg.hidden < 1 || cfg.hidden > kMaxWidth || cfg.hidden_layers < 1 || cfg.hidden_layers > 2)
+    throw std::invalid_argument("BpnnConfig: 1 or 2 hidden layers of 1 to 64 neurons");
   BpnnInverse net;
   net.sizes_ = layerSizes(cfg);
   net.w_.assign(paramCount(net.sizes_), 0.0);
@@ -247,7 +251,9 @@ BpnnInverse BpnnInverse::trainOrLoad(const SigmoidParams& p, double i_max_a, con
     }
   }
 
-  const auto train = drawSamples(p, i_max_a, cfg, cfg.train_samples, 1, cfg.focus, cfg.min_gain_n_per_a * (std::getenv("MARGIN") ? atof(std::getenv("MARGIN")) : 1.0));
+  // Training reaches down to half the domain's gain: a net fits worst at the
+  // edge of its data, and the domain's edge is where the inverse is steepest.
+  const auto train = drawSamples(p, i_max_a, cfg, cfg.train_samples, 1, 0.5, 0.5 * cfg.min_gain_n_per_a);
   const auto valid = bpnnSamples(p, i_max_a, cfg, cfg.validation_samples, 2);
   Eigen::MatrixXd in(3, train.size());
   Eigen::RowVectorXd y(train.size());
@@ -273,7 +279,10 @@ BpnnInverse BpnnInverse::trainOrLoad(const SigmoidParams& p, double i_max_a, con
     }
     rms_e = set.empty() ? 0 : std::sqrt(sq / set.size());
   };
-  errors(train, net.report_.train_max_error_a, net.report_.train_rms_error_a);
+  std::vector<BpnnSample> train_in_domain;
+  for (const auto& sm : train)
+    if (std::abs(gainAt(p, sm.x_mm, sm.v_mm_s)) >= cfg.min_gain_n_per_a) train_in_domain.push_back(sm);
+  errors(train_in_domain, net.report_.train_max_error_a, net.report_.train_rms_error_a);
   errors(valid, net.report_.validation_max_error_a, net.report_.validation_rms_error_a);
   net.report_.train_max_error_normalized = net.report_.train_max_error_a / i_max_a;
   if (!file.empty() && BpnnAccess::save(net, file, key)) net.report_.cache_file = file;
@@ -281,11 +290,21 @@ BpnnInverse BpnnInverse::trainOrLoad(const SigmoidParams& p, double i_max_a, con
 }
 
 double BpnnInverse::rawCurrent(double force_n, double x_mm, double v_mm_s) const {
-  Eigen::MatrixXd in(3, 1);
-  in << x_mm / scale_[0], v_mm_s / scale_[1], force_n / scale_[2];
-  std::vector<Eigen::MatrixXd> acts;
-  forward(sizes_, w_.data(), in, acts);
-  return std::clamp(0.5 * (acts.back()(0, 0) + 1) * scale_[3], 0.0, scale_[3]);
+  // Plain loops on stack buffers: no allocation, called at the controller's rate.
+  double buf[2][kMaxWidth] = {{x_mm / scale_[0], v_mm_s / scale_[1], force_n / scale_[2]}};
+  const double* w = w_.data();
+  for (size_t l = 1; l < sizes_.size(); ++l) {
+    const double* in = buf[(l - 1) % 2];
+    double* out = buf[l % 2];
+    const int n_in = sizes_[l - 1], n_out = sizes_[l];
+    for (int i = 0; i < n_out; ++i) {
+      double z = w[n_out * n_in + i];
+      for (int j = 0; j < n_in; ++j) z += w[i * n_in + j] * in[j];
+      out[i] = l + 1 < sizes_.size() ? std::tanh(z) : z;
+    }
+    w += n_out * (n_in + 1);
+  }
+  return std::clamp(0.5 * (buf[(sizes_.size() - 1) % 2][0] + 1) * scale_[3], 0.0, scale_[3]);
 }
 
 InverseResult bpnnInverse(const BpnnInverse& net, const SigmoidParams& p, double force_n, double x_mm, double v_mm_s,

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 
 #include "biomech/knee_model.h"
 #include "biomech/run.h"
@@ -214,4 +216,22 @@ TEST(ControlLaws, FsmSwitchesThroughItsFourStates) {
   EXPECT_EQ(controllers::FsmLaw::next(p, FsmState::EarlySwing, m, 60), FsmState::LateSwing);
   m.gait_percent = 1;  // the clock wrapped: heel strike
   EXPECT_EQ(controllers::FsmLaw::next(p, FsmState::LateSwing, m, 99.9), FsmState::StanceFlexion);
+}
+
+TEST(ControlLaws, BpnnInverseRunsTheSosmcLikeTheExactInverse) {
+  // The network's current differs from the exact one by its validation error
+  // (about 0.01 A, far below the 2 A range), so tracking must barely change.
+  const std::string cache = (std::filesystem::temp_directory_path() / "mrknee_test_bpnn_cache").string();
+  ::setenv("MRKNEE_CACHE_DIR", cache.c_str(), 1);
+  biomech::Scenario s;
+  s.sim.cycles = 2;
+  const auto exact = biomech::run(s);
+  s.controller.inverse = "bpnn";
+  const auto net = biomech::run(s);
+  ASSERT_TRUE(exact.complete && net.complete);
+  std::printf("  swing RMS error: exact inverse %.3f deg, bpnn %.3f deg\n", exact.metrics.swing_rms_error_deg,
+              net.metrics.swing_rms_error_deg);
+  EXPECT_NEAR(net.metrics.swing_rms_error_deg, exact.metrics.swing_rms_error_deg, 0.5);
+  EXPECT_NEAR(net.metrics.peak_knee_flexion_deg, exact.metrics.peak_knee_flexion_deg, 1.0);
+  std::filesystem::remove_all(cache);
 }
