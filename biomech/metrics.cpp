@@ -18,7 +18,7 @@ Metrics computeMetrics(const Scenario& s, const std::vector<SampleRow>& rows) {
   m.peak_knee_flexion_deg = -INFINITY;
   m.swing_max_pos_error_deg = -INFINITY;
   m.swing_max_neg_error_deg = INFINITY;
-  double sq = 0, swing_sq = 0, energy = 0, tv = 0;
+  double sq = 0, swing_sq = 0, energy = 0, tv = 0, tv_torque = 0;
   size_t n = 0, swing_n = 0, saturated = 0;
   const SampleRow* prev = nullptr;
   // The seed's checkpoints: the sample nearest each gait percent in the last cycle.
@@ -51,6 +51,8 @@ Metrics computeMetrics(const Scenario& s, const std::vector<SampleRow>& rows) {
     m.peak_damper_force_n = std::max(m.peak_damper_force_n, std::abs(r.damper_force_n));
     if (prev) {
       tv += std::abs(r.current_cmd_a - prev->current_cmd_a);
+      if (!std::isnan(r.desired_torque_nm) && !std::isnan(prev->desired_torque_nm))
+        tv_torque += std::abs(r.desired_torque_nm - prev->desired_torque_nm);
       // Trapezoid rule for the coil's I^2 R.
       const double p0 = prev->current_a * prev->current_a, p1 = r.current_a * r.current_a;
       energy += 0.5 * (p0 + p1) * s.damper.coil_resistance_ohm * (r.time_s - prev->time_s);
@@ -71,6 +73,7 @@ Metrics computeMetrics(const Scenario& s, const std::vector<SampleRow>& rows) {
   m.saturated_fraction = n ? static_cast<double>(saturated) / n : 0;
   m.electrical_energy_j = energy;
   m.current_cmd_tv_per_cycle_a = tv / s.sim.eval_cycles;
+  m.desired_torque_tv_per_cycle_nm = tv_torque / s.sim.eval_cycles;
   m.electrical_energy_per_cycle_j = energy / s.sim.eval_cycles;
   return m;
 }

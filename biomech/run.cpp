@@ -100,6 +100,7 @@ RunResult run(const Scenario& scenario) {
   Recorder recorder(scenario, out);
   KneeModel model(scenario, &recorder);
   recorder.attach(&model);
+  if (model.bpnn()) out.bpnn = model.bpnn()->report();
 
   const auto t0 = std::chrono::steady_clock::now();
   // The PeriodicEventHandler takes its first sample, at t = 0, when the stepper

@@ -2,8 +2,11 @@
 // sample, and compute the metrics over the evaluated cycles.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "actuators/bpnn.h"
 
 #include "biomech/scenario.h"
 
@@ -30,6 +33,7 @@ struct Metrics {
   double electrical_energy_j, electrical_energy_per_cycle_j, saturated_fraction;
   // Chattering: total variation of the commanded current, per evaluated cycle.
   double current_cmd_tv_per_cycle_a;
+  double desired_torque_tv_per_cycle_nm;  // the same of the wanted torque (0 for laws that want none)
   // Error at the seed's checkpoints (Fig. 21: 14 %, 62 % and 77 % of the cycle).
   double error_at_14pct_deg, error_at_62pct_deg, error_at_77pct_deg;
   // The same over the swing phase alone (toe-off to heel strike), the phase the
@@ -47,6 +51,7 @@ struct RunResult {
   std::string failure;  // why the run stopped early
   double simulated_s = 0, wall_s = 0;
   long long integrator_steps = 0, realizations = 0, step_failures = 0;  // where the time goes
+  std::optional<actuators::BpnnReport> bpnn;  // the network's errors when controller.inverse is bpnn
   double realtimeFactor() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
 };
 

@@ -32,6 +32,7 @@ const Column kColumns[] = {
     {"saturated_fraction", [](const biomech::Metrics& m) { return m.saturated_fraction; }},
     {"electrical_energy_per_cycle_J", [](const biomech::Metrics& m) { return m.electrical_energy_per_cycle_j; }},
     {"current_cmd_tv_per_cycle_A", [](const biomech::Metrics& m) { return m.current_cmd_tv_per_cycle_a; }},
+    {"desired_torque_tv_per_cycle_Nm", [](const biomech::Metrics& m) { return m.desired_torque_tv_per_cycle_nm; }},
 };
 }  // namespace
 
@@ -48,11 +49,11 @@ std::string compareCsv(const std::vector<CompareRow>& rows) {
 }
 
 std::string compareTable(const std::vector<CompareRow>& rows) {
-  std::string s = fmt::format("{:<9} {:>7} {:>7} {:>6} | {:>7} {:>7} {:>6} | {:>6} {:>6} {:>6} | {:>5} {:>6} {:>7}\n",
+  std::string s = fmt::format("{:<9} {:>7} {:>7} {:>6} | {:>7} {:>7} {:>6} | {:>6} {:>6} {:>6} | {:>5} {:>6} {:>7} {:>7}\n",
                               "", "max+", "max-", "rms", "sw.max+", "sw.max-", "sw.rms", "@14%", "@62%", "@77%", "sat",
-                              "E/cyc", "TV(I)");
-  s += fmt::format("{:<9} {:>22} | {:>22} | {:>20} | {:>5} {:>6} {:>7}\n", "", "whole cycle (deg)", "swing (deg)",
-                   "checkpoints (deg)", "frac", "J", "A/cyc");
+                              "E/cyc", "TV(I)", "TV(tau)");
+  s += fmt::format("{:<9} {:>22} | {:>22} | {:>20} | {:>5} {:>6} {:>7} {:>7}\n", "", "whole cycle (deg)", "swing (deg)",
+                   "checkpoints (deg)", "frac", "J", "A/cyc", "Nm/cyc");
   for (const auto& r : rows) {
     if (!r.result.complete) {
       s += fmt::format("{:<9} failed: {}\n", r.controller, r.result.failure);
@@ -60,11 +61,11 @@ std::string compareTable(const std::vector<CompareRow>& rows) {
     }
     const auto& m = r.result.metrics;
     s += fmt::format("{:<9} {:>+7.2f} {:>+7.2f} {:>6.2f} | {:>+7.2f} {:>+7.2f} {:>6.2f} | {:>+6.2f} {:>+6.2f} {:>+6.2f} | "
-                     "{:>5.2f} {:>6.2f} {:>7.1f}\n",
+                     "{:>5.2f} {:>6.2f} {:>7.1f} {:>7.1f}\n",
                      r.controller, m.max_pos_error_deg, m.max_neg_error_deg, m.rms_error_deg, m.swing_max_pos_error_deg,
                      m.swing_max_neg_error_deg, m.swing_rms_error_deg, m.error_at_14pct_deg, m.error_at_62pct_deg,
                      m.error_at_77pct_deg, m.saturated_fraction, m.electrical_energy_per_cycle_j,
-                     m.current_cmd_tv_per_cycle_a);
+                     m.current_cmd_tv_per_cycle_a, m.desired_torque_tv_per_cycle_nm);
   }
   s += fmt::format("{:<9} {:>+7.2f} {:>+7.2f} {:>6} | (Zuo et al. 2021, Fig. 21: +9.4 at 62 %, -4.7 at 14 %, -3.8 at 77 %)\n",
                    "seed", 9.4, -4.7, "-");

@@ -84,6 +84,15 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
   j["electrical_energy_per_cycle_J"] = m.electrical_energy_per_cycle_j;
   j["saturated_fraction"] = m.saturated_fraction;
   j["current_cmd_tv_per_cycle_A"] = m.current_cmd_tv_per_cycle_a;
+  j["desired_torque_tv_per_cycle_Nm"] = m.desired_torque_tv_per_cycle_nm;
+  if (r.bpnn) {
+    // Deterministic for its seed, so it belongs with the metrics.
+    j["bpnn"] = {{"train_max_error_A", r.bpnn->train_max_error_a},
+                 {"train_rms_error_A", r.bpnn->train_rms_error_a},
+                 {"validation_max_error_A", r.bpnn->validation_max_error_a},
+                 {"validation_rms_error_A", r.bpnn->validation_rms_error_a},
+                 {"train_max_error_normalized", r.bpnn->train_max_error_normalized}};
+  }
   auto events = nlohmann::ordered_json::array();
   for (const auto& e : r.stroke_events)
     events.push_back({{"time_s", e.time_s}, {"gait_percent", e.gait_percent}, {"length_mm", e.length_mm}, {"limit", e.limit}});

@@ -38,6 +38,11 @@ std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r
   };
   row("damper test 15 mm, 1 Hz, 0 A (N)", test(0.0), "22.4 (Fig. 9; the model cannot match it, MODEL.md)");
   row("damper test 15 mm, 1 Hz, 2 A (N)", test(2.0), "147.7 (Fig. 9)");
+  if (r.bpnn)
+    row("BP network inverse: max train error", fmt::format("{:.4f} A", r.bpnn->train_max_error_a),
+        fmt::format("0.026 (section 3.4, no unit); ours {:.4f} of Imax, validation {:.4f} A{}",
+                    r.bpnn->train_max_error_normalized, r.bpnn->validation_max_error_a,
+                    r.bpnn->from_cache ? ", from the cache" : ""));
   out += fmt::format("  real-time factor {:.1f}x ({:.2f} s simulated in {:.3f} s)\n", r.realtimeFactor(), r.simulated_s,
                      r.wall_s);
   return out;

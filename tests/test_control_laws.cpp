@@ -235,3 +235,21 @@ TEST(ControlLaws, BpnnInverseRunsTheSosmcLikeTheExactInverse) {
   EXPECT_NEAR(net.metrics.peak_knee_flexion_deg, exact.metrics.peak_knee_flexion_deg, 1.0);
   std::filesystem::remove_all(cache);
 }
+
+TEST(ControlLaws, SuperTwistingSmoothsTheWantedTorqueOnTheDamper) {
+  // On the MR damper with the default sensor, the SOSMC's wanted torque varies
+  // less than the first-order SMC's (its switching acts through an integral and
+  // |S|^0.5, the SMC's through a steep boundary layer) while the two track the
+  // swing within 1.5 deg RMS of each other. The current's variation is not the
+  // place to see it: it is set by the passivity flips between 0 A and Imax (README).
+  biomech::Scenario s;
+  const auto sosmc = biomech::run(s);
+  s.controller.type = "smc";
+  const auto smc = biomech::run(s);
+  ASSERT_TRUE(sosmc.complete && smc.complete);
+  std::printf("  torque TV per cycle: sosmc %.1f, smc %.1f N m; swing RMS %.2f, %.2f deg\n",
+              sosmc.metrics.desired_torque_tv_per_cycle_nm, smc.metrics.desired_torque_tv_per_cycle_nm,
+              sosmc.metrics.swing_rms_error_deg, smc.metrics.swing_rms_error_deg);
+  EXPECT_LT(sosmc.metrics.desired_torque_tv_per_cycle_nm, 0.85 * smc.metrics.desired_torque_tv_per_cycle_nm);
+  EXPECT_NEAR(sosmc.metrics.swing_rms_error_deg, smc.metrics.swing_rms_error_deg, 1.5);
+}
