@@ -136,7 +136,9 @@ KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* obse
                                             port_.get(),
                                             memory_,
                                             shank_,
-                                            observer};
+                                            observer,
+                                            scenario.controller.lag_compensation ? nominalModel(scenario).damper.tau_s : 0.0,
+                                            scenario.damper.i_max_a};
   auto* controller = new controllers::SampledController(parts);
   system_.addEventHandler(controller);
   controller_ = controller;

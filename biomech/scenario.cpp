@@ -51,6 +51,9 @@ controllers::NominalModel nominalModel(const Scenario& s) {
   law.c1_n *= f;
   law.b2_n_per_a *= f;
   law.c2_n *= f;
+  law.a_s_per_mm *= s.nominal.damper_a;
+  law.k_per_s *= s.nominal.damper_k;
+  m.damper.tau_s *= s.nominal.damper_tau;
   return m;
 }
 

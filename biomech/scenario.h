@@ -51,6 +51,9 @@ struct ControllerParams {
   // (|tau| of a few N m) so that the switching terms refine rather than dominate
   // the model-based equivalent torque. Chosen by tracking the default scenario.
   controllers::SosmcGains sosmc{20.0, 2.0, 0.5, 0.2};
+  // Lead compensation of the coil lag with the nominal tau: I_cmd = I + tau dI/dt
+  // of the wanted current (off by default, as in the seed).
+  bool lag_compensation = false;
   // First-order SMC: the same surface; k and the boundary layer set so that the
   // switching torque reaches the damper's few N m within |S| = 0.5 rad/s, which
   // tracks as well as the SOSMC and so shows the chattering the super-twisting
@@ -75,6 +78,7 @@ struct DisturbanceParams {
 // (all 1: the controller knows the plant exactly).
 struct NominalFactors {
   double shank_mass = 1.0, shank_com = 1.0, shank_inertia = 1.0, thigh_length = 1.0, damper_force = 1.0;
+  double damper_a = 1.0, damper_k = 1.0, damper_tau = 1.0;  // the sigmoid's a and k, the coil lag
 };
 
 // The knee's mechanical end stops. The seed's linkage has a toggle at psi = 0

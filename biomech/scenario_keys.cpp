@@ -173,6 +173,8 @@ std::vector<KeyDef> makeKeys() {
   k.push_back(integer64("controller.bpnn.seed", "seed of the network's training", 0, 1e15,
                         [](Scenario& s) -> long long& { return s.controller.bpnn_seed; }));
   k.push_back(real("controller.rate_hz", "sample rate (Hz)", 1, 1e5, 1, [](Scenario& s) -> double& { return s.controller.rate_hz; }));
+  k.push_back(boolean("controller.lag_compensation", "lead-compensate the coil lag with the nominal tau",
+                      [](Scenario& s) -> bool& { return s.controller.lag_compensation; }));
   k.push_back(real("controller.constant.current_a", "the current of controller.type constant (A)", 0, 100, 1,
                    [](Scenario& s) -> double& { return s.controller.constant_current_a; }));
   k.push_back(real("controller.sosmc.lambda_per_s", "sliding surface S = lambda e + e' (1/s)", 0, 1e4, 1,
@@ -240,6 +242,12 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.nominal.thigh_length; }));
   k.push_back(real("nominal.damper_force_factor", "nominal damper force / plant force", 1e-3, 1e3, 1,
                    [](Scenario& s) -> double& { return s.nominal.damper_force; }));
+  k.push_back(real("nominal.damper_a_factor", "nominal sigmoid a / plant a", 1e-3, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.nominal.damper_a; }));
+  k.push_back(real("nominal.damper_k_factor", "nominal sigmoid k / plant k", -1e3, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.nominal.damper_k; }));
+  k.push_back(real("nominal.damper_tau_factor", "nominal coil lag / plant lag (used by lag compensation)", 1e-3, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.nominal.damper_tau; }));
   // disturbance torque on the knee
   k.push_back(text("disturbance.type", "external knee torque profile", {"none", "step", "pulse", "sine"},
                    [](Scenario& s) -> std::string& { return s.disturbance.type; }));

@@ -17,6 +17,11 @@ ControllerMemory& ControllerMemoryElement::upd(State& s) const {
   return Value<ControllerMemory>::updDowncast(forces_.updDiscreteVariable(s, memory_dv_));
 }
 
+double leadCompensate(double wanted_a, double last_wanted_a, double tau_s, double dt_s, double i_max_a) {
+  const double lead = wanted_a + tau_s * (wanted_a - last_wanted_a) / dt_s;
+  return lead < 0 ? 0 : lead > i_max_a ? i_max_a : lead;
+}
+
 SampledController::SampledController(const SampledControllerParts& parts)
     : PeriodicEventHandler(parts.period_s), parts_(parts) {}
 
@@ -50,7 +55,13 @@ bool SampledController::sample(State& s) const {
   m.shank_ref_d = ref.shank_d();
   m.shank_ref_dd = ref.shank_dd();
 
-  const ControlOutput out = parts_.law->compute(m, mem.law);
+  ControlOutput out = parts_.law->compute(m, mem.law);
+  if (parts_.lag_compensation_tau_s > 0) {
+    const double wanted = out.current_cmd_a;
+    out.current_cmd_a = leadCompensate(wanted, mem.last_wanted_current_a, parts_.lag_compensation_tau_s,
+                                       parts_.period_s, parts_.i_max_a);
+    mem.last_wanted_current_a = wanted;
+  }
   const bool go_on = !parts_.observer || parts_.observer->onSample(s, m, out);
   parts_.actuator->hold(s, out);
   return go_on;

@@ -19,7 +19,13 @@ struct ControllerMemory {
   SensorMemory sensor;
   LawMemory law;
   double last_t = 0.0;
+  double last_wanted_current_a = 0.0;  // for the lag's lead compensation
 };
+
+// Lead compensation of the coil's first-order lag: the command that makes a
+// lag of time constant tau follow the wanted current, I + tau dI/dt, from the
+// backward difference over one sample, clamped to [0, i_max].
+double leadCompensate(double wanted_a, double last_wanted_a, double tau_s, double dt_s, double i_max_a);
 
 // Owns the controller's memory as a discrete variable of the State. It applies
 // no force; Force::Custom is Simbody's way for an element to own state.
@@ -67,6 +73,8 @@ struct SampledControllerParts {
   const ControllerMemoryElement* memory;
   SimTK::MobilizedBody shank;                  // for the true knee angle the sensor reads
   SampleObserver* observer = nullptr;
+  double lag_compensation_tau_s = 0.0;  // 0: off
+  double i_max_a = 0.0;
 };
 
 class SampledController : public SimTK::PeriodicEventHandler {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "controllers/tracking_laws.h"
+#include "controllers/sampled_controller.h"
 #include "controllers/sensor.h"
 
 using namespace mrknee::controllers;
@@ -64,4 +65,28 @@ TEST(Sensor, FilteredRateOfARampConvergesToItsSlope) {
   KneeReading r{};
   for (int k = 0; k <= 100; ++k) r = senseKnee(p, mem, 0.2 + 1.5 * k * 1e-3, 1e-3);
   EXPECT_NEAR(r.rate_rad_s, 1.5, 1.5 * std::exp(-10.0));
+}
+
+TEST(LagCompensation, LeadCancelsTheCoilLagOnARamp) {
+  // A first-order lag follows a ramp r t with the steady error r tau; the lead
+  // command I + tau dI/dt removes it up to the zero-order hold's own T/2 delay.
+  const double tau = 0.010, T = 1e-3, ramp = 10.0;  // A/s, stays below Imax = 2 A
+  double plain = 0, compensated = 0, last_wanted = 0;
+  double err_plain = 0, err_comp = 0;
+  for (int k = 1; k <= 150; ++k) {
+    const double wanted = ramp * k * T;
+    const double cmd = leadCompensate(wanted, last_wanted, tau, T, 2.0);
+    last_wanted = wanted;
+    const double decay = std::exp(-T / tau);  // exact lag over one held sample
+    plain = wanted + (plain - wanted) * decay;
+    compensated = cmd + (compensated - cmd) * decay;
+    if (k > 100) {  // after ten time constants
+      err_plain = std::abs(ramp * (k + 1) * T - plain);
+      err_comp = std::abs(ramp * (k + 1) * T - compensated);
+    }
+  }
+  EXPECT_NEAR(err_plain, ramp * tau, 1.5 * ramp * T);  // r tau, give or take the hold
+  EXPECT_LT(err_comp, ramp * T);                                        // within one sample of ramp
+  EXPECT_EQ(leadCompensate(1.9, 1.0, tau, T, 2.0), 2.0);                // clamped to Imax
+  EXPECT_EQ(leadCompensate(0.1, 1.0, tau, T, 2.0), 0.0);                // and to 0
 }
