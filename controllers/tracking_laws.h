@@ -6,20 +6,27 @@
 
 namespace mrknee::controllers {
 
-struct SosmcGains {
-  double lambda_per_s, eps_rad_s2, mu1_nm_per_s, mu2_nm;
+// A torque law with its gains.
+template <class Gains>
+class GainedTorqueLaw : public TorqueLaw {
+ public:
+  GainedTorqueLaw(const Gains& g, const NominalModel& nominal, const InverseModel& inverse = {})
+      : TorqueLaw(nominal, inverse), g_(g) {}
+  using TorqueLaw::torque;
+
+ protected:
+  Gains g_;
 };
 
 // The seed's second-order sliding mode controller, eq. 16 to 19.
-class SosmcLaw : public TorqueLaw {
+struct SosmcGains {
+  double lambda_per_s, eps_rad_s2, mu1_nm_per_s, mu2_nm;
+};
+class SosmcLaw : public GainedTorqueLaw<SosmcGains> {
  public:
-  SosmcLaw(const SosmcGains& g, const NominalModel& nominal, const InverseModel& inverse = {})
-      : TorqueLaw(nominal, inverse), g_(g) {}
+  using GainedTorqueLaw::GainedTorqueLaw;
   using TorqueLaw::torque;
   double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const override;
-
- private:
-  SosmcGains g_;
 };
 
 // First-order sliding mode with a boundary layer (Fu et al. 2017 style): the
@@ -27,30 +34,22 @@ class SosmcLaw : public TorqueLaw {
 struct SmcGains {
   double lambda_per_s, k_nm, boundary_rad_s;
 };
-class SmcLaw : public TorqueLaw {
+class SmcLaw : public GainedTorqueLaw<SmcGains> {
  public:
-  SmcLaw(const SmcGains& g, const NominalModel& nominal, const InverseModel& inverse = {})
-      : TorqueLaw(nominal, inverse), g_(g) {}
+  using GainedTorqueLaw::GainedTorqueLaw;
   using TorqueLaw::torque;
   double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const override;
-
- private:
-  SmcGains g_;
 };
 
 // PD on the shank angle error (Nandi; Park): tau = kp e + kd e'.
 struct PdGains {
   double kp_nm_per_rad, kd_nms_per_rad;
 };
-class PdLaw : public TorqueLaw {
+class PdLaw : public GainedTorqueLaw<PdGains> {
  public:
-  PdLaw(const PdGains& g, const NominalModel& nominal, const InverseModel& inverse = {})
-      : TorqueLaw(nominal, inverse), g_(g) {}
+  using GainedTorqueLaw::GainedTorqueLaw;
   using TorqueLaw::torque;
   double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const override;
-
- private:
-  PdGains g_;
 };
 
 // PD plus computed torque from the nominal model (Cong; Kim):
@@ -58,15 +57,11 @@ class PdLaw : public TorqueLaw {
 struct PdCtGains {
   double kp_per_s2, kd_per_s;
 };
-class PdCtLaw : public TorqueLaw {
+class PdCtLaw : public GainedTorqueLaw<PdCtGains> {
  public:
-  PdCtLaw(const PdCtGains& g, const NominalModel& nominal, const InverseModel& inverse = {})
-      : TorqueLaw(nominal, inverse), g_(g) {}
+  using GainedTorqueLaw::GainedTorqueLaw;
   using TorqueLaw::torque;
   double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const override;
-
- private:
-  PdCtGains g_;
 };
 
 }  // namespace mrknee::controllers
