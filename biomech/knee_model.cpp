@@ -16,9 +16,28 @@ class HipMotion : public Motion::Custom::Implementation {
  public:
   explicit HipMotion(const KneeModel& model) : model_(model) {}
   Motion::Level getLevel(const State&) const override { return Motion::Position; }
-  void calcPrescribedPosition(const State& s, int, Real* q) const override { q[0] = at(s.getTime()).value; }
-  void calcPrescribedPositionDot(const State& s, int, Real* qd) const override { qd[0] = at(s.getTime()).d1; }
-  void calcPrescribedPositionDotDot(const State& s, int, Real* qdd) const override { qdd[0] = at(s.getTime()).d2; }
+  // On the bench the hip is a pin (q = theta1); walking it is planar (theta1, x, y).
+  void calcPrescribedPosition(const State& s, int nq, Real* q) const override {
+    q[0] = at(s.getTime()).value;
+    if (nq == 3) {
+      const PathPoint p = model_.hipPath(s.getTime());
+      q[1] = p.x, q[2] = p.y;
+    }
+  }
+  void calcPrescribedPositionDot(const State& s, int nq, Real* qd) const override {
+    qd[0] = at(s.getTime()).d1;
+    if (nq == 3) {
+      const PathPoint p = model_.hipPath(s.getTime());
+      qd[1] = p.x_d, qd[2] = p.y_d;
+    }
+  }
+  void calcPrescribedPositionDotDot(const State& s, int nq, Real* qdd) const override {
+    qdd[0] = at(s.getTime()).d2;
+    if (nq == 3) {
+      const PathPoint p = model_.hipPath(s.getTime());
+      qdd[1] = p.x_dd, qdd[2] = p.y_dd;
+    }
+  }
 
  private:
   // Simbody asks for q, q' and q'' at the same time in three realize stages; the
@@ -97,7 +116,10 @@ KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* obse
       gravity_(forces_, matter_, -YAxis, scenario.gravity_m_s2) {
   // Thigh frame: origin at the hip, y up along the segment; the pin's angle is
   // theta1. Shank frame: origin at the knee C; the knee pin's angle is theta2 - theta1.
-  thigh_ = MobilizedBody::Pin(matter_.Ground(), Transform(), segmentBody(scenario.thigh), Transform());
+  if (scenario.mode == "walk")
+    thigh_ = MobilizedBody::Planar(matter_.Ground(), Transform(), segmentBody(scenario.thigh), Transform());
+  else
+    thigh_ = MobilizedBody::Pin(matter_.Ground(), Transform(), segmentBody(scenario.thigh), Transform());
   shank_ = MobilizedBody::Pin(thigh_, Transform(Vec3(0, -scenario.thigh.length_m, 0)), segmentBody(scenario.shank),
                               Transform());
   Motion::Custom(thigh_, new HipMotion(*this));
@@ -117,6 +139,7 @@ KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* obse
   auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, damper_params);
   Force::Custom(forces_, damper);
   damper_ = damper;
+  if (scenario.mode == "walk") setUpWalking();
   auto* knee_torque = new KneeTorqueElement(forces_, shank_, scenario.disturbance);
   Force::Custom(forces_, knee_torque);
   knee_torque_ = knee_torque;
@@ -150,6 +173,31 @@ gaits::JointReference KneeModel::hipDrive(double t) const {
   return reference_->at(t);
 }
 
+void KneeModel::setUpWalking() {
+  const Scenario& sc = scenario_;
+  terrain_ = std::make_unique<TerrainProfile>(sc.terrain);
+  const Vec3 ankle(0, -sc.shank.length_m, 0);
+  std::vector<ContactSphere> spheres{
+      {ankle + Vec3(sc.foot.heel_m.x(), sc.foot.heel_m.y(), 0), sc.foot.radius_m, "heel"},
+      {ankle + Vec3(sc.foot.toe_m.x(), sc.foot.toe_m.y(), 0), sc.foot.radius_m, "toe"}};
+  auto* foot = new FootContactElement(shank_, spheres, *terrain_, sc.contact);
+  Force::Custom(forces_, foot);
+  foot_ = foot;
+  const double speed = sc.walk.speed_mps > 0 ? sc.walk.speed_mps : reference_->curves().speed_mps;
+  // The hip's height: the reference pose puts the heel on the ground exactly at
+  // the first heel strike (t = one cycle).
+  path_ = std::make_unique<HipPath>(sc, speed, 0.0);
+  const double t_hs = sc.gait.cycle_s;
+  const gaits::JointReference r = reference_->at(t_hs);
+  auto rot = [](double a, Vec2 v) { return Vec2(std::cos(a) * v[0] - std::sin(a) * v[1], std::sin(a) * v[0] + std::cos(a) * v[1]); };
+  const PathPoint hip = path_->at(t_hs);
+  const Vec2 heel = Vec2(hip.x, hip.y) + rot(r.thigh, Vec2(0, -sc.thigh.length_m)) +
+                    rot(r.shank(), Vec2(sc.foot.heel_m.x(), -sc.shank.length_m + sc.foot.heel_m.y()));
+  path_ = std::make_unique<HipPath>(sc, speed, terrain_->height(heel[0]) + sc.foot.radius_m - heel[1]);
+}
+
+PathPoint KneeModel::hipPath(double t) const { return path_ ? path_->at(t) : PathPoint{}; }
+
 gaits::FourierSeries::Eval KneeModel::hipDriveThigh(double t) const {
   if (scenario_.hip.motion == "locked") return {scenario_.hip.locked_rad, 0, 0};
   return reference_->thighAt(t);
@@ -159,22 +207,22 @@ double KneeModel::thighAngle(const State& s) const { return thigh_.getOneQ(s, Mo
 double KneeModel::kneeFlexion(const State& s) const { return -shank_.getOneQ(s, MobilizerQIndex(0)); }
 double KneeModel::kneeFlexionRate(const State& s) const { return -shank_.getOneU(s, MobilizerUIndex(0)); }
 
-State KneeModel::initialState() const {
-  State s = system_.getDefaultState();
-  s.setTime(0);
-  const gaits::JointReference hip = hipDrive(0);
-  const gaits::JointReference ref = reference_->at(0);
+State KneeModel::initialState(double t0, const State* carry) const {
+  // A carried state keeps the controller's memory and the coil current of the
+  // stride before; the mechanical state starts on the reference again.
+  State s = carry ? *carry : system_.getDefaultState();
+  s.setTime(t0);
+  const gaits::JointReference ref = reference_->at(t0);
   // The knee starts on its reference flexion (plus the scenario's offset), whatever the hip does.
-  const double shank_abs = hip.thigh - (ref.knee + scenario_.initial_knee_offset_rad);
-  const double shank_abs_d = hip.thigh_d - ref.knee_d;
-  shank_.setOneQ(s, MobilizerQIndex(0), shank_abs - hip.thigh);
-  shank_.setOneU(s, MobilizerUIndex(0), shank_abs_d - hip.thigh_d);
+  const double offset = carry ? 0.0 : scenario_.initial_knee_offset_rad;
+  shank_.setOneQ(s, MobilizerQIndex(0), -(ref.knee + offset));
+  shank_.setOneU(s, MobilizerUIndex(0), -ref.knee_d);
   system_.realize(s, Stage::Time);
   system_.prescribeQ(s);
   system_.realize(s, Stage::Position);
   system_.prescribeU(s);
   system_.realize(s, Stage::Velocity);
-  // The first command is the controller's sample at t = 0, which the
+  // The first command is the controller's sample at t0, which the
   // PeriodicEventHandler takes when the TimeStepper is initialised.
   return s;
 }

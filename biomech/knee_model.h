@@ -10,7 +10,9 @@
 
 #include "actuators/bpnn.h"
 #include "actuators/damper_element.h"
+#include "biomech/hip_path.h"
 #include "biomech/knee_torque.h"
+#include "biomech/terrain.h"
 #include "biomech/scenario.h"
 #include "controllers/sampled_controller.h"
 #include "gaits/gaits.h"
@@ -28,15 +30,19 @@ class KneeModel {
   const gaits::GaitReference& reference() const { return *reference_; }
   SimTK::MultibodySystem& system() { return system_; }
   const SimTK::MultibodySystem& system() const { return system_; }
-  const SimTK::MobilizedBody::Pin& thigh() const { return thigh_; }
+  const SimTK::MobilizedBody& thigh() const { return thigh_; }
   const SimTK::MobilizedBody::Pin& shank() const { return shank_; }
+  // Walking only (null on the bench): the foot's contact and the terrain.
+  const FootContactElement* foot() const { return foot_; }
+  const TerrainProfile* terrain() const { return terrain_.get(); }
+  PathPoint hipPath(double t) const;  // zero on the bench
   const actuators::MrDamperElement& damper() const { return *damper_; }
   const KneeTorqueElement& kneeTorque() const { return *knee_torque_; }
   const actuators::BpnnInverse* bpnn() const { return bpnn_.get(); }
   const controllers::SampledController& controller() const { return *controller_; }
 
   // t = 0, the shank on its reference angle and rate.
-  SimTK::State initialState() const;
+  SimTK::State initialState(double t0 = 0.0, const SimTK::State* carry = nullptr) const;
 
   // Angles of a state (rad): theta1, theta2 and the knee flexion theta1 - theta2.
   double thighAngle(const SimTK::State& s) const;
@@ -56,7 +62,12 @@ class KneeModel {
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   SimTK::Force::Gravity gravity_;
-  SimTK::MobilizedBody::Pin thigh_, shank_;
+  void setUpWalking();
+  SimTK::MobilizedBody thigh_;  // a pin on the bench, planar when walking
+  SimTK::MobilizedBody::Pin shank_;
+  std::unique_ptr<TerrainProfile> terrain_;
+  std::unique_ptr<HipPath> path_;
+  const FootContactElement* foot_ = nullptr;  // owned by forces_
   const actuators::MrDamperElement* damper_ = nullptr;       // owned by forces_
   const KneeTorqueElement* knee_torque_ = nullptr;           // owned by forces_
   const controllers::ControllerMemoryElement* memory_ = nullptr;  // owned by forces_

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "biomech/errors.h"
 #include "biomech/knee_model.h"
@@ -44,6 +45,7 @@ class Recorder : public controllers::SampleObserver {
                 c.sliding_surface,
                 c.saturated};
     out_.rows.push_back(r);
+    if (model_->foot()) watchFoot(s, t, r.gait_percent);
     if (!std::isfinite(knee) || !std::isfinite(model_->kneeFlexionRate(s)) || !std::isfinite(d.current_a)) {
       fail(t, "the state is not finite (knee " + std::to_string(knee * kDeg) + " deg)");
       return false;
@@ -52,6 +54,74 @@ class Recorder : public controllers::SampleObserver {
   }
 
  private:
+  // Walking: clearance, trips and the heel strike, stride by stride. A stride's
+  // swing starts with the foot perhaps still on the ground (a rigid ankle at
+  // toe-off); contacts count once the foot has cleared it.
+  void watchFoot(const State& s, double t, double pct) {
+    const FootFrameReading f = readFoot(s);
+    const double T = scenario_.gait.cycle_s;
+    const int stride = static_cast<int>(std::floor(t / T + 1e-9 - scenario_.walk.toe_off_pct / 100.0));
+    if (stride != stride_) {
+      stride_ = stride;
+      cleared_ = false;
+      struck_ = false;
+    }
+    const double t_hs = (stride + 1) * T, window = scenario_.walk.heel_strike_window_pct / 100.0 * T;
+    const bool evaluated = stride >= scenario_.sim.cycles - scenario_.sim.eval_cycles;
+    if (!cleared_) {
+      cleared_ = f.heel_gap > 0 && f.toe_gap > 0;
+      if (!cleared_) return;
+    }
+    if (!walk_) walk_.emplace();
+    if (!struck_ && t < t_hs - window) {
+      if (evaluated && f.toe_gap < walk_->min_toe_clearance_mm * 1e-3) {
+        walk_->min_toe_clearance_mm = f.toe_gap * 1e3;
+        walk_->min_toe_clearance_pct = pct;
+        walk_->min_toe_clearance_x_m = f.toe_x;
+      }
+      if (evaluated) walk_->min_heel_clearance_mm = std::min(walk_->min_heel_clearance_mm, f.heel_gap * 1e3);
+      for (const auto& [force, name, x] : {std::tuple{f.heel_force, "heel", f.heel_x}, std::tuple{f.toe_force, "toe", f.toe_x}})
+        if (force > 1.0 && (trip_stride_ != stride || trip_where_ != name)) {
+          trip_stride_ = stride;
+          trip_where_ = name;
+          if (evaluated) walk_->trips.push_back({t, pct, x, name});
+        }
+      return;
+    }
+    if (!struck_ && f.heel_force + f.toe_force > 1.0) {  // the heel strike
+      struck_ = true;
+      if (evaluated) {
+        walk_->heel_struck = true;
+        walk_->heel_strike_time_s = t;
+        walk_->heel_strike_knee_velocity_deg_s = model_->kneeFlexionRate(s) * kDeg;
+        walk_->heel_strike_x_m = f.heel_x;
+        walk_->heel_strike_heel_y_m = f.heel_y;
+        walk_->heel_strike_ground_y_m = model_->terrain()->height(f.heel_x);
+        walk_->peak_contact_force_n = 0;
+      }
+    }
+    if (struck_ && evaluated && t <= walk_->heel_strike_time_s + scenario_.walk.after_heel_strike_s)
+      walk_->peak_contact_force_n = std::max(walk_->peak_contact_force_n, f.heel_force + f.toe_force);
+  }
+  struct FootFrameReading {
+    double heel_gap, toe_gap, heel_force, toe_force, heel_x, toe_x, heel_y;
+  };
+  FootFrameReading readFoot(const State& s) const {
+    const FootContactElement& foot = *model_->foot();
+    const auto heel = foot.read(s, 0), toe = foot.read(s, 1);
+    const Vec3 hx = model_->shank().findStationLocationInGround(s, foot.sphere(0).station);
+    const Vec3 tx = model_->shank().findStationLocationInGround(s, foot.sphere(1).station);
+    return {heel.gap_m, toe.gap_m, heel.normal_force_n, toe.normal_force_n, hx[0], tx[0], hx[1]};
+  }
+
+ public:
+  std::optional<WalkMetrics> walk_;
+
+ private:
+  int stride_ = -1, trip_stride_ = -1;
+  std::string trip_where_;
+  bool cleared_ = false, struck_ = false;
+
   bool watchStroke(double t, double pct, double length_m) {
     const auto& dp = scenario_.damper;
     const char* limit = length_m < dp.length_min_m ? "min" : length_m > dp.length_max_m ? "max" : nullptr;
@@ -103,28 +173,46 @@ RunResult run(const Scenario& scenario) {
   if (model.bpnn()) out.bpnn = model.bpnn()->report();
 
   const auto t0 = std::chrono::steady_clock::now();
-  // The PeriodicEventHandler takes its first sample, at t = 0, when the stepper
-  // is initialised; the run ends at `duration`, before the sample there.
-  State state = model.initialState();
+  // The bench is one interval from 0 to `duration`. Walking simulates each
+  // stride's swing, from toe-off (on the reference) to just past heel strike;
+  // the controller's memory and the coil current carry over between strides.
+  std::vector<std::pair<double, double>> intervals;
+  const double T = scenario.gait.cycle_s;
+  if (scenario.mode == "walk") {
+    for (int k = 0; k < scenario.sim.cycles; ++k)
+      intervals.push_back({(k + scenario.walk.toe_off_pct / 100.0) * T, (k + 1) * T + scenario.walk.after_heel_strike_s});
+  } else {
+    intervals.push_back({0.0, duration});
+  }
   auto integ = makeIntegrator(scenario.sim.integrator, model.system());
   integ->setAccuracy(scenario.sim.accuracy);
   integ->setMaximumStepSize(1.0 / scenario.controller.rate_hz);
-  TimeStepper stepper(model.system(), *integ);
-  stepper.initialize(state);
-  try {
-    if (out.complete) stepper.stepTo(duration);
-  } catch (const std::exception& e) {
-    // Simbody throws when the integrator fails (step size underflow, NaN).
-    out.complete = false;
-    std::ostringstream o;
-    o << "at t = " << stepper.getState().getTime() << " s: the integrator failed: " << e.what();
-    out.failure = o.str();
+  State carried;
+  for (size_t i = 0; i < intervals.size() && out.complete; ++i) {
+    // The PeriodicEventHandler takes its first sample, at the start, when the
+    // stepper is initialised; an interval ends before the sample at its end.
+    const State start = model.initialState(intervals[i].first, i ? &carried : nullptr);
+    TimeStepper stepper(model.system(), *integ);
+    integ->resetAllStatistics();
+    stepper.initialize(start);
+    try {
+      stepper.stepTo(intervals[i].second);
+    } catch (const std::exception& e) {
+      // Simbody throws when the integrator fails (step size underflow, NaN).
+      out.complete = false;
+      std::ostringstream o;
+      o << "at t = " << stepper.getState().getTime() << " s: the integrator failed: " << e.what();
+      out.failure = o.str();
+    }
+    out.simulated_s += stepper.getState().getTime() - intervals[i].first;
+    // Statistics of this interval (reset above), added up.
+    out.integrator_steps += integ->getNumStepsTaken();
+    out.realizations += integ->getNumRealizations();
+    out.step_failures += integ->getNumErrorTestFailures();
+    carried = stepper.getState();
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  out.simulated_s = stepper.getState().getTime();
-  out.integrator_steps = integ->getNumStepsTaken();
-  out.realizations = integ->getNumRealizations();
-  out.step_failures = integ->getNumErrorTestFailures();
+  if (scenario.mode == "walk") out.walk = recorder.walk_ ? *recorder.walk_ : WalkMetrics{};
   if (out.complete && !out.rows.empty()) out.metrics = computeMetrics(scenario, out.rows);
   return out;
 }

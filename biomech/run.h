@@ -2,6 +2,7 @@
 // sample, and compute the metrics over the evaluated cycles.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,23 @@ struct Metrics {
   double eval_start_s, eval_end_s;
 };
 
+struct TripEvent {
+  double time_s, gait_percent, x_m;
+  std::string where;  // heel or toe
+};
+
+// Walking only: the foot against the terrain, over the evaluated strides.
+struct WalkMetrics {
+  double min_toe_clearance_mm = INFINITY, min_toe_clearance_pct = 0, min_toe_clearance_x_m = 0;
+  double min_heel_clearance_mm = INFINITY;  // the rigid foot's heel can pass lower than its toe
+  std::vector<TripEvent> trips;
+  double heel_strike_knee_velocity_deg_s = 0;  // knee flexion rate at the last evaluated heel strike
+  double peak_contact_force_n = 0;             // largest ground force within walk.after_heel_strike_s of it
+  double heel_strike_x_m = 0, heel_strike_ground_y_m = 0, heel_strike_time_s = 0;
+  double heel_strike_heel_y_m = 0;  // the heel sphere's centre at the first contact
+  bool heel_struck = false;
+};
+
 struct RunResult {
   std::vector<SampleRow> rows;
   std::vector<StrokeEvent> stroke_events;
@@ -51,7 +69,8 @@ struct RunResult {
   std::string failure;  // why the run stopped early
   double simulated_s = 0, wall_s = 0;
   long long integrator_steps = 0, realizations = 0, step_failures = 0;  // where the time goes
-  std::optional<actuators::BpnnReport> bpnn;  // the network's errors when controller.inverse is bpnn
+  std::optional<actuators::BpnnReport> bpnn;
+  std::optional<WalkMetrics> walk;  // the network's errors when controller.inverse is bpnn
   double realtimeFactor() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
 };
 

@@ -11,6 +11,7 @@
 #include "controllers/laws.h"
 #include "controllers/tracking_laws.h"
 #include "controllers/sensor.h"
+#include "biomech/terrain.h"
 #include "geometry/geometry.h"
 
 namespace mrknee::biomech {
@@ -93,8 +94,33 @@ struct KneeStops {
   double dissipation_s_per_rad = 2.0;       // Hunt-Crossley-like (Force::MobilityLinearStop)
 };
 
+// Walking over the ground (mode: walk): the hip moves forward at the walking
+// speed with the vertical excursion of walking, along the terrain's mean slope;
+// the swing phase is simulated, from toe-off to the next heel strike.
+struct WalkParams {
+  double speed_mps = 0.0;  // 0: the reference gait's measured speed
+  // Vertical excursion of the hip: about 4 to 5 cm peak to peak at ordinary
+  // speeds (Saunders, Inman and Eberhart 1953, J Bone Joint Surg 35-A:543),
+  // lowest at the double supports (0 and 50 %), highest at midstance.
+  double hip_excursion_m = 0.02;  // amplitude (half of peak to peak)
+  double hip_excursion_low_pct = 0.0;
+  double toe_off_pct = 60.0;        // where each simulated swing starts (MODEL.md: toe-off near 60 %)
+  double heel_strike_window_pct = 3.0;  // contact of the heel this close to 100 % is the heel strike, not a trip
+  double after_heel_strike_s = 0.03;    // simulated past heel strike, for the impact force
+};
+
+// The rigid foot (no ankle, as the seed): heel and toe spheres on the shank, in
+// mm from the ankle A = (0, -shank length). Sole about 8 cm below the ankle and
+// 23 cm heel to toe, an adult foot (Winter, Biomechanics and Motor Control of
+// Human Movement, 4th ed., 2009, anthropometric table: foot length 0.152 of height).
+struct FootParams {
+  geometry::Vec2 heel_m{-0.05, -0.06}, toe_m{0.16, -0.06};
+  double radius_m = 0.02;
+};
+
 struct Scenario {
   std::string name = "seed-bench";
+  std::string mode = "bench";  // bench: hip fixed in space; walk: over the terrain
   SimParams sim;
   GaitParams gait;
   HipParams hip;
@@ -110,6 +136,10 @@ struct Scenario {
   controllers::SensorParams sensor;
   NominalFactors nominal;
   DisturbanceParams disturbance;
+  WalkParams walk;
+  FootParams foot;
+  TerrainParams terrain;
+  ContactParams contact;
   double initial_knee_offset_rad = 0.0;  // the knee starts this far from its reference
 };
 

@@ -53,6 +53,20 @@ KeyDef text(std::string key, std::string doc, std::vector<std::string> choices,
   return d;
 }
 
+// A 2-D point in mm.
+KeyDef vec2(std::string key, std::string doc, std::function<geometry::Vec2&(Scenario&)> ref) {
+  KeyDef d{std::move(key), KeyKind::Vec2, std::move(doc), -1000, 1000, {}, {}, {}};
+  d.set = [ref](Scenario& s, const KeyValue& v) {
+    const auto& xy = std::get<std::vector<double>>(v);
+    if (xy.size() == 2) ref(s) = geometry::Vec2(xy[0], xy[1]) * 1e-3;
+  };
+  d.get = [ref](const Scenario& s) -> KeyValue {
+    const geometry::Vec2 p = ref(const_cast<Scenario&>(s)) * 1e3;
+    return std::vector<double>{p.x(), p.y()};
+  };
+  return d;
+}
+
 // An optional 2-D station in mm; an empty list means "from the lengths and psi0".
 KeyDef station(std::string key, std::string doc, std::function<geometry::Vec2&(Scenario&)> ref) {
   KeyDef d{std::move(key), KeyKind::Vec2, std::move(doc), -1000, 1000, {}, {}, {}};
@@ -76,6 +90,8 @@ KeyDef station(std::string key, std::string doc, std::function<geometry::Vec2&(S
 std::vector<KeyDef> makeKeys() {
   std::vector<KeyDef> k;
   k.push_back(text("name", "a label for the run", {}, [](Scenario& s) -> std::string& { return s.name; }));
+  k.push_back(text("mode", "bench: hip fixed in space (the seed's test); walk: the hip moves over the terrain",
+                   {"bench", "walk"}, [](Scenario& s) -> std::string& { return s.mode; }));
   // sim
   k.push_back(integer("sim.cycles", "gait cycles simulated", 1, 1000, [](Scenario& s) -> int& { return s.sim.cycles; }));
   k.push_back(integer("sim.eval_cycles", "last cycles the metrics cover", 1, 1000,
@@ -110,6 +126,43 @@ std::vector<KeyDef> makeKeys() {
   segment("shank", &Scenario::shank);
   k.push_back(real("world.gravity_m_s2", "gravity (m/s^2, along -y)", 0, 100, 1,
                    [](Scenario& s) -> double& { return s.gravity_m_s2; }));
+  // walking
+  k.push_back(real("walk.speed_mps", "walking speed (m/s); 0 = the reference gait's", 0, 5, 1,
+                   [](Scenario& s) -> double& { return s.walk.speed_mps; }));
+  k.push_back(real("walk.hip_excursion_mm", "vertical hip excursion, amplitude (mm)", 0, 200, 1e-3,
+                   [](Scenario& s) -> double& { return s.walk.hip_excursion_m; }));
+  k.push_back(real("walk.hip_excursion_low_pct", "gait percent of the hip's lowest point (and 50 % later)", 0, 50, 1,
+                   [](Scenario& s) -> double& { return s.walk.hip_excursion_low_pct; }));
+  k.push_back(real("walk.toe_off_pct", "gait percent where each simulated swing starts", 30, 90, 1,
+                   [](Scenario& s) -> double& { return s.walk.toe_off_pct; }));
+  k.push_back(real("walk.heel_strike_window_pct", "heel contact this close to 100 % is the heel strike", 0, 20, 1,
+                   [](Scenario& s) -> double& { return s.walk.heel_strike_window_pct; }));
+  k.push_back(real("walk.after_heel_strike_s", "simulated past heel strike, for the impact (s)", 0, 1, 1,
+                   [](Scenario& s) -> double& { return s.walk.after_heel_strike_s; }));
+  k.push_back(vec2("foot.heel_mm", "heel sphere centre from the ankle, shank frame (mm)",
+                   [](Scenario& s) -> geometry::Vec2& { return s.foot.heel_m; }));
+  k.push_back(vec2("foot.toe_mm", "toe sphere centre from the ankle, shank frame (mm)",
+                   [](Scenario& s) -> geometry::Vec2& { return s.foot.toe_m; }));
+  k.push_back(real("foot.radius_mm", "heel and toe sphere radius (mm)", 1, 200, 1e-3,
+                   [](Scenario& s) -> double& { return s.foot.radius_m; }));
+  k.push_back(text("terrain.type", "level | ramp | stairs | obstacle", {"level", "ramp", "stairs", "obstacle"},
+                   [](Scenario& s) -> std::string& { return s.terrain.type; }));
+  k.push_back(real("terrain.incline_deg", "ramp incline (deg, uphill positive)", -30, 30, kDeg,
+                   [](Scenario& s) -> double& { return s.terrain.incline_rad; }));
+  k.push_back(real("terrain.stair_rise_mm", "stair rise (mm)", 1, 500, 1e-3, [](Scenario& s) -> double& { return s.terrain.stair_rise_m; }));
+  k.push_back(real("terrain.stair_run_mm", "stair run (mm)", 50, 1000, 1e-3, [](Scenario& s) -> double& { return s.terrain.stair_run_m; }));
+  k.push_back(integer("terrain.stair_count", "number of steps", 1, 100, [](Scenario& s) -> int& { return s.terrain.stair_count; }));
+  k.push_back(real("terrain.feature_x_mm", "where the stairs or the obstacle begin along the path (mm)", -1e5, 1e5, 1e-3,
+                   [](Scenario& s) -> double& { return s.terrain.feature_x_m; }));
+  k.push_back(real("terrain.obstacle_height_mm", "obstacle height (mm)", 0, 1000, 1e-3,
+                   [](Scenario& s) -> double& { return s.terrain.obstacle_height_m; }));
+  k.push_back(real("terrain.obstacle_length_mm", "obstacle length along the path (mm)", 1, 5000, 1e-3,
+                   [](Scenario& s) -> double& { return s.terrain.obstacle_length_m; }));
+  k.push_back(real("contact.stiffness_n_per_m15", "Hertz stiffness k of f = k d^1.5", 1, 1e10, 1,
+                   [](Scenario& s) -> double& { return s.contact.stiffness_n_per_m15; }));
+  k.push_back(real("contact.dissipation_s_per_m", "Hunt-Crossley dissipation c", 0, 100, 1,
+                   [](Scenario& s) -> double& { return s.contact.dissipation_s_per_m; }));
+  k.push_back(real("contact.friction", "Coulomb friction coefficient", 0, 5, 1, [](Scenario& s) -> double& { return s.contact.friction; }));
   // knee end stops
   k.push_back(boolean("knee.stops_enabled", "mechanical end stops of the knee",
                       [](Scenario& s) -> bool& { return s.knee_stops.enabled; }));

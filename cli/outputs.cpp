@@ -85,6 +85,20 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
   j["saturated_fraction"] = m.saturated_fraction;
   j["current_cmd_tv_per_cycle_A"] = m.current_cmd_tv_per_cycle_a;
   j["desired_torque_tv_per_cycle_Nm"] = m.desired_torque_tv_per_cycle_nm;
+  if (r.walk) {
+    const auto& w = *r.walk;
+    auto finite = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
+    j["min_toe_clearance_mm"] = finite(w.min_toe_clearance_mm);
+    j["min_toe_clearance_pct"] = w.min_toe_clearance_pct;
+    j["min_heel_clearance_mm"] = finite(w.min_heel_clearance_mm);
+    auto trips = nlohmann::ordered_json::array();
+    for (const auto& t : w.trips)
+      trips.push_back({{"time_s", t.time_s}, {"gait_percent", t.gait_percent}, {"x_m", t.x_m}, {"where", t.where}});
+    j["trips"] = trips;
+    j["heel_strike_knee_velocity_deg_s"] = w.heel_struck ? nlohmann::ordered_json(w.heel_strike_knee_velocity_deg_s)
+                                                         : nlohmann::ordered_json();
+    j["peak_contact_force_N"] = w.peak_contact_force_n;
+  }
   if (r.bpnn) {
     // Deterministic for its seed, so it belongs with the metrics.
     j["bpnn"] = {{"train_max_error_A", r.bpnn->train_max_error_a},

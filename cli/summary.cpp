@@ -38,6 +38,16 @@ std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r
   };
   row("damper test 15 mm, 1 Hz, 0 A (N)", test(0.0), "22.4 (Fig. 9; the model cannot match it, MODEL.md)");
   row("damper test 15 mm, 1 Hz, 2 A (N)", test(2.0), "147.7 (Fig. 9)");
+  if (r.walk) {
+    const auto& w = *r.walk;
+    // Winter 1992 (Phys Ther 72:45): minimum toe clearance 1.29 +/- 0.45 cm in healthy gait.
+    row("min toe clearance (mm @ %)", fmt::format("{:.1f} @ {:.0f}", w.min_toe_clearance_mm, w.min_toe_clearance_pct),
+        "healthy gait 12.9 +/- 4.5 (Winter 1992)");
+    row("trips", fmt::format("{}", w.trips.size()), "-");
+    row("heel strike knee velocity (deg/s)", w.heel_struck ? fmt::format("{:.0f}", w.heel_strike_knee_velocity_deg_s) : "none",
+        "-");
+    row("peak contact force at heel strike (N)", fmt::format("{:.0f}", w.peak_contact_force_n), "-");
+  }
   if (r.bpnn)
     row("BP network inverse: max train error", fmt::format("{:.4f} A", r.bpnn->train_max_error_a),
         fmt::format("0.026 (section 3.4, no unit); ours {:.4f} of Imax, validation {:.4f} A{}",

@@ -19,4 +19,9 @@ std::vector<std::string> builtinGaitNames() {
     return names;
 }
 
+std::vector<std::reference_wrapper<const GaitCurves>> builtinGaits() {
+    const std::vector<GaitCurves>& t = detail::builtinGaitTable();
+    return {t.begin(), t.end()};
+}
+
 }  // namespace mrknee::gaits

@@ -4,7 +4,14 @@
 //  - FourierSeries / fitFourier (fourier.h): smooth periodic curves in gait phase with exact
 //    first and second derivatives, and their least-squares fit to samples.
 //  - GaitCurves, builtinGait(), builtinGaitNames() (gait_curves.h): thigh and knee angle curves
-//    of measured gaits ("camargo2021-normal" default, "-slow", "-fast"), with citation and caveats.
+//    of measured gaits ("camargo2021-normal" default), with source, citation, licence and caveats.
+//  - The built-ins come from three sources: Camargo 2021 (one adult, 3 speeds, default), Schwartz 2008
+//    (children, 5 speed groups) and the Embry 2018 regression model (inclines -10..+10 deg, 3 stride
+//    lengths); builtinGaits() lists them with source, speed, incline and stride time.
+//  - gaitFor (gait_for.h): a gait for any speed and incline, interpolated between those conditions.
+//  - loadGaitFile (gait_file.h): a gait from a CSV or OpenSim .mot/.sto file, fitted the same way.
+//  - SumOfSines, zuo2021Table2, fitSumOfSines (sum_of_sines.h): the seed paper's eq. (1)-(2) form,
+//    its Table 2 as printed (known not to match its stated extremes), and a refit of that form.
 //  - GaitReference (gait_reference.h): a gait played at a chosen cycle time, giving thigh and knee
 //    angles (rad) with exact time derivatives, e.g. for a Simbody Motion and a controller reference.
 //
@@ -14,4 +21,7 @@
 
 #include "gaits/fourier.h"
 #include "gaits/gait_curves.h"
+#include "gaits/gait_file.h"
+#include "gaits/gait_for.h"
 #include "gaits/gait_reference.h"
+#include "gaits/sum_of_sines.h"

@@ -175,15 +175,34 @@ TEST(GaitsReference, PeriodicAndPhase) {
 
 TEST(GaitsBuiltin, NamesAndLookup) {
     const std::vector<std::string> names = g::builtinGaitNames();
-    ASSERT_EQ(names, (std::vector<std::string>{"camargo2021-normal", "camargo2021-slow", "camargo2021-fast"}));
-    for (const auto& n : names) {
-        const g::GaitCurves& c = g::builtinGait(n);
-        EXPECT_EQ(c.name, n);
-        EXPECT_NE(c.citation.find("doi:10.1016/j.jbiomech.2021.110320"), std::string::npos);
-        EXPECT_NE(c.licence.find("CC BY 4.0"), std::string::npos);
-        EXPECT_NE(c.description.find("one subject"), std::string::npos);
-        EXPECT_GT(c.stride_time_s, 0.7);
-        EXPECT_GT(c.speed_mps, 0.5);
+    // Default first, then the rest of Camargo, Schwartz by speed, Embry by incline then stride length.
+    ASSERT_EQ(names, (std::vector<std::string>{
+                         "camargo2021-normal", "camargo2021-slow", "camargo2021-fast", "schwartz2008-very-slow",
+                         "schwartz2008-slow", "schwartz2008-free", "schwartz2008-fast", "schwartz2008-very-fast",
+                         "embry2018-m10deg-sl1p33", "embry2018-m5deg-sl1p33", "embry2018-m2p5deg-sl1p33",
+                         "embry2018-p0deg-sl1p33", "embry2018-p2p5deg-sl1p33", "embry2018-p5deg-sl1p33",
+                         "embry2018-p10deg-sl1p33", "embry2018-p0deg-sl1p16", "embry2018-p0deg-sl1p48"}));
+    const auto list = g::builtinGaits();
+    ASSERT_EQ(list.size(), names.size());
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const g::GaitCurves& c = g::builtinGait(names[i]);
+        EXPECT_EQ(&list[i].get(), &c);  // the listing refers to the table itself
+        EXPECT_EQ(c.name, names[i]);
+        EXPECT_FALSE(c.source.empty());
+        EXPECT_FALSE(c.citation.empty());
+        EXPECT_FALSE(c.licence.empty());
+        EXPECT_FALSE(c.description.empty());
+        EXPECT_EQ(c.thigh_deg.harmonics(), 8) << c.name;
+        EXPECT_EQ(c.knee_deg.harmonics(), 8) << c.name;
+        EXPECT_GT(c.stride_time_s, 0.7) << c.name;
+        EXPECT_LT(c.stride_time_s, 1.9) << c.name;
+        EXPECT_GT(c.speed_mps, 0.5) << c.name;
+        if (names[i].rfind("camargo2021-", 0) == 0) {
+            EXPECT_NE(c.citation.find("doi:10.1016/j.jbiomech.2021.110320"), std::string::npos);
+            EXPECT_NE(c.licence.find("CC BY 4.0"), std::string::npos);
+            EXPECT_NE(c.description.find("one subject"), std::string::npos);
+            EXPECT_EQ(c.incline_deg, 0.0);
+        }
     }
     try {
         g::builtinGait("no-such-gait");

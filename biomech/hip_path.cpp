@@ -1,0 +1,51 @@
+#include "biomech/hip_path.h"
+
+#include <cmath>
+#include <limits>
+
+namespace mrknee::biomech {
+
+namespace {
+// The hip leaves and rejoins level ground over about half a stride: a softplus
+// blend of the slope (C-infinity, so the Motion's q'' exists everywhere).
+constexpr double kBlendM = 0.2;
+double sigmoid(double u) { return 1.0 / (1.0 + std::exp(-u)); }
+double softplus(double u) { return u > 30 ? u : std::log1p(std::exp(u)); }
+}  // namespace
+
+HipPath::HipPath(const Scenario& s, double speed_mps, double height0_m)
+    : v_(speed_mps), cycle_(s.gait.cycle_s), h0_(height0_m), amp_(s.walk.hip_excursion_m),
+      low_(s.walk.hip_excursion_low_pct / 100.0), slope_(0), xa_(0), xb_(0), ramp_(0) {
+  const TerrainParams& t = s.terrain;
+  if (t.type == "ramp") {
+    ramp_ = std::tan(t.incline_rad);
+  } else if (t.type == "stairs") {
+    slope_ = t.stair_rise_m / t.stair_run_m;
+    xa_ = t.feature_x_m;
+    xb_ = t.feature_x_m + t.stair_count * t.stair_run_m;
+  }
+}
+
+PathPoint HipPath::at(double t) const {
+  PathPoint p{};
+  p.x = v_ * t;
+  p.x_d = v_;
+  // Excursion: lowest at the double supports, twice per stride.
+  const double w = 4.0 * M_PI / cycle_, ph = w * (t - low_ * cycle_);
+  const double e = -amp_ * std::cos(ph), e_d = amp_ * w * std::sin(ph), e_dd = amp_ * w * w * std::cos(ph);
+  // Terrain following: a straight ramp, or the stairs' slope between their ends.
+  double g = ramp_ * p.x, g_d = ramp_ * v_, g_dd = 0;
+  if (slope_ != 0) {
+    const double ua = (p.x - xa_) / kBlendM, ub = (p.x - xb_) / kBlendM;
+    const double sa = sigmoid(ua), sb = sigmoid(ub);
+    g = slope_ * kBlendM * (softplus(ua) - softplus(ub));
+    g_d = slope_ * (sa - sb) * v_;
+    g_dd = slope_ * (sa * (1 - sa) - sb * (1 - sb)) / kBlendM * v_ * v_;
+  }
+  p.y = h0_ + g + e;
+  p.y_d = g_d + e_d;
+  p.y_dd = g_dd + e_dd;
+  return p;
+}
+
+}  // namespace mrknee::biomech

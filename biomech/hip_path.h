@@ -1,0 +1,25 @@
+// The hip's path when walking: forward at the walking speed, up and down with
+// the vertical excursion of gait, and along the terrain's mean slope, with exact
+// first and second time derivatives (it drives a Simbody Motion).
+#pragma once
+
+#include "biomech/scenario.h"
+
+namespace mrknee::biomech {
+
+struct PathPoint {
+  double x, x_d, x_dd, y, y_d, y_dd;
+};
+
+class HipPath {
+ public:
+  // height0_m: the hip's height above the terrain's mean line at the lowest point
+  // of the excursion.
+  HipPath(const Scenario& s, double speed_mps, double height0_m);
+  PathPoint at(double t) const;
+
+ private:
+  double v_, cycle_, h0_, amp_, low_, slope_, xa_, xb_, ramp_;
+};
+
+}  // namespace mrknee::biomech
