@@ -108,7 +108,7 @@ std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const
 
 KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* observer)
     : scenario_(scenario),
-      reference_(std::make_unique<gaits::GaitReference>(gaits::builtinGait(scenario.gait.source), scenario.gait.cycle_s)),
+      reference_(std::make_unique<gaits::GaitReference>(resolveGait(scenario).curves, scenario.gait.cycle_s)),
       bpnn_(scenario.controller.inverse == "bpnn" ? makeBpnn(scenario) : nullptr),
       law_(makeControlLaw(scenario, controllers::InverseModel{bpnn_.get()})),
       matter_(system_),
@@ -183,7 +183,7 @@ void KneeModel::setUpWalking() {
   auto* foot = new FootContactElement(shank_, spheres, *terrain_, sc.contact);
   Force::Custom(forces_, foot);
   foot_ = foot;
-  const double speed = sc.walk.speed_mps > 0 ? sc.walk.speed_mps : reference_->curves().speed_mps;
+  const double speed = sc.walk.speed_mps;  // resolved by resolveDefaults
   // The hip's height: the reference pose puts the heel on the ground exactly at
   // the first heel strike (t = one cycle).
   path_ = std::make_unique<HipPath>(sc, speed, 0.0);

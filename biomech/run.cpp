@@ -162,8 +162,9 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Multib
 
 }  // namespace
 
-RunResult run(const Scenario& scenario) {
-  validate(scenario);
+RunResult run(const Scenario& input) {
+  validate(input);
+  const Scenario scenario = resolveDefaults(input);
   RunResult out;
   const double duration = scenario.sim.cycles * scenario.gait.cycle_s;
   out.rows.reserve(static_cast<size_t>(duration * scenario.controller.rate_hz) + 2);

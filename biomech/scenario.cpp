@@ -15,6 +15,7 @@ void require(bool ok, const std::string& key, const std::string& what) {
 
 void validate(const Scenario& s) {
   require(s.sim.eval_cycles <= s.sim.cycles, "sim.eval_cycles", "cannot exceed sim.cycles");
+  require(s.gait.cycle_s == 0 || s.gait.cycle_s >= 0.2, "gait.cycle_s", "expected 0 (the gait's own) or at least 0.2 s");
   const geometry::Stations st = geometry::stationsOf(s.linkage);
   if (!s.linkage.use_stations) {
     require(s.linkage.l_cb_m < s.linkage.l_cd_m, "linkage.l_cb_mm", "must be shorter than linkage.l_cd_mm");
@@ -32,7 +33,41 @@ void validate(const Scenario& s) {
           "controller.actuator", "ideal-torque needs a torque law (sosmc, smc, pd, pd-ct), not " + s.controller.type);
   // A sampled controller needs the integrator to stop at every sample; far above
   // the dynamics' bandwidth nothing is gained and the run only slows.
-  require(s.controller.rate_hz * s.gait.cycle_s >= 10, "controller.rate_hz", "fewer than 10 samples per gait cycle");
+  const double cycle = resolveGait(s).cycle_s;
+  require(s.controller.rate_hz * cycle >= 10, "controller.rate_hz", "fewer than 10 samples per gait cycle");
+}
+
+ResolvedGait resolveGait(const Scenario& s, std::string* warning) {
+  const GaitParams& g = s.gait;
+  gaits::GaitCurves curves;
+  try {
+    if (!g.file.empty()) {
+      curves = gaits::loadGaitFile(g.file);
+    } else if (g.source == gaits::kSeedGaitName) {
+      curves = gaits::zuo2021Table2().toGaitCurves();
+      curves.stride_time_s = 1.0;  // the seed's 1 Hz
+    } else if (g.source == "library") {
+      curves = gaits::gaitFor(g.speed_mps, g.incline_deg, g.extrapolate, warning);
+    } else {
+      curves = gaits::builtinGait(g.source);
+    }
+  } catch (const gaits::GaitFileError& e) {
+    throw InputError(std::string("key gait.file: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string(g.file.empty() ? "key gait.source: " : "key gait.file: ") + e.what());
+  }
+  const double cycle = g.cycle_s > 0 ? g.cycle_s : curves.stride_time_s;
+  require(cycle > 0, "gait.cycle_s", "this gait has no stride time of its own (a gait-percent file): set gait.cycle_s");
+  return {std::move(curves), cycle};
+}
+
+Scenario resolveDefaults(const Scenario& s, std::string* warning) {
+  Scenario r = s;
+  const ResolvedGait g = resolveGait(s, warning);
+  r.gait.cycle_s = g.cycle_s;
+  if (r.walk.speed_mps <= 0) r.walk.speed_mps = g.curves.speed_mps;
+  if (r.mode == "walk") require(r.walk.speed_mps > 0, "walk.speed_mps", "this gait has no speed of its own: set walk.speed_mps");
+  return r;
 }
 
 controllers::NominalModel nominalModel(const Scenario& s) {

@@ -12,6 +12,7 @@
 #include "controllers/tracking_laws.h"
 #include "controllers/sensor.h"
 #include "biomech/terrain.h"
+#include "gaits/gaits.h"
 #include "geometry/geometry.h"
 
 namespace mrknee::biomech {
@@ -28,8 +29,14 @@ struct SimParams {
 };
 
 struct GaitParams {
+  // A built-in gait (mrknee gait list), "zuo2021-table2" (the seed's eq. 1-2 as
+  // printed), or "library": interpolated at speed_mps and incline_deg.
   std::string source = "camargo2021-normal";
-  double cycle_s = 1.0;     // the seed's 1 Hz (section 2)
+  std::string file;          // a CSV or OpenSim .mot/.sto file; replaces source when set
+  double speed_mps = 1.16;   // library: walking speed (Camargo normal, 1.16 m/s)
+  double incline_deg = 0.0;  // library: incline
+  bool extrapolate = false;  // library: outside the data, clamp with a warning instead of an error
+  double cycle_s = 1.0;      // the seed's 1 Hz (section 2); 0: the gait's own stride time
   double toe_off_pct = 60;  // start of swing, for the swing metrics (MODEL.md: near 60 %)
 };
 
@@ -145,6 +152,18 @@ struct Scenario {
 
 // Checks ranges and combinations; throws InputError naming the key.
 void validate(const Scenario& s);
+
+// The reference gait the scenario names, and its cycle time. Throws InputError
+// for a bad source or file; *warning (when given) says what was extrapolated.
+struct ResolvedGait {
+  gaits::GaitCurves curves;
+  double cycle_s;
+};
+ResolvedGait resolveGait(const Scenario& s, std::string* warning = nullptr);
+
+// The scenario with what it leaves to the data filled in (gait.cycle_s = 0, a
+// walk.speed_mps of 0): the values a run uses and its scenario.yaml records.
+Scenario resolveDefaults(const Scenario& s, std::string* warning = nullptr);
 
 // The model the controller believes in, from the plant and the factors.
 controllers::NominalModel nominalModel(const Scenario& s);

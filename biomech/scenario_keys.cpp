@@ -104,7 +104,16 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.initial_knee_offset_rad; }));
   // gait
   k.push_back(text("gait.source", "built-in reference gait", {}, [](Scenario& s) -> std::string& { return s.gait.source; }));
-  k.push_back(real("gait.cycle_s", "gait cycle duration (s)", 0.2, 10, 1, [](Scenario& s) -> double& { return s.gait.cycle_s; }));
+  k.push_back(text("gait.file", "a CSV or OpenSim .mot/.sto gait file (replaces gait.source)", {},
+                   [](Scenario& s) -> std::string& { return s.gait.file; }));
+  k.push_back(real("gait.speed_mps", "gait.source library: walking speed (m/s)", 0.1, 5, 1,
+                   [](Scenario& s) -> double& { return s.gait.speed_mps; }));
+  k.push_back(real("gait.incline_deg", "gait.source library: incline (deg)", -30, 30, 1,
+                   [](Scenario& s) -> double& { return s.gait.incline_deg; }));
+  k.push_back(boolean("gait.extrapolate", "gait.source library: clamp outside the data with a warning",
+                      [](Scenario& s) -> bool& { return s.gait.extrapolate; }));
+  k.push_back(real("gait.cycle_s", "gait cycle duration (s); 0 = the gait's own stride time", 0, 10, 1,
+                   [](Scenario& s) -> double& { return s.gait.cycle_s; }));
   k.push_back(real("gait.toe_off_pct", "gait percent where swing begins (swing metrics)", 1, 99, 1,
                    [](Scenario& s) -> double& { return s.gait.toe_off_pct; }));
   // hip

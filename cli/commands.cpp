@@ -8,6 +8,7 @@
 
 #include "biomech/biomech.h"
 #include "cli/compare.h"
+#include "cli/gait_command.h"
 #include "cli/outputs.h"
 #include "cli/scenario_yaml.h"
 #include "cli/summary.h"
@@ -32,6 +33,9 @@ int simulateCommand(const SimulateOptions& o) {
     s = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
     for (const auto& set : o.sets) applySet(s, set);
     biomech::validate(s);
+    std::string warning;
+    s = biomech::resolveDefaults(s, &warning);
+    if (!warning.empty()) std::cerr << "mrknee: warning: " << warning << "\n";
     dir = o.out_dir.empty() ? "runs/" + s.name : o.out_dir;
     const std::string start = utcNow();
     r = biomech::run(s);
@@ -86,6 +90,17 @@ int main(int argc, char** argv) {
   compare->add_option("--jobs", cmp.jobs, "parallel runs (default 1)")->check(CLI::PositiveNumber);
   compare->add_flag("--quiet", cmp.quiet, "print nothing on success");
 
+  auto* gait = app.add_subcommand("gait", "the reference gaits");
+  gait->require_subcommand(1);
+  auto* gait_list = gait->add_subcommand("list", "the built-in gaits and the other sources");
+  GaitShowOptions gshow;
+  auto* gait_show = gait->add_subcommand("show", "print (or write) a gait's curves over the cycle");
+  gait_show->add_option("name", gshow.name, "a built-in name, zuo2021-table2, library, or a gait file")->required();
+  gait_show->add_option("--speed", gshow.speed_mps, "library: walking speed (m/s)");
+  gait_show->add_option("--incline", gshow.incline_deg, "library: incline (deg)");
+  gait_show->add_flag("--extrapolate", gshow.extrapolate, "library: clamp outside the data with a warning");
+  gait_show->add_option("--out", gshow.out_file, "write the CSV to this file");
+
   auto* scenario = app.add_subcommand("scenario", "the scenario format");
   scenario->require_subcommand(1);
   auto* show = scenario->add_subcommand("show", "print the built-in default scenario as YAML");
@@ -99,6 +114,8 @@ int main(int argc, char** argv) {
   }
   if (simulate->parsed()) return simulateCommand(sim);
   if (compare->parsed()) return compareCommand(cmp);
+  if (gait_list->parsed()) return gaitListCommand();
+  if (gait_show->parsed()) return gaitShowCommand(gshow);
   if (show->parsed()) return scenarioShowCommand();
   if (keys->parsed()) return scenarioKeysCommand();
   return 2;

@@ -83,7 +83,7 @@ int compareCommand(const CompareOptions& o) {
       biomech::Scenario s = base;
       applySet(s, "controller.type=" + c);
       biomech::validate(s);
-      scenarios.push_back(s);
+      scenarios.push_back(biomech::resolveDefaults(s));
     }
   } catch (const InputError& e) {
     std::cerr << "mrknee: " << e.what() << "\n";

@@ -193,3 +193,39 @@ TEST(ScenarioFormat, EverySectionAppearsOnce) {
   count(root);
   EXPECT_EQ(keys, biomech::scenarioKeys().size() + 1);  // + mrknee_version
 }
+
+TEST(Cli, WalkingRunWritesTheWalkingMetrics) {
+  const fs::path out = tempDir("walk");
+  const Result r = runProgram(
+      "simulate --quiet --set mode=walk --set gait.source=library --set gait.speed_mps=1.3 --set gait.cycle_s=0 "
+      "--set controller.type=pd-ct --set controller.actuator=ideal-torque --set sim.cycles=2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
+  for (const char* k : {"min_toe_clearance_mm", "trips", "heel_strike_knee_velocity_deg_s", "peak_contact_force_N"})
+    EXPECT_TRUE(m.contains(k)) << k;
+  EXPECT_TRUE(m["trips"].empty());
+  EXPECT_GT(m["min_toe_clearance_mm"].get<double>(), 0.0);
+  // gait.cycle_s = 0 resolves to the interpolated gait's stride time, recorded in scenario.yaml.
+  const YAML::Node sc = YAML::LoadFile((out / "scenario.yaml").string());
+  const double cycle = sc["gait"]["cycle_s"].as<double>();
+  EXPECT_GT(cycle, 0.89);  // between Camargo fast (0.892 s) and normal (1.147 s)
+  EXPECT_LT(cycle, 1.147);
+  fs::remove_all(out);
+}
+
+TEST(Cli, GaitShowWritesACurveThatLoadsBackAsAGaitFile) {
+  const fs::path dir = tempDir("gaitshow");
+  fs::create_directories(dir);
+  const fs::path csv = dir / "camargo.csv";
+  ASSERT_EQ(runProgram("gait show camargo2021-normal --out " + csv.string()).status, 0);
+  const std::string text = slurp(csv);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 102);
+  const Result sim = runProgram("simulate --quiet --set gait.file=" + csv.string() + " --set sim.cycles=2 --out " +
+                                (dir / "run").string());
+  ASSERT_EQ(sim.status, 0) << sim.output;
+  const auto m = nlohmann::json::parse(slurp(dir / "run" / "metrics.json"));
+  EXPECT_NEAR(m["peak_knee_flexion_deg"].get<double>(), 65.4, 1.0);  // as from the built-in itself
+  EXPECT_EQ(runProgram("gait show library --speed 3").status, 2);
+  EXPECT_EQ(runProgram("simulate --set gait.file=/nonexistent.csv").status, 2);
+  fs::remove_all(dir);
+}
