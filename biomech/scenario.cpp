@@ -1,5 +1,6 @@
 #include "biomech/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -37,6 +38,21 @@ void validate(const Scenario& s) {
   require(s.controller.rate_hz * cycle >= 10, "controller.rate_hz", "fewer than 10 samples per gait cycle");
 }
 
+// The incline the library gait is asked for.
+static double libraryIncline(const Scenario& s, std::string* warning) {
+  if (s.mode != "walk" || !s.gait.follow_terrain) return s.gait.incline_deg;
+  const TerrainParams& t = s.terrain;
+  if (t.type == "ramp") return t.incline_rad * 180 / M_PI;
+  if (t.type != "stairs") return 0.0;
+  const auto range = gaits::gaitForRange();
+  const double slope_deg = std::atan2(t.stair_rise_m, t.stair_run_m) * 180 / M_PI;
+  const double nearest = std::clamp(slope_deg, range.incline_min_deg, range.incline_max_deg);
+  if (warning && nearest != slope_deg)
+    *warning = "no stair kinematics in the data: the stairs' " + std::to_string(slope_deg) +
+               " deg slope walks with the nearest measured incline, " + std::to_string(nearest) + " deg";
+  return nearest;
+}
+
 ResolvedGait resolveGait(const Scenario& s, std::string* warning) {
   const GaitParams& g = s.gait;
   gaits::GaitCurves curves;
@@ -47,7 +63,7 @@ ResolvedGait resolveGait(const Scenario& s, std::string* warning) {
       curves = gaits::zuo2021Table2().toGaitCurves();
       curves.stride_time_s = 1.0;  // the seed's 1 Hz
     } else if (g.source == "library") {
-      curves = gaits::gaitFor(g.speed_mps, g.incline_deg, g.extrapolate, warning);
+      curves = gaits::gaitFor(g.speed_mps, libraryIncline(s, warning), g.extrapolate, warning);
     } else {
       curves = gaits::builtinGait(g.source);
     }

@@ -36,6 +36,9 @@ struct GaitParams {
   double speed_mps = 1.16;   // library: walking speed (Camargo normal, 1.16 m/s)
   double incline_deg = 0.0;  // library: incline
   bool extrapolate = false;  // library: outside the data, clamp with a warning instead of an error
+  // library, walking: the incline is the terrain's (a ramp's incline; for stairs,
+  // the measured incline nearest their slope, as no stair kinematics are in the data).
+  bool follow_terrain = true;
   double cycle_s = 1.0;      // the seed's 1 Hz (section 2); 0: the gait's own stride time
   double toe_off_pct = 60;  // start of swing, for the swing metrics (MODEL.md: near 60 %)
 };

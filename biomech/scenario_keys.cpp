@@ -112,6 +112,8 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.gait.incline_deg; }));
   k.push_back(boolean("gait.extrapolate", "gait.source library: clamp outside the data with a warning",
                       [](Scenario& s) -> bool& { return s.gait.extrapolate; }));
+  k.push_back(boolean("gait.follow_terrain", "gait.source library, walking: take the incline from the terrain",
+                      [](Scenario& s) -> bool& { return s.gait.follow_terrain; }));
   k.push_back(real("gait.cycle_s", "gait cycle duration (s); 0 = the gait's own stride time", 0, 10, 1,
                    [](Scenario& s) -> double& { return s.gait.cycle_s; }));
   k.push_back(real("gait.toe_off_pct", "gait percent where swing begins (swing metrics)", 1, 99, 1,
