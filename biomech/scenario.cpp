@@ -58,7 +58,7 @@ ResolvedGait resolveGait(const Scenario& s, std::string* warning) {
   gaits::GaitCurves curves;
   try {
     if (!g.file.empty()) {
-      curves = gaits::loadGaitFile(g.file);
+      curves = gaits::loadGaitFile(g.file, g.file_columns);
     } else if (g.source == gaits::kSeedGaitName) {
       curves = gaits::zuo2021Table2().toGaitCurves();
       curves.stride_time_s = 1.0;  // the seed's 1 Hz

@@ -33,6 +33,7 @@ struct GaitParams {
   // printed), or "library": interpolated at speed_mps and incline_deg.
   std::string source = "camargo2021-normal";
   std::string file;          // a CSV or OpenSim .mot/.sto file; replaces source when set
+  gaits::GaitFileMapping file_columns;  // which columns of a CSV gait file hold what
   double speed_mps = 1.16;   // library: walking speed (Camargo normal, 1.16 m/s)
   double incline_deg = 0.0;  // library: incline
   bool extrapolate = false;  // library: outside the data, clamp with a warning instead of an error

@@ -106,6 +106,14 @@ std::vector<KeyDef> makeKeys() {
   k.push_back(text("gait.source", "built-in reference gait", {}, [](Scenario& s) -> std::string& { return s.gait.source; }));
   k.push_back(text("gait.file", "a CSV or OpenSim .mot/.sto gait file (replaces gait.source)", {},
                    [](Scenario& s) -> std::string& { return s.gait.file; }));
+  k.push_back(text("gait.columns.percent", "gait.file: the gait percent column (CSV)", {},
+                   [](Scenario& s) -> std::string& { return s.gait.file_columns.percent_column; }));
+  k.push_back(text("gait.columns.time", "gait.file: the time column, when there is no percent column", {},
+                   [](Scenario& s) -> std::string& { return s.gait.file_columns.time_column; }));
+  k.push_back(text("gait.columns.thigh", "gait.file: the thigh angle column (deg, from the vertical, forward +)", {},
+                   [](Scenario& s) -> std::string& { return s.gait.file_columns.thigh_column; }));
+  k.push_back(text("gait.columns.knee", "gait.file: the knee flexion column (deg)", {},
+                   [](Scenario& s) -> std::string& { return s.gait.file_columns.knee_column; }));
   k.push_back(real("gait.speed_mps", "gait.source library: walking speed (m/s)", 0.1, 5, 1,
                    [](Scenario& s) -> double& { return s.gait.speed_mps; }));
   k.push_back(real("gait.incline_deg", "gait.source library: incline (deg)", -30, 30, 1,

@@ -100,6 +100,11 @@ int main(int argc, char** argv) {
   gait_show->add_option("--incline", gshow.incline_deg, "library: incline (deg)");
   gait_show->add_flag("--extrapolate", gshow.extrapolate, "library: clamp outside the data with a warning");
   gait_show->add_option("--out", gshow.out_file, "write the CSV to this file");
+  auto* gait_sines = gait->add_subcommand("sines", "refit the seed's six-sine form (eq. 1-2) to a gait, as Table 2");
+  gait_sines->add_option("name", gshow.name, "a built-in name, library, or a gait file")->required();
+  gait_sines->add_option("--speed", gshow.speed_mps, "library: walking speed (m/s)");
+  gait_sines->add_option("--incline", gshow.incline_deg, "library: incline (deg)");
+  gait_sines->add_option("--out", gshow.out_file, "write the table to this file");
 
   auto* scenario = app.add_subcommand("scenario", "the scenario format");
   scenario->require_subcommand(1);
@@ -116,6 +121,7 @@ int main(int argc, char** argv) {
   if (compare->parsed()) return compareCommand(cmp);
   if (gait_list->parsed()) return gaitListCommand();
   if (gait_show->parsed()) return gaitShowCommand(gshow);
+  if (gait_sines->parsed()) return gaitSinesCommand(gshow);
   if (show->parsed()) return scenarioShowCommand();
   if (keys->parsed()) return scenarioKeysCommand();
   return 2;

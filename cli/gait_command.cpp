@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 
 #include "biomech/errors.h"
@@ -9,6 +10,29 @@
 #include "cli/outputs.h"
 
 namespace mrknee::cli {
+
+namespace {
+// A gait by name (built-in, zuo2021-table2, library) or file path, as a scenario
+// would resolve it. Prints the error and returns false on bad input.
+bool resolveNamed(const GaitShowOptions& o, biomech::ResolvedGait& g) {
+  biomech::Scenario s;
+  const bool is_file = o.name.find('/') != std::string::npos || o.name.find('.') != std::string::npos;
+  (is_file ? s.gait.file : s.gait.source) = o.name;
+  s.gait.speed_mps = o.speed_mps;
+  s.gait.incline_deg = o.incline_deg;
+  s.gait.extrapolate = o.extrapolate;
+  s.gait.cycle_s = 0;
+  std::string warning;
+  try {
+    g = biomech::resolveGait(s, &warning);
+  } catch (const InputError& e) {
+    std::cerr << "mrknee: " << e.what() << "\n";
+    return false;
+  }
+  if (!warning.empty()) std::cerr << "mrknee: warning: " << warning << "\n";
+  return true;
+}
+}  // namespace
 
 int gaitListCommand() {
   std::cout << fmt::format("{:<26} {:>9} {:>9} {:>9}  {}\n", "name", "speed m/s", "incline", "stride s", "source");
@@ -24,22 +48,8 @@ int gaitListCommand() {
 }
 
 int gaitShowCommand(const GaitShowOptions& o) {
-  biomech::Scenario s;
-  const bool is_file = o.name.find('/') != std::string::npos || o.name.find('.') != std::string::npos;
-  (is_file ? s.gait.file : s.gait.source) = o.name;
-  s.gait.speed_mps = o.speed_mps;
-  s.gait.incline_deg = o.incline_deg;
-  s.gait.extrapolate = o.extrapolate;
-  s.gait.cycle_s = 0;
   biomech::ResolvedGait g{};
-  std::string warning;
-  try {
-    g = biomech::resolveGait(s, &warning);
-  } catch (const InputError& e) {
-    std::cerr << "mrknee: " << e.what() << "\n";
-    return 2;
-  }
-  if (!warning.empty()) std::cerr << "mrknee: warning: " << warning << "\n";
+  if (!resolveNamed(o, g)) return 2;
   // The description goes to stderr, so the CSV itself loads back as a gait.file.
   std::cerr << fmt::format("{}: stride {:.3f} s, speed {:.3f} m/s, incline {:.1f} deg\n", g.curves.name, g.cycle_s,
                            g.curves.speed_mps, g.curves.incline_deg);
@@ -52,6 +62,42 @@ int gaitShowCommand(const GaitShowOptions& o) {
     std::cout << csv;
   else
     writeFileAtomically(o.out_file, csv);
+  return 0;
+}
+
+int gaitSinesCommand(const GaitShowOptions& o) {
+  biomech::ResolvedGait g{};
+  if (!resolveNamed(o, g)) return 2;
+  // The seed's eq. 1-2: theta = sum a1 sin(a2 w t + a3), read with w t = 2 pi t / T
+  // (one cycle of 1 s at 1 Hz), fitted to theta1 and theta2 over 101 samples.
+  std::vector<double> x, thigh, shank;
+  for (int i = 0; i <= 100; ++i) {
+    const double p = i / 100.0;
+    x.push_back(2 * M_PI * p);
+    thigh.push_back(g.curves.thigh_deg.value(p));
+    shank.push_back(g.curves.thigh_deg.value(p) - g.curves.knee_deg.value(p));
+  }
+  const auto a = gaits::fitSumOfSines(x, thigh, 6, 2 * M_PI), b = gaits::fitSumOfSines(x, shank, 6, 2 * M_PI);
+  std::string t = fmt::format("# {}: the seed's six-sine form (Zuo et al. 2021, eq. 1-2, Table 2 layout), w t = 2 pi t / T\n",
+                              g.curves.name);
+  t += "i,a1i,a2i,a3i,b1i,b2i,b3i\n";
+  for (size_t i = 0; i < a.series.terms.size() && i < b.series.terms.size(); ++i) {
+    const auto &p = a.series.terms[i], &q = b.series.terms[i];
+    t += fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", i + 1, p.amp, p.freq, p.phase, q.amp, q.freq, q.phase);
+  }
+  t += fmt::format("# fit RMS: theta1 {:.3f} deg, theta2 {:.3f} deg\n", a.rms, b.rms);
+  // Free frequencies can run away on curves the form does not suit (the seed's own
+  // table is not periodic in the cycle): say so rather than print them as a result.
+  for (const auto* f : {&a, &b})
+    for (const auto& term : f->series.terms)
+      if (!std::isfinite(term.freq) || std::abs(term.freq) > 50) {
+        std::cerr << "mrknee: warning: the six-sine fit did not converge for " << g.curves.name << "\n";
+        return 3;
+      }
+  if (o.out_file.empty())
+    std::cout << t;
+  else
+    writeFileAtomically(o.out_file, t);
   return 0;
 }
 

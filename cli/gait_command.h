@@ -14,5 +14,7 @@ struct GaitShowOptions {
 
 int gaitListCommand();
 int gaitShowCommand(const GaitShowOptions& o);
+// The seed's six-sine representation (eq. 1-2) refitted to a gait, as Table 2.
+int gaitSinesCommand(const GaitShowOptions& o);
 
 }  // namespace mrknee::cli

@@ -229,3 +229,14 @@ TEST(Cli, GaitShowWritesACurveThatLoadsBackAsAGaitFile) {
   EXPECT_EQ(runProgram("simulate --set gait.file=/nonexistent.csv").status, 2);
   fs::remove_all(dir);
 }
+
+TEST(Cli, GaitSinesRefitsTheSeedsFormToMeasuredData) {
+  const Result r = runProgram("gait sines camargo2021-normal");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("i,a1i,a2i,a3i,b1i,b2i,b3i"), std::string::npos);
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1 + 1 + 6 + 1);
+  // The six sines reproduce the measured curves well within the 0.5 deg the built-ins meet.
+  const auto pos = r.output.find("fit RMS: theta1 ");
+  ASSERT_NE(pos, std::string::npos);
+  EXPECT_LT(std::stod(r.output.substr(pos + 16)), 0.5);
+}
