@@ -6,6 +6,8 @@
 #include "biomech/run.h"
 #include "biomech/terrain.h"
 
+#include <Simbody.h>
+
 using namespace mrknee;
 
 namespace {
@@ -98,4 +100,44 @@ TEST(Walk, OnARampTheHeelStrikesAtTheSlopesHeight) {
   // radius above the slope (less the 1 kHz sample's penetration, under 2 mm).
   EXPECT_NEAR(w.heel_strike_heel_y_m - s.foot.radius_m, slope_y, 2e-3);
   EXPECT_TRUE(w.trips.empty());
+}
+
+TEST(Walk, FootContactIsSimbodysHuntCrossleyLaw) {
+  // Simbody's compliant contact (CompliantContactSubsystem's Hertz force with
+  // Hunt-Crossley dissipation, the law of HuntCrossleyForce) for a sphere of
+  // radius r on a half-space, both of plane-strain modulus E and dissipation c:
+  // R = r, E_eff = E / 2^1.5, k = (4/3) sqrt(R) E_eff, f = k x^1.5 (1 + 1.5 c x').
+  // The foot's element with that k must give the same normal force.
+  using namespace SimTK;
+  const double r = 0.02, E = 3e6, c = 0.8, depth = 0.0015, rate = 0.3;  // m, Pa, s/m, m, m/s
+  MultibodySystem sys;
+  SimbodyMatterSubsystem matter(sys);
+  GeneralForceSubsystem forces(sys);
+  ContactTrackerSubsystem tracker(sys);
+  CompliantContactSubsystem contact(sys, tracker);
+  // Simbody's half-space occupies x > 0 of its frame: turn it so the ground is y < 0.
+  matter.Ground().updBody().addContactSurface(Transform(Rotation(-Pi / 2, ZAxis)),
+                                              ContactSurface(ContactGeometry::HalfSpace(), ContactMaterial(E, c, 0, 0, 0)));
+  Body::Rigid ball(MassProperties(1.0, Vec3(0), UnitInertia(1)));
+  ball.addContactSurface(Transform(), ContactSurface(ContactGeometry::Sphere(r), ContactMaterial(E, c, 0, 0, 0)));
+  MobilizedBody::Free body(matter.Ground(), ball);
+  biomech::TerrainParams level;
+  const biomech::TerrainProfile terrain(level);
+  biomech::ContactParams p;
+  p.stiffness_n_per_m15 = 4.0 / 3.0 * std::sqrt(r) * E / std::pow(2.0, 1.5);
+  p.dissipation_s_per_m = c;
+  p.friction = 0;
+  auto* foot = new biomech::FootContactElement(body, {{Vec3(0), r, "ball"}}, terrain, p);
+  Force::Custom(forces, foot);
+  sys.realizeTopology();
+  State s = sys.getDefaultState();
+  body.setQToFitTranslation(s, Vec3(0, r - depth, 0));
+  body.setUToFitLinearVelocity(s, Vec3(0, -rate, 0));
+  sys.realize(s, Stage::Dynamics);
+  ASSERT_EQ(contact.getNumContactForces(s), 1);
+  const double simbody = std::abs(contact.getContactForce(s, 0).getForceOnSurface2()[1][1]);
+  const double ours = foot->read(s, 0).normal_force_n;
+  std::printf("  sphere %.1f mm deep at %.1f m/s: Simbody compliant contact %.3f N, foot contact %.3f N\n", depth * 1e3,
+              rate, simbody, ours);
+  EXPECT_NEAR(ours, simbody, 1e-9 * simbody);
 }
