@@ -43,7 +43,9 @@ class TerrainProfile {
 };
 
 struct ContactParams {
-  double stiffness_n_per_m15 = 2e6;  // Hertz stiffness: f = k delta^1.5 (a 20 mm silicone-like sphere)
+  // Hertz stiffness f = k delta^1.5, k = (4/3) sqrt(r) E_eff: for the 20 mm
+  // spheres E_eff is about 1e7 Pa, a rubber sole (Walk.FootContactIsSimbodysHuntCrossleyLaw).
+  double stiffness_n_per_m15 = 2e6;
   double dissipation_s_per_m = 1.0;  // Hunt-Crossley c: f = k delta^1.5 (1 + 1.5 c delta')
   double friction = 0.8;             // Coulomb coefficient, rubber sole on floor
   double transition_m_s = 0.05;      // smooth Coulomb: mu f_n tanh(v / v_t)
