@@ -1,4 +1,4 @@
-add_library(mrknee_cli_lib STATIC scenario_yaml.cpp outputs.cpp summary.cpp compare.cpp gait_command.cpp commands.cpp)
+add_library(mrknee_cli_lib STATIC scenario_yaml.cpp outputs.cpp summary.cpp compare.cpp gait_command.cpp plot.cpp commands.cpp)
 target_include_directories(mrknee_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(mrknee_cli_lib PUBLIC MRKNEE_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
