@@ -12,6 +12,8 @@
 #include "cli/outputs.h"
 #include "cli/scenario_yaml.h"
 #include "cli/summary.h"
+#include "cli/geometry_command.h"
+#include "cli/sweep_engine.h"
 #include "cli/version.h"
 
 namespace mrknee::cli {
@@ -90,6 +92,27 @@ int main(int argc, char** argv) {
   compare->add_option("--jobs", cmp.jobs, "parallel runs (default 1)")->check(CLI::PositiveNumber);
   compare->add_flag("--quiet", cmp.quiet, "print nothing on success");
 
+  SweepOptions swp;
+  std::function<int()> geometry_action;
+  addGeometryCommand(app, geometry_action);
+
+  auto* sweep = app.add_subcommand("sweep", "run a grid, list or Monte Carlo of scenario variations (README: Sweeps)");
+  sweep->add_option("sweep", swp.sweep_file, "sweep YAML file")->required()->check(CLI::ExistingFile);
+  sweep->add_option("--jobs", swp.jobs, "parallel runs (default: the number of hardware threads)")
+      ->check(CLI::PositiveNumber);
+  sweep->add_option("--shard", swp.shard, "run only shard K of N (id % N == K-1); default from SLURM_ARRAY_TASK_*");
+  sweep->add_option("--out", swp.out_dir, "directory (default runs/sweep-<file name>)");
+  sweep->add_flag("--resume", swp.resume, "skip the conditions already in DIR/conditions/");
+  sweep->add_flag("--keep-runs", swp.keep_runs, "also write DIR/runs/<id>/ as simulate does");
+  sweep->add_flag("--no-plots", swp.no_plots, "do not write DIR/plots/");
+  sweep->add_flag("--quiet", swp.quiet, "no progress and no summary");
+
+  MergeOptions mrg;
+  auto* merge = app.add_subcommand("merge", "combine the shard directories of one sweep into one results.csv");
+  merge->add_option("dirs", mrg.dirs, "shard directories (--out of each mrknee sweep)")->required();
+  merge->add_option("--out", mrg.out_file, "file (default results.csv in the first directory's parent)");
+  merge->add_flag("--quiet", mrg.quiet, "print nothing on success");
+
   auto* gait = app.add_subcommand("gait", "the reference gaits");
   gait->require_subcommand(1);
   auto* gait_list = gait->add_subcommand("list", "the built-in gaits and the other sources");
@@ -119,6 +142,9 @@ int main(int argc, char** argv) {
   }
   if (simulate->parsed()) return simulateCommand(sim);
   if (compare->parsed()) return compareCommand(cmp);
+  if (sweep->parsed()) return sweepCommand(swp);
+  if (geometry_action) return geometry_action();
+  if (merge->parsed()) return mergeCommand(mrg);
   if (gait_list->parsed()) return gaitListCommand();
   if (gait_show->parsed()) return gaitShowCommand(gshow);
   if (gait_sines->parsed()) return gaitSinesCommand(gshow);

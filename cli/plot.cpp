@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <filesystem>
 
 #include "cli/outputs.h"
 
@@ -39,6 +40,9 @@ void plotLines(const PlotSpec& spec, const std::string& base) {
   writeFileAtomically(base + ".gp", script);
   const std::string cmd = "gnuplot " + quoted(base + ".gp") + " 2>" + quoted(base + ".gnuplot.log");
   if (std::system(cmd.c_str()) != 0) throw PlotError("gnuplot failed on " + base + ".gp (see " + base + ".gnuplot.log)");
+  std::error_code ec;  // an empty log says nothing
+  if (std::filesystem::exists(base + ".gnuplot.log") && std::filesystem::file_size(base + ".gnuplot.log", ec) == 0)
+    std::filesystem::remove(base + ".gnuplot.log", ec);
 }
 
 }  // namespace mrknee::cli

@@ -1,0 +1,168 @@
+#include "cli/sweep_engine.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "biomech/errors.h"
+#include "biomech/run.h"
+#include "cli/outputs.h"
+#include "cli/sweep_plots.h"
+#include "cli/sweep_progress.h"
+
+namespace mrknee::cli {
+
+namespace fs = std::filesystem;
+
+Shard parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      size_t used1 = 0, used2 = 0;
+      const long k = std::stol(text.substr(0, slash), &used1), n = std::stol(text.substr(slash + 1), &used2);
+      if (used1 == slash && used2 == text.size() - slash - 1 && n >= 1 && k >= 1 && k <= n)
+        return {static_cast<size_t>(k - 1), static_cast<size_t>(n)};
+    }
+  } catch (const std::exception&) {
+  }
+  throw InputError("--shard " + text + ": expected K/N with 1 <= K <= N (e.g. 2/4)");
+}
+
+std::optional<Shard> shardFromSlurm() {
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
+  if (!id || !count) return std::nullopt;
+  const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+  const char* step = std::getenv("SLURM_ARRAY_TASK_STEP");
+  const long i = std::atol(id), n = std::atol(count), lo = min ? std::atol(min) : 0, st = step ? std::max(1L, std::atol(step)) : 1;
+  const long index = (i - lo) / st;
+  if (n < 1 || index < 0 || index >= n)
+    throw InputError(fmt::format("SLURM_ARRAY_TASK_ID {} (min {}, step {}) is not a task of an array of {}", i, lo, st, n));
+  return Shard{static_cast<size_t>(index), static_cast<size_t>(n)};
+}
+
+ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario* scenario, biomech::RunResult* result) {
+  ConditionRecord c{id, "ok", "", spec.keys, spec.conditions.at(id), {}};
+  try {
+    biomech::Scenario s = conditionScenario(spec, id);
+    biomech::validate(s);
+    s = biomech::resolveDefaults(s);
+    biomech::RunResult r = biomech::run(s);
+    if (r.complete) c.metrics = sweepMetricValues(s, r);
+    else c = {id, "failed", "simulation failed " + r.failure, spec.keys, spec.conditions[id], {}};
+    if (scenario) *scenario = s;
+    if (result) *result = std::move(r);
+  } catch (const InputError& e) {
+    c.status = "invalid", c.error = e.what();
+  } catch (const std::invalid_argument& e) {  // the libraries' own checks (gait names, ...)
+    c.status = "invalid", c.error = e.what();
+  } catch (const std::exception& e) {
+    c.status = "failed", c.error = e.what();
+  }
+  return c;
+}
+
+namespace {
+std::string storedHash(const fs::path& sweep_yaml) {
+  try {
+    return YAML::LoadFile(sweep_yaml.string())["sweep_hash"].as<std::string>();
+  } catch (const YAML::Exception&) {
+    return "";
+  }
+}
+}  // namespace
+
+SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir(o.out_dir);
+  fs::create_directories(dir / "conditions");
+  // A directory is one sweep's: resuming or overwriting another's would mix them.
+  if (fs::exists(dir / "sweep.yaml") && storedHash(dir / "sweep.yaml") != spec.hash)
+    throw InputError(o.out_dir + ": holds the results of a different sweep (sweep.yaml's sweep_hash is not " + spec.hash +
+                     "); choose another --out or remove it");
+  writeFileAtomically((dir / "sweep.yaml").string(), resolvedSweepYaml(spec));
+
+  SweepSummary sum;
+  const auto done = o.resume ? readConditions(o.out_dir, spec.hash) : std::map<size_t, ConditionRecord>{};
+  std::vector<size_t> todo;
+  for (size_t id = 0; id < spec.conditions.size(); ++id) {
+    if (!o.shard.contains(id)) continue;
+    ++sum.in_shard;
+    if (done.count(id)) ++sum.skipped;
+    else todo.push_back(id);
+  }
+  const size_t limit = std::min(todo.size(), o.max_conditions);
+  SweepProgress progress(limit, o.quiet);
+  std::atomic<size_t> next{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;  // a failure to write a file stops the sweep (a failing condition does not)
+  auto worker = [&] {
+    try {
+      for (size_t i; (i = next++) < limit;) {
+        biomech::Scenario s;
+        biomech::RunResult r;
+        const ConditionRecord c = runCondition(spec, todo[i], &s, &r);
+        if (o.keep_runs && c.status != "invalid")
+          writeRunDirectory((dir / "runs" / std::to_string(c.id)).string(), s, r, "");
+        writeFileAtomically(conditionPath(o.out_dir, c.id), conditionJson(c, spec.hash).dump(2) + "\n");
+        progress.conditionDone(c.status == "ok");
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      next = limit;
+    }
+  };
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int j = 1; j < std::min<int>(jobs, static_cast<int>(std::max<size_t>(limit, 1))); ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.finish();
+  if (error) std::rethrow_exception(error);
+  sum.ran = limit;
+
+  // The table from the files alone: the same however the work was scheduled or interrupted.
+  std::map<size_t, ConditionRecord> rows;
+  for (auto& [id, c] : readConditions(o.out_dir, spec.hash))
+    if (id < spec.conditions.size() && o.shard.contains(id)) rows.emplace(id, std::move(c));
+  writeFileAtomically((dir / "results.csv").string(), resultsCsv(spec.keys, rows));
+  for (const auto& [id, c] : rows) (c.status == "ok" ? sum.ok : c.status == "failed" ? sum.failed : sum.invalid)++;
+  if (o.plots) {
+    const std::string warning = writeSweepPlots((dir / "plots").string(), spec.keys, rows);
+    if (!warning.empty() && !o.quiet) std::cerr << "mrknee: warning: " << warning << "\n";
+  }
+  sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return sum;
+}
+
+int sweepCommand(const SweepOptions& o) {
+  try {
+    const SweepSpec spec = loadSweep(o.sweep_file);
+    SweepRunOptions r;
+    r.out_dir = o.out_dir.empty() ? "runs/sweep-" + fs::path(o.sweep_file).stem().string() : o.out_dir;
+    r.jobs = o.jobs;
+    r.shard = !o.shard.empty() ? parseShard(o.shard) : shardFromSlurm().value_or(Shard{});
+    r.resume = o.resume, r.keep_runs = o.keep_runs, r.quiet = o.quiet, r.plots = !o.no_plots;
+    const SweepSummary s = runSweep(spec, r);
+    if (!o.quiet)
+      std::cout << fmt::format("{} conditions (shard {}/{}): {} ok, {} failed, {} invalid; {} run, {} resumed, {:.1f} s\n"
+                               "  files in {}\n",
+                               s.in_shard, r.shard.index + 1, r.shard.count, s.ok, s.failed, s.invalid, s.ran,
+                               s.skipped, s.wall_s, r.out_dir);
+    return s.failed + s.invalid > 0 ? 3 : 0;
+  } catch (const InputError& e) {
+    std::cerr << "mrknee: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace mrknee::cli

@@ -1,0 +1,332 @@
+#include "cli/sweep_spec.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "biomech/errors.h"
+#include "cli/scenario_yaml.h"
+#include "cli/sweep_random.h"
+#include "cli/version.h"
+
+namespace mrknee::cli {
+
+using biomech::KeyDef;
+using biomech::KeyKind;
+using biomech::KeyValue;
+
+namespace {
+
+struct Ctx {
+  std::string origin;
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
+    throw InputError(origin + ":" + std::to_string(n.Mark().line + 1) + ": " + what);
+  }
+};
+
+const KeyDef& knownKey(const Ctx& c, const YAML::Node& name) {
+  const std::string key = name.as<std::string>();
+  if (const KeyDef* def = biomech::findKey(key)) return *def;
+  const std::string hint = biomech::closestKey(key);
+  c.fail(name, "key " + key + ": unknown key" + (hint.empty() ? "" : " (did you mean " + hint + "?)"));
+}
+
+KeyValue checked(const Ctx& c, const KeyDef& def, const YAML::Node& at, KeyValue v) {
+  const std::string bad = biomech::checkValue(def, v);
+  if (!bad.empty()) c.fail(at, "key " + def.key + ": " + bad);
+  return v;
+}
+
+// A YAML value as the key's kind, checked against its range.
+KeyValue convert(const Ctx& c, const KeyDef& def, const YAML::Node& n) {
+  try {
+    if (def.kind == KeyKind::Vec2 && n.IsSequence()) return checked(c, def, n, n.as<std::vector<double>>());
+    if (n.IsScalar()) switch (def.kind) {
+        case KeyKind::Real: return checked(c, def, n, n.as<double>());
+        case KeyKind::Int: return checked(c, def, n, n.as<long long>());
+        case KeyKind::Bool: return checked(c, def, n, n.as<bool>());
+        case KeyKind::Text: return checked(c, def, n, n.as<std::string>());
+        case KeyKind::Vec2: break;
+      }
+  } catch (const YAML::Exception&) {
+  }
+  const char* expected[] = {"a number", "an integer", "true or false", "a word", "a list [x, y]"};
+  c.fail(n, "key " + def.key + ": expected " + expected[static_cast<int>(def.kind)] + ", found " +
+                (n.IsScalar() ? "'" + n.Scalar() + "'" : n.IsSequence() ? "a list" : "a section"));
+}
+
+// from + i * step carries binary noise (0.8 + 0.4 = 1.2000000000000002); 12
+// significant digits give the decimal the user meant.
+double snapped(double x) { return std::stod(fmt::format("{:.12g}", x)); }
+
+// A number for a numeric key (ranges and draws), as the key's kind.
+KeyValue numeric(const Ctx& c, const KeyDef& def, const YAML::Node& at, double x) {
+  if (def.kind == KeyKind::Real) return x;
+  if (def.kind == KeyKind::Int) return static_cast<long long>(std::llround(x));
+  c.fail(at, "key " + def.key + ": from/to and distributions need a numeric key");
+}
+
+double number(const Ctx& c, const YAML::Node& n, const std::string& what) {
+  try {
+    if (n && n.IsScalar()) return n.as<double>();
+  } catch (const YAML::Exception&) {
+  }
+  c.fail(n ? n : YAML::Node(), what + ": expected a number");
+}
+
+// The `set` section: nested sections or dotted keys, like a scenario file.
+void applySetNode(const Ctx& c, biomech::Scenario& s, const YAML::Node& node, const std::string& prefix) {
+  for (const auto& kv : node) {
+    const std::string key = prefix + kv.first.as<std::string>();
+    const KeyDef* def = biomech::findKey(key);
+    if (!def && kv.second.IsMap()) {
+      applySetNode(c, s, kv.second, key + ".");
+      continue;
+    }
+    if (!def) {
+      const std::string hint = biomech::closestKey(key);
+      c.fail(kv.first, "key " + key + ": unknown key" + (hint.empty() ? "" : " (did you mean " + hint + "?)"));
+    }
+    def->set(s, convert(c, *def, kv.second));
+  }
+}
+
+std::vector<KeyValue> gridValues(const Ctx& c, const KeyDef& def, const YAML::Node& n) {
+  std::vector<KeyValue> out;
+  if (n.IsSequence()) {
+    for (const auto& v : n) out.push_back(convert(c, def, v));
+  } else if (n.IsMap() && n["from"] && n["to"] && (n["step"] || n["count"])) {
+    const double a = number(c, n["from"], "from"), b = number(c, n["to"], "to");
+    if (n["step"]) {
+      const double step = number(c, n["step"], "step");
+      if (!(step > 0) || b < a) c.fail(n, "key " + def.key + ": needs from <= to and step > 0");
+      // Each value from its index, not by accumulating, so 0.1 steps do not drift;
+      // the tolerance keeps `to` when (to - from) / step is a whole number.
+      const auto n_steps = static_cast<long long>(std::floor((b - a) / step + 1e-9));
+      for (long long i = 0; i <= n_steps; ++i) out.push_back(checked(c, def, n, numeric(c, def, n, snapped(a + i * step))));
+    } else {
+      const double count = number(c, n["count"], "count");
+      if (count < 1 || count != std::floor(count)) c.fail(n, "key " + def.key + ": count must be a whole number >= 1");
+      for (long long i = 0; i < count; ++i)
+        out.push_back(checked(c, def, n, numeric(c, def, n, count == 1 ? a : snapped(a + (b - a) * i / (count - 1)))));
+    }
+  } else {
+    c.fail(n, "key " + def.key + ": expected a list of values or {from, to, step} or {from, to, count}");
+  }
+  if (out.empty()) c.fail(n, "key " + def.key + ": no values");
+  return out;
+}
+
+void expandGrid(const Ctx& c, SweepSpec& s, const YAML::Node& grid) {
+  if (!grid.IsMap() || grid.size() == 0) c.fail(grid, "grid: expected a map of key: values");
+  std::vector<std::vector<KeyValue>> axes;
+  for (const auto& kv : grid) {
+    const KeyDef& def = knownKey(c, kv.first);
+    s.keys.push_back(def.key);
+    axes.push_back(gridValues(c, def, kv.second));
+  }
+  size_t total = 1;
+  for (const auto& a : axes) total *= a.size();
+  // Mixed radix with the last key fastest: the first key is the slowest.
+  for (size_t id = 0; id < total; ++id) {
+    std::vector<KeyValue> row(axes.size());
+    size_t rest = id;
+    for (size_t k = axes.size(); k-- > 0;) {
+      row[k] = axes[k][rest % axes[k].size()];
+      rest /= axes[k].size();
+    }
+    s.conditions.push_back(std::move(row));
+  }
+}
+
+void expandList(const Ctx& c, SweepSpec& s, const YAML::Node& list) {
+  if (!list.IsSequence() || list.size() == 0) c.fail(list, "list: expected a list of maps key: value");
+  for (const auto& row : list) {
+    if (!row.IsMap()) c.fail(row, "list: each row is a map key: value");
+    for (const auto& kv : row) {
+      const KeyDef& def = knownKey(c, kv.first);
+      if (std::find(s.keys.begin(), s.keys.end(), def.key) == s.keys.end()) s.keys.push_back(def.key);
+    }
+  }
+  for (const auto& row : list) {
+    std::vector<KeyValue> values;
+    // A key a row leaves out keeps the base scenario's value.
+    for (const auto& key : s.keys) values.push_back(biomech::findKey(key)->get(s.base));
+    for (const auto& kv : row) {
+      const KeyDef& def = knownKey(c, kv.first);
+      const auto k = std::find(s.keys.begin(), s.keys.end(), def.key) - s.keys.begin();
+      values[k] = convert(c, def, kv.second);
+    }
+    s.conditions.push_back(std::move(values));
+  }
+}
+
+struct Draw {
+  const KeyDef* def;
+  enum { Uniform, Normal, Choice } kind;
+  double a = 0, b = 0;
+  std::vector<KeyValue> choices;
+  YAML::Node at;
+};
+
+Draw parseDraw(const Ctx& c, const KeyDef& def, const YAML::Node& n) {
+  if (!n.IsMap() || n.size() != 1) c.fail(n, "key " + def.key + ": expected one of {uniform: [a, b]}, {normal: [mean, sd]}, {choice: [...]}");
+  const std::string dist = n.begin()->first.as<std::string>();
+  const YAML::Node args = n.begin()->second;
+  Draw d{&def, Draw::Choice, 0, 0, {}, n};
+  if (dist == "choice") {
+    if (!args.IsSequence() || args.size() == 0) c.fail(args, "key " + def.key + ": choice: expected a list of values");
+    for (const auto& v : args) d.choices.push_back(convert(c, def, v));
+    return d;
+  }
+  if (dist != "uniform" && dist != "normal") c.fail(n, "key " + def.key + ": unknown distribution " + dist + " (uniform, normal, choice)");
+  if (!args.IsSequence() || args.size() != 2) c.fail(args, "key " + def.key + ": " + dist + ": expected [a, b]");
+  d.kind = dist == "uniform" ? Draw::Uniform : Draw::Normal;
+  d.a = number(c, args[0], dist);
+  d.b = number(c, args[1], dist);
+  if (d.kind == Draw::Uniform) {
+    if (d.b < d.a) c.fail(args, "key " + def.key + ": uniform: needs a <= b");
+    checked(c, def, args, numeric(c, def, args, d.a));  // both ends in range: every draw is
+    checked(c, def, args, numeric(c, def, args, d.b));
+  } else {
+    numeric(c, def, args, d.a);
+    if (d.b < 0) c.fail(args, "key " + def.key + ": normal: needs sd >= 0");
+  }
+  return d;
+}
+
+void expandRandom(const Ctx& c, SweepSpec& s, const YAML::Node& r) {
+  if (!r.IsMap() || !r["count"] || !r["keys"] || !r["keys"].IsMap())
+    c.fail(r, "random: expected {seed: S, count: N, keys: {key: distribution, ...}}");
+  for (const auto& kv : r) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "seed" && k != "count" && k != "keys") c.fail(kv.first, "random: unknown entry " + k + " (seed, count, keys)");
+  }
+  std::uint64_t seed = 1, count = 0;
+  try {
+    if (r["seed"]) seed = r["seed"].as<std::uint64_t>();
+    count = r["count"].as<std::uint64_t>();
+  } catch (const YAML::Exception&) {
+    c.fail(r, "random: seed and count must be whole numbers >= 0");
+  }
+  if (count == 0) c.fail(r["count"], "random: count must be >= 1");
+  std::vector<Draw> draws;
+  for (const auto& kv : r["keys"]) {
+    draws.push_back(parseDraw(c, knownKey(c, kv.first), kv.second));
+    s.keys.push_back(draws.back().def->key);
+  }
+  for (std::uint64_t id = 0; id < count; ++id) {
+    auto g = conditionRng(seed, id);
+    std::vector<KeyValue> row;
+    for (const auto& d : draws) {
+      if (d.kind == Draw::Choice) row.push_back(d.choices[drawChoice(g, d.choices.size())]);
+      else row.push_back(numeric(c, *d.def, d.at, d.kind == Draw::Uniform ? drawUniform(g, d.a, d.b) : drawNormal(g, d.a, d.b)));
+    }
+    s.conditions.push_back(std::move(row));
+  }
+}
+
+// Full precision, so the hash tells apart values formatValue would print alike.
+std::string exactText(const KeyValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) return fmt::format("{}", *d);
+  if (const auto* xs = std::get_if<std::vector<double>>(&v)) {
+    std::string t = "[";
+    for (double x : *xs) t += fmt::format("{},", x);
+    return t + "]";
+  }
+  return biomech::formatValue(v);
+}
+
+std::string fnv1a(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char ch : text) h = (h ^ ch) * 0x100000001b3ULL;
+  return fmt::format("{:016x}", h);
+}
+
+}  // namespace
+
+SweepSpec parseSweep(const std::string& text, const std::string& origin, const std::string& base_dir) {
+  const Ctx c{origin};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) c.fail(root, "a sweep file is a map with base, set and one of grid, list, random");
+  SweepSpec s;
+  s.file = origin;
+  int modes = 0;
+  for (const auto& kv : root) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "grid" || k == "list" || k == "random") {
+      s.mode = k;
+      ++modes;
+    } else if (k != "base" && k != "set") {
+      c.fail(kv.first, "unknown entry " + k + " (base, set, grid, list, random)");
+    }
+  }
+  if (modes != 1) c.fail(root, "a sweep has exactly one of grid, list, random");
+  if (root["base"]) {
+    const auto p = std::filesystem::path(base_dir) / root["base"].as<std::string>();
+    s.base = loadScenario(p.lexically_normal().string());
+  }
+  if (root["set"]) {
+    if (!root["set"].IsMap()) c.fail(root["set"], "set: expected a map of key: value");
+    applySetNode(c, s.base, root["set"], "");
+  }
+  if (s.mode == "grid") expandGrid(c, s, root["grid"]);
+  else if (s.mode == "list") expandList(c, s, root["list"]);
+  else expandRandom(c, s, root["random"]);
+
+  // fmt::join is avoided: with fmt 9 it trips GCC's -Wstringop-overflow.
+  std::string canon = "mrknee sweep 1\n" + scenarioToYaml(s.base) + "keys:";
+  for (const auto& k : s.keys) canon += " " + k;
+  canon += "\n";
+  for (const auto& row : s.conditions) {
+    for (const auto& v : row) canon += exactText(v) + ";";
+    canon += "\n";
+  }
+  s.hash = fnv1a(canon);
+  return s;
+}
+
+SweepSpec loadSweep(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read the sweep file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseSweep(text.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+biomech::Scenario conditionScenario(const SweepSpec& spec, size_t id) {
+  biomech::Scenario s = spec.base;
+  for (size_t k = 0; k < spec.keys.size(); ++k) {
+    const KeyDef& def = *biomech::findKey(spec.keys[k]);
+    const std::string bad = biomech::checkValue(def, spec.conditions.at(id)[k]);
+    if (!bad.empty()) throw InputError("key " + def.key + ": " + bad);
+    def.set(s, spec.conditions[id][k]);
+  }
+  return s;
+}
+
+std::string resolvedSweepYaml(const SweepSpec& spec) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "mrknee_version" << YAML::Value << kVersion;
+  out << YAML::Key << "sweep_file" << YAML::Value << spec.file;
+  out << YAML::Key << "sweep_hash" << YAML::Value << spec.hash;
+  out << YAML::Key << "mode" << YAML::Value << spec.mode;
+  out << YAML::Key << "conditions" << YAML::Value << spec.conditions.size();
+  out << YAML::Key << "keys" << YAML::Value << YAML::Flow << spec.keys;
+  out << YAML::Key << "base" << YAML::Value << YAML::Load(scenarioToYaml(spec.base));
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace mrknee::cli

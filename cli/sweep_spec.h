@@ -1,0 +1,38 @@
+// Sweep files (`mrknee sweep`): a base scenario, overrides, and one of grid,
+// list or random, expanded into numbered conditions. Every swept key and value
+// is checked against the scenario key table here, before anything runs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "biomech/scenario.h"
+#include "biomech/scenario_keys.h"
+
+namespace mrknee::cli {
+
+struct SweepSpec {
+  std::string file;               // the sweep file, as given ("" for text)
+  std::string mode;               // grid | list | random
+  biomech::Scenario base;         // the base scenario with the sweep's `set` applied
+  std::vector<std::string> keys;  // the swept keys, in the file's order
+  // conditions[id][k] is keys[k]'s value in condition id (in the key's unit).
+  std::vector<std::vector<biomech::KeyValue>> conditions;
+  // FNV-1a of the resolved base, the keys and every condition's values: two
+  // shard directories hold parts of the same sweep exactly when these agree.
+  std::string hash;
+};
+
+// Throws InputError naming file:line and key (with a did-you-mean for unknown
+// keys) for anything wrong; the base path is relative to the sweep file.
+SweepSpec loadSweep(const std::string& path);
+SweepSpec parseSweep(const std::string& text, const std::string& origin, const std::string& base_dir);
+
+// Condition id's scenario (not yet validated). Throws InputError when a random
+// draw falls outside its key's range: that condition alone is then invalid.
+biomech::Scenario conditionScenario(const SweepSpec& spec, size_t id);
+
+// DIR/sweep.yaml: the hash, the count, the keys and the resolved base scenario.
+std::string resolvedSweepYaml(const SweepSpec& spec);
+
+}  // namespace mrknee::cli
