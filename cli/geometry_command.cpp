@@ -67,6 +67,8 @@ std::string curvesCsv(const std::vector<geometry::VariantReport>& rs) {
       row(r.name, "gait_pct", c.gait_pct, "damper_rate_mm_s", c.rate_m_s * 1e3);
       row(r.name, "gait_pct", c.gait_pct, "braking_torque_0A_Nm", c.braking0_nm);
       row(r.name, "gait_pct", c.gait_pct, "braking_torque_imax_Nm", c.braking_imax_nm);
+      row(r.name, "knee_deg", c.knee_deg, "braking_torque_0A_Nm", c.braking0_nm);
+      row(r.name, "knee_deg", c.knee_deg, "braking_torque_imax_Nm", c.braking_imax_nm);
     }
     for (const auto& a : r.arm) {
       row(r.name, "knee_deg", a.knee_deg, "moment_arm_mm", a.moment_arm_m * 1e3);
@@ -94,8 +96,12 @@ void plots(const std::vector<geometry::VariantReport>& rs, const fs::path& dir) 
   PlotSpec arm{"Moment arm of the damper about the knee", "knee flexion (deg)", "moment arm (mm)", {}};
   PlotSpec len{"Damper length over the gait cycle", "gait cycle (%)", "damper length (mm)", {}};
   PlotSpec brk{"Braking torque at the gait's damper velocities", "gait cycle (%)", "braking torque (N m)", {}};
+  // The same against knee angle (the view): each curve loops, flexing then extending.
+  PlotSpec brk_knee{"Braking torque against knee angle, at the gait's damper velocities", "knee flexion (deg)",
+                    "braking torque (N m)", {}};
   for (const auto& r : rs) {
     PlotSeries a{r.name, {}, {}}, l{r.name, {}, {}}, b0{r.name + " 0 A", {}, {}}, bi{r.name + " Imax", {}, {}};
+    PlotSeries k0{r.name + " 0 A", {}, {}}, ki{r.name + " Imax", {}, {}};
     for (const auto& p : r.arm) {
       a.x.push_back(p.knee_deg);
       a.y.push_back(p.moment_arm_m * 1e3);
@@ -107,7 +113,13 @@ void plots(const std::vector<geometry::VariantReport>& rs, const fs::path& dir) 
       b0.y.push_back(c.braking0_nm);
       bi.x.push_back(c.gait_pct);
       bi.y.push_back(c.braking_imax_nm);
+      k0.x.push_back(c.knee_deg);
+      k0.y.push_back(c.braking0_nm);
+      ki.x.push_back(c.knee_deg);
+      ki.y.push_back(c.braking_imax_nm);
     }
+    brk_knee.series.push_back(k0);
+    brk_knee.series.push_back(ki);
     arm.series.push_back(a);
     len.series.push_back(l);
     brk.series.push_back(b0);
@@ -116,6 +128,7 @@ void plots(const std::vector<geometry::VariantReport>& rs, const fs::path& dir) 
   plotLines(arm, (dir / "moment_arm").string());
   plotLines(len, (dir / "damper_length").string());
   plotLines(brk, (dir / "braking_torque").string());
+  plotLines(brk_knee, (dir / "braking_torque_vs_knee").string());
 }
 }  // namespace
 
