@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 
 #include "biomech/biomech.h"
@@ -38,12 +39,15 @@ int simulateCommand(const SimulateOptions& o) {
     std::string warning;
     s = biomech::resolveDefaults(s, &warning);
     if (!warning.empty()) std::cerr << "mrknee: warning: " << warning << "\n";
-    dir = o.out_dir.empty() ? "runs/" + s.name : o.out_dir;
+    dir = o.out_dir.empty() ? freshRunDirectory("runs/" + s.name) : o.out_dir;
+    // Refused before the run, so nobody waits for a result that cannot be written.
+    if (!o.out_dir.empty() && !o.force && std::filesystem::exists(dir))
+      throw InputError("--out " + dir + ": exists; nothing was overwritten (use --force to replace it)");
     const std::string start = utcNow();
     r = biomech::run(s);
-    writeRunDirectory(dir, s, r, start);
+    writeRunDirectory(dir, s, r, start, o.force);
   } catch (const InputError& e) {
-    std::cerr << "mrknee: " << e.what() << "\n";
+    std::cerr << "mrknee: " << locateKeyError(o.scenario_file, e.what()) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {  // from the libraries' own checks (gait names, ...)
     std::cerr << "mrknee: " << (o.scenario_file.empty() ? "scenario" : o.scenario_file) << ": " << e.what() << "\n";
@@ -70,7 +74,21 @@ int scenarioKeysCommand() {
   return 0;
 }
 
+int run(int argc, char** argv);
+
 int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const InputError& e) {
+    std::cerr << "mrknee: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {  // I/O and the unforeseen: a message, not a crash
+    std::cerr << "mrknee: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int run(int argc, char** argv) {
   CLI::App app{"mrknee: a simulator of magnetorheological prosthetic knees"};
   app.set_version_flag("--version", kVersion);
   app.require_subcommand(1);
@@ -79,7 +97,8 @@ int main(int argc, char** argv) {
   auto* simulate = app.add_subcommand("simulate", "run a scenario (default: the seed's bench test) and print its metrics");
   simulate->add_option("scenario", sim.scenario_file, "scenario YAML file")->check(CLI::ExistingFile);
   simulate->add_option("--set", sim.sets, "override a key: --set controller.rate_hz=200 (repeatable)");
-  simulate->add_option("--out", sim.out_dir, "run directory (default runs/<scenario name>)");
+  simulate->add_option("--out", sim.out_dir, "run directory (default runs/<scenario name>, numbered if it exists)");
+  simulate->add_flag("--force", sim.force, "replace an existing --out directory");
   simulate->add_flag("--quiet", sim.quiet, "print nothing on success");
 
   CompareOptions cmp;
@@ -91,6 +110,7 @@ int main(int argc, char** argv) {
   compare->add_option("--out", cmp.out_dir, "directory (default runs/compare-<scenario name>)");
   compare->add_option("--jobs", cmp.jobs, "parallel runs (default 1)")->check(CLI::PositiveNumber);
   compare->add_flag("--quiet", cmp.quiet, "print nothing on success");
+  compare->add_flag("--force", cmp.force, "replace an existing --out directory");
 
   SweepOptions swp;
   std::function<int()> geometry_action;

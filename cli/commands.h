@@ -9,7 +9,8 @@ namespace mrknee::cli {
 struct SimulateOptions {
   std::string scenario_file;  // "" = the built-in default scenario
   std::vector<std::string> sets;
-  std::string out_dir;        // "" = runs/<scenario name>
+  std::string out_dir;        // "" = runs/<scenario name>, or -2, -3, ... if that exists
+  bool force = false;         // replace an existing --out directory
   bool quiet = false;
 };
 

@@ -78,7 +78,9 @@ int compareCommand(const CompareOptions& o) {
   try {
     biomech::Scenario base = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
     for (const auto& set : o.sets) applySet(base, set);
-    dir = o.out_dir.empty() ? "runs/compare-" + base.name : o.out_dir;
+    dir = o.out_dir.empty() ? freshRunDirectory("runs/compare-" + base.name) : o.out_dir;
+    if (!o.out_dir.empty() && !o.force && std::filesystem::exists(dir))
+      throw InputError("--out " + dir + ": exists; nothing was overwritten (use --force to replace it)");
     for (const auto& c : o.controllers) {
       biomech::Scenario s = base;
       applySet(s, "controller.type=" + c);
@@ -102,7 +104,8 @@ int compareCommand(const CompareOptions& o) {
 
   std::filesystem::create_directories(dir);
   for (size_t i = 0; i < rows.size(); ++i)
-    writeRunDirectory((std::filesystem::path(dir) / rows[i].controller).string(), scenarios[i], rows[i].result, "");
+    writeRunDirectory((std::filesystem::path(dir) / rows[i].controller).string(), scenarios[i], rows[i].result, "",
+                      o.force);
   writeFileAtomically((std::filesystem::path(dir) / "compare.csv").string(), compareCsv(rows));
   if (!o.quiet) std::cout << compareTable(rows) << "  files in " << dir << "\n";
   for (const auto& r : rows)

@@ -15,6 +15,7 @@ struct CompareOptions {
   std::vector<std::string> controllers{"sosmc", "smc", "pd", "pd-ct", "fsm"};
   std::string out_dir;  // "" = runs/compare-<scenario name>
   int jobs = 1;
+  bool force = false;  // replace an existing --out directory
   bool quiet = false;
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "cli/scenario_yaml.h"
@@ -132,14 +133,41 @@ std::string runJson(const biomech::RunResult& r, const std::string& start_time_u
 }
 
 void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const biomech::RunResult& r,
-                       const std::string& start_time_utc) {
-  fs::create_directories(dir);
-  const fs::path d(dir);
-  writeFileAtomically((d / "scenario.yaml").string(), scenarioToYaml(s));
-  writeFileAtomically((d / "timeseries.csv").string(), timeseriesCsv(r));
-  writeFileAtomically((d / "motion.mot").string(), motionMot(r));
-  writeFileAtomically((d / "metrics.json").string(), metricsJson(s, r));
-  writeFileAtomically((d / "run.json").string(), runJson(r, start_time_utc));
+                       const std::string& start_time_utc, bool overwrite) {
+  // The files go to a hidden sibling first and the directory is renamed into
+  // place: a killed run leaves the old directory or the new one, never a mix.
+  const fs::path d = fs::path(dir).lexically_normal();
+  const fs::path parent = d.has_parent_path() ? d.parent_path() : fs::path(".");
+  fs::create_directories(parent);
+  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(std::hash<std::string>{}(dir) % 100000);
+  const fs::path tmp = parent / ("." + d.filename().string() + ".tmp-" + tag);
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  writeFileAtomically((tmp / "scenario.yaml").string(), scenarioToYaml(s));
+  writeFileAtomically((tmp / "timeseries.csv").string(), timeseriesCsv(r));
+  writeFileAtomically((tmp / "motion.mot").string(), motionMot(r));
+  writeFileAtomically((tmp / "metrics.json").string(), metricsJson(s, r));
+  writeFileAtomically((tmp / "run.json").string(), runJson(r, start_time_utc));
+  if (fs::exists(d)) {
+    if (!overwrite) {
+      fs::remove_all(tmp);
+      throw std::runtime_error(dir + " exists; nothing was overwritten (use --force)");
+    }
+    const fs::path old = parent / ("." + d.filename().string() + ".old-" + tag);
+    fs::rename(d, old);
+    fs::rename(tmp, d);
+    fs::remove_all(old);
+  } else {
+    fs::rename(tmp, d);
+  }
+}
+
+std::string freshRunDirectory(const std::string& base) {
+  if (!fs::exists(base)) return base;
+  for (int i = 2;; ++i) {
+    const std::string candidate = base + "-" + std::to_string(i);
+    if (!fs::exists(candidate)) return candidate;
+  }
 }
 
 }  // namespace mrknee::cli

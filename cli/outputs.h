@@ -15,8 +15,12 @@ std::string motionMot(const biomech::RunResult& r);
 std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r);
 std::string runJson(const biomech::RunResult& r, const std::string& start_time_utc);
 
-// Writes every file of the run into dir (created if needed).
+// Writes every file of the run as the directory dir, all at once (a hidden
+// sibling renamed into place). An existing dir is replaced only when overwrite
+// is set; otherwise std::runtime_error and nothing changes.
 void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const biomech::RunResult& r,
-                       const std::string& start_time_utc);
+                       const std::string& start_time_utc, bool overwrite = false);
+// base, or base-2, base-3, ...: the first that does not exist (default run directories).
+std::string freshRunDirectory(const std::string& base);
 
 }  // namespace mrknee::cli

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -107,6 +108,37 @@ void applyYaml(biomech::Scenario& s, const std::string& text, const std::string&
   if (root.IsNull()) return;
   if (!root.IsMap()) throw InputError(where(origin, root.Mark()) + ": a scenario is a map of keys");
   applyNode(s, root, "", origin);
+}
+
+std::string keyLocation(const std::string& path, const std::string& key) {
+  if (path.empty()) return "";
+  try {
+    YAML::Node node = YAML::LoadFile(path);
+    // Either nested sections or a dotted key at any level.
+    std::function<std::string(const YAML::Node&, const std::string&)> find = [&](const YAML::Node& n,
+                                                                                  const std::string& rest) {
+      if (!n.IsMap()) return std::string();
+      for (const auto& kv : n) {
+        const std::string k = kv.first.as<std::string>();
+        if (k == rest) return where(path, kv.first.Mark()) + ": ";
+        if (rest.compare(0, k.size() + 1, k + ".") == 0) {
+          const std::string found = find(kv.second, rest.substr(k.size() + 1));
+          if (!found.empty()) return found;
+        }
+      }
+      return std::string();
+    };
+    return find(node, key);
+  } catch (const YAML::Exception&) {
+    return "";
+  }
+}
+
+std::string locateKeyError(const std::string& path, const std::string& message) {
+  if (message.rfind("key ", 0) != 0) return message;
+  const std::string key = message.substr(4, message.find(':') - 4);
+  const std::string at = keyLocation(path, key);
+  return (at.empty() ? (path.empty() ? "" : path + ": ") : at) + message;
 }
 
 biomech::Scenario loadScenario(const std::string& path) {

@@ -1,0 +1,141 @@
+// A catalogue of bad scenarios and files: each must exit with its status, say
+// the words a user needs (file, line, key, what was expected) and write nothing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+struct BadCase {
+  const char* name;
+  const char* file;      // written to bad.yaml (or the gait file) when not empty
+  const char* args;      // after `mrknee`, with {f} for the file and {g} for the gait file
+  int status;
+  std::vector<const char*> words;
+  const char* gait = "";  // the contents of a gait file, when the case needs one
+  const char* gait_name = "gait.csv";
+};
+
+const char* kGaitHeader = "gait_percent,thigh_sagittal_deg,knee_flexion_deg\n";
+
+std::string rows(int n, bool nan_at_5 = false, bool backwards = false) {
+  std::string s = kGaitHeader;
+  for (int i = 0; i < n; ++i) {
+    const double p = backwards && i == 7 ? 2.0 : 100.0 * i / (n - 1);
+    s += std::to_string(p) + "," + (nan_at_5 && i == 5 ? std::string("nan") : std::to_string(10.0 * i / n)) + "," +
+         std::to_string(30.0 * i / n) + "\n";
+  }
+  return s;
+}
+const std::string kNanGait = rows(30, true), kBackwardsGait = rows(30, false, true), kShortGait = rows(5);
+
+const std::vector<BadCase> kCases = {
+    {"unknown key", "sim:\n  cycels: 2\n", "simulate {f}", 2, {"bad.yaml:2", "sim.cycels", "did you mean sim.cycles"}},
+    {"unknown section", "simm:\n  cycles: 2\n", "simulate {f}", 2, {"bad.yaml:2", "unknown key"}},
+    {"integer expected", "sim:\n  cycles: two\n", "simulate {f}", 2, {"bad.yaml:2", "sim.cycles", "expected an integer", "'two'"}},
+    {"negative mass", "shank:\n  mass_kg: -1\n", "simulate {f}", 2, {"bad.yaml:2", "shank.mass_kg", "expected a number in"}},
+    {"zero length", "thigh:\n  length_mm: 0\n", "simulate {f}", 2, {"bad.yaml:2", "thigh.length_mm"}},
+    {"zero inertia", "shank:\n  inertia_kgm2: 0\n", "simulate {f}", 2, {"bad.yaml:2", "shank.inertia_kgm2"}},
+    {"CB not shorter than CD", "linkage:\n  l_cb_mm: 250\n", "simulate {f}", 2, {"bad.yaml:2", "linkage.l_cb_mm", "shorter"}},
+    {"zero Imax", "damper:\n  i_max_a: 0\n", "simulate {f}", 2, {"bad.yaml:2", "damper.i_max_a"}},
+    {"zero tau", "damper:\n  tau_s: 0\n", "simulate {f}", 2, {"bad.yaml:2", "damper.tau_s"}},
+    {"rate too low for the cycle", "controller:\n  rate_hz: 5\n", "simulate {f}", 2, {"bad.yaml:2", "controller.rate_hz", "fewer than 10"}},
+    {"rate above range", "controller:\n  rate_hz: 1e7\n", "simulate {f}", 2, {"bad.yaml:2", "controller.rate_hz", "expected a number in"}},
+    {"unknown controller", "controller:\n  type: lqr\n", "simulate {f}", 2, {"bad.yaml:2", "controller.type", "expected one of", "lqr"}},
+    {"eval beyond cycles", "sim:\n  cycles: 2\n  eval_cycles: 3\n", "simulate {f}", 2, {"bad.yaml:3", "sim.eval_cycles", "cannot exceed"}},
+    {"initial current above Imax", "damper:\n  initial_current_a: 3\n", "simulate {f}", 2, {"bad.yaml:2", "initial_current_a"}},
+    {"constant current above Imax", "controller:\n  type: constant\n  constant:\n    current_a: 5\n", "simulate {f}", 2,
+     {"bad.yaml:4", "controller.constant.current_a", "must not exceed"}},
+    {"stroke limits reversed", "damper:\n  length_min_mm: 240\n", "simulate {f}", 2, {"bad.yaml:2", "damper.length_min_mm", "below"}},
+    {"unknown gait", "gait:\n  source: nope\n", "simulate {f}", 2, {"bad.yaml:2", "gait.source", "camargo2021-normal"}},
+    {"gait speed outside the data", "gait:\n  source: library\n  speed_mps: 3\n", "simulate {f}", 2, {"gait.source", "outside"}},
+    {"not YAML", "sim: [\n", "simulate {f}", 2, {"bad.yaml", "not valid YAML"}},
+    {"not a map", "- 1\n- 2\n", "simulate {f}", 2, {"bad.yaml:1", "a scenario is a map"}},
+    {"ideal actuator without a torque law", "controller:\n  type: fsm\n  actuator: ideal-torque\n", "simulate {f}", 2,
+     {"bad.yaml:3", "controller.actuator", "torque law"}},
+    {"station of three numbers", "linkage:\n  b_mm: [1, 2, 3]\n", "simulate {f}", 2, {"bad.yaml:2", "linkage.b_mm", "[x, y]"}},
+    {"bool expected", "damper:\n  enabled: maybe\n", "simulate {f}", 2, {"bad.yaml:2", "damper.enabled", "true or false"}},
+    {"end stops reversed", "knee:\n  extension_stop_deg: 20\n  flexion_stop_deg: 15\n", "simulate {f}", 2,
+     {"bad.yaml:2", "knee.extension_stop_deg", "below"}},
+    {"delay too long", "sensor:\n  delay_samples: 100\n", "simulate {f}", 2, {"bad.yaml:2", "sensor.delay_samples"}},
+    {"cycle too short", "gait:\n  cycle_s: 0.1\n", "simulate {f}", 2, {"bad.yaml:2", "gait.cycle_s", "0.2"}},
+    {"missing scenario file", "", "simulate /nonexistent/scenario.yaml", 2, {"/nonexistent/scenario.yaml"}},
+    {"--set without =", "", "simulate --set sim.cycles", 2, {"key=value"}},
+    {"--set unknown key", "", "simulate --set controler.type=pd", 2, {"controler.type", "did you mean controller.type"}},
+    {"--set wrong type", "", "simulate --set sim.cycles=1.5", 2, {"sim.cycles", "expected an integer"}},
+    {"gait file missing column", "", "simulate --set gait.file={g}", 2, {"gait.csv", "knee_flexion_deg"},
+     "gait_percent,thigh_sagittal_deg\n0,1\n"},
+    {"gait file with NaN", "", "simulate --set gait.file={g}", 2, {"gait.csv:7", "thigh_sagittal_deg", "nan"}, kNanGait.c_str()},
+    {"gait file going backwards", "", "simulate --set gait.file={g}", 2, {"gait.csv", "gait_percent"}, kBackwardsGait.c_str()},
+    {"gait file too short", "", "simulate --set gait.file={g}", 2, {"gait.csv", "samples"}, kShortGait.c_str()},
+    {"empty gait file", "", "simulate --set gait.file={g}", 2, {"gait.csv", "empty"}, " "},
+    {"binary gait file", "", "simulate --set gait.file={g}", 2, {"gait.csv"}, "\x7f" "ELF\x01\x02\x03\xff\xfe,\x01\n\x02\x03"},
+    {"mot file without endheader", "", "simulate --set gait.file={g}", 2, {"gait.mot", "endheader"},
+     "name\nversion=1\ntime\thip_flexion_r\tknee_angle_r\n0\t1\t2\n", "gait.mot"},
+    {"unknown sweep key", "grid:\n  sim.cylces: [1, 2]\n", "sweep {f}", 2, {"bad.yaml:2", "sim.cylces", "did you mean sim.cycles"}},
+};
+
+struct Result {
+  int status;
+  std::string output;
+};
+Result runProgram(const std::string& args) {
+  const std::string cmd = std::string(MRKNEE_BINARY) + " " + args + " 2>&1";
+  Result r{-1, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  for (size_t at; (at = s.find(from)) != std::string::npos;) s.replace(at, from.size(), to);
+  return s;
+}
+}  // namespace
+
+TEST(BadInput, CatalogueOfBadScenariosAndFiles) {
+  ASSERT_GE(kCases.size(), 30u);
+  const fs::path dir = fs::temp_directory_path() / ("mrknee_bad_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const BadCase& c : kCases) {
+    const fs::path file = dir / "bad.yaml", gait = dir / c.gait_name, out = dir / "run";
+    if (*c.file) std::ofstream(file) << c.file;
+    if (*c.gait) std::ofstream(gait, std::ios::binary) << c.gait;
+    std::string args = replaced(replaced(c.args, "{f}", file.string()), "{g}", gait.string());
+    const Result r = runProgram(args + " --out " + out.string());
+    EXPECT_EQ(r.status, c.status) << c.name << ": " << r.output;
+    for (const char* w : c.words) EXPECT_NE(r.output.find(w), std::string::npos) << c.name << ": no '" << w << "' in " << r.output;
+    EXPECT_FALSE(fs::exists(out)) << c.name << ": bad input wrote " << out;
+    fs::remove(file);
+    fs::remove(gait);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(BadInput, AnExistingRunDirectoryIsKeptUnlessForced) {
+  const fs::path out = fs::temp_directory_path() / ("mrknee_keep_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  ASSERT_EQ(runProgram("simulate --quiet --set sim.cycles=1 --out " + out.string()).status, 0);
+  std::ofstream(out / "note.txt") << "mine";
+  const Result again = runProgram("simulate --quiet --set sim.cycles=1 --out " + out.string());
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.output.find("--force"), std::string::npos) << again.output;
+  EXPECT_TRUE(fs::exists(out / "note.txt"));
+  ASSERT_EQ(runProgram("simulate --quiet --force --set sim.cycles=1 --out " + out.string()).status, 0);
+  EXPECT_FALSE(fs::exists(out / "note.txt"));  // replaced as a whole
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  // No temporary sibling is left behind.
+  for (const auto& e : fs::directory_iterator(out.parent_path()))
+    EXPECT_EQ(e.path().filename().string().find("." + out.filename().string() + ".tmp"), std::string::npos);
+  fs::remove_all(out);
+}
