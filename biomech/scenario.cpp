@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "biomech/errors.h"
@@ -75,6 +76,24 @@ ResolvedGait resolveGait(const Scenario& s, std::string* warning) {
   const double cycle = g.cycle_s > 0 ? g.cycle_s : curves.stride_time_s;
   require(cycle > 0, "gait.cycle_s", "this gait has no stride time of its own (a gait-percent file): set gait.cycle_s");
   return {std::move(curves), cycle};
+}
+
+std::string strokeCoverage(const Scenario& s) {
+  const gaits::GaitCurves curves = resolveGait(s).curves;
+  const geometry::Stations st = geometry::stationsOf(s.linkage);
+  double lo = INFINITY, hi = -INFINITY;
+  for (int i = 0; i < 1000; ++i) {
+    const double l = geometry::damperKinematics(st, curves.knee_deg.value(i / 1000.0) * M_PI / 180).length_m;
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+  }
+  const auto& d = s.damper;
+  if (lo >= d.length_min_m && hi <= d.length_max_m) return "";
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "key damper.length_min_mm: the gait needs damper lengths %.1f to %.1f mm, outside the stroke %.1f to %.1f mm",
+                lo * 1e3, hi * 1e3, d.length_min_m * 1e3, d.length_max_m * 1e3);
+  return buf;
 }
 
 Scenario resolveDefaults(const Scenario& s, std::string* warning) {

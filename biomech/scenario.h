@@ -165,6 +165,10 @@ struct ResolvedGait {
 };
 ResolvedGait resolveGait(const Scenario& s, std::string* warning = nullptr);
 
+// Whether the damper's stroke covers the lengths the reference gait asks of it
+// (from the closed-form geometry over the knee curve): "" or what is wrong.
+std::string strokeCoverage(const Scenario& s);
+
 // The scenario with what it leaves to the data filled in (gait.cycle_s = 0, a
 // walk.speed_mps of 0): the values a run uses and its scenario.yaml records.
 Scenario resolveDefaults(const Scenario& s, std::string* warning = nullptr);

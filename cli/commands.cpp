@@ -36,6 +36,11 @@ int simulateCommand(const SimulateOptions& o) {
     s = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
     for (const auto& set : o.sets) applySet(s, set);
     biomech::validate(s);
+    // A stroke too short for the gait: refused when the scenario makes stroke limits errors.
+    if (const std::string stroke = biomech::strokeCoverage(s); !stroke.empty()) {
+      if (s.stroke_limit == "error") throw InputError(stroke);
+      std::cerr << "mrknee: warning: " << locateKeyError(o.scenario_file, stroke) << "\n";
+    }
     std::string warning;
     s = biomech::resolveDefaults(s, &warning);
     if (!warning.empty()) std::cerr << "mrknee: warning: " << warning << "\n";

@@ -46,7 +46,8 @@ std::string timeseriesCsv(const biomech::RunResult& r) {
 std::string motionMot(const biomech::RunResult& r) {
   // OpenSim storage format. The hip is fixed and the pelvis upright, so hip
   // flexion is the thigh angle; knee_angle follows gait2392's sign (flexion negative).
-  std::string s = fmt::format("mrknee\nversion=1\nnRows={}\nnColumns=3\ninDegrees=yes\nendheader\n", r.rows.size());
+  std::string s = fmt::format("mrknee {}\nversion=1\nnRows={}\nnColumns=3\ninDegrees=yes\nendheader\n", kVersion,
+                              r.rows.size());
   s += "time\thip_flexion_r\tknee_angle_r\n";
   auto back = std::back_inserter(s);
   for (const auto& x : r.rows) fmt::format_to(back, "{:.6f}\t{:.6f}\t{:.6f}\n", x.time_s, x.thigh_deg, -x.knee_deg);

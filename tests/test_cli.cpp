@@ -151,12 +151,21 @@ TEST(Cli, StrokeLimitIsReportedOrAnError) {
     EXPECT_GT(e["length_mm"].get<double>(), 220.0);
     EXPECT_NEAR(e["gait_percent"].get<double>(), 66, 6);
   }
-  const Result err = runProgram("simulate --set damper.length_max_mm=220 --set damper.stroke_limit=error --out " +
-                                (out / "err").string());
+  // As an error: a stroke the gait itself cannot fit is refused before simulating
+  // (exit 2); one the gait fits but the simulated knee exceeds stops the run (exit 3).
+  const Result refused = runProgram("simulate --set damper.length_max_mm=220 --set damper.stroke_limit=error --out " +
+                                    (out / "refused").string());
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("the gait needs damper lengths"), std::string::npos) << refused.output;
+  EXPECT_FALSE(fs::exists(out / "refused"));
+  const Result err = runProgram("simulate --set controller.type=constant --set damper.length_max_mm=228 "
+                                "--set damper.stroke_limit=error --out " + (out / "err").string());
   EXPECT_EQ(err.status, 3) << err.output;
-  EXPECT_NE(err.output.find("beyond its stroke limit (max 220 mm)"), std::string::npos) << err.output;
+  EXPECT_NE(err.output.find("beyond its stroke limit (max 228 mm)"), std::string::npos) << err.output;
+  EXPECT_NE(err.output.find("% of the cycle"), std::string::npos) << err.output;
   const auto me = nlohmann::json::parse(slurp(out / "err" / "metrics.json"));
   EXPECT_FALSE(me["complete"].get<bool>());
+  EXPECT_GT(me["samples_recorded"].get<int>(), 0);
   fs::remove_all(out);
 }
 
