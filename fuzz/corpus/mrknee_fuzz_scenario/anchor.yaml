@@ -1,0 +1,4 @@
+name: &a x
+sensor:
+  seed: 7
+  adc_bits: 12

@@ -1,0 +1,3 @@
+controller:
+  type: smc
+  rate_hz: 200

@@ -1,0 +1,3 @@
+gait:
+  file: "g.csv"
+  columns: {percent: p, thigh: t, knee: k}
