@@ -1,6 +1,8 @@
 // A catalogue of bad scenarios and files: each must exit with its status, say
 // the words a user needs (file, line, key, what was expected) and write nothing.
 #include <gtest/gtest.h>
+
+#include "program_run.h"
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -81,20 +83,8 @@ const std::vector<BadCase> kCases = {
     {"unknown sweep key", "grid:\n  sim.cylces: [1, 2]\n", "sweep {f}", 2, {"bad.yaml:2", "sim.cylces", "did you mean sim.cycles"}},
 };
 
-struct Result {
-  int status;
-  std::string output;
-};
-Result runProgram(const std::string& args) {
-  const std::string cmd = std::string(MRKNEE_BINARY) + " " + args + " 2>&1";
-  Result r{-1, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using mrknee::testing::runProgram;
+using Result = mrknee::testing::ProgramRun;
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
   for (size_t at; (at = s.find(from)) != std::string::npos;) s.replace(at, from.size(), to);

@@ -1,5 +1,7 @@
 // Test 6: end to end through the program, and the scenario format.
 #include <gtest/gtest.h>
+
+#include "program_run.h"
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -19,21 +21,8 @@ namespace fs = std::filesystem;
 using namespace mrknee;
 
 namespace {
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result runProgram(const std::string& args) {
-  const std::string cmd = std::string(MRKNEE_BINARY) + " " + args + " 2>&1";
-  Result r{-1, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using mrknee::testing::runProgram;
+using Result = mrknee::testing::ProgramRun;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);

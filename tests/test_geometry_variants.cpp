@@ -1,6 +1,8 @@
 // mrknee geometry: hinge-linkage variants over the reference gait (MODEL.md,
 // "Hinge linkage"), through geometry/variants.h, and end to end through the program.
 #include <gtest/gtest.h>
+
+#include "program_run.h"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -120,20 +122,8 @@ TEST(GeometryVariants, BrakingAtImaxExceedsZeroAmpsWhereTheDamperLengthens) {
 }
 
 namespace {
-struct ProgramRun {
-  int status;
-  std::string output;
-};
-ProgramRun runProgram(const std::string& args) {
-  const std::string cmd = std::string(MRKNEE_BINARY) + " " + args + " 2>&1";
-  ProgramRun r{-1, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using mrknee::testing::ProgramRun;
+using mrknee::testing::runProgram;
 const fs::path kExamples = fs::path(__FILE__).parent_path().parent_path() / "examples" / "geometry";
 
 // The subcommand is wired into the program by cli/commands.cpp; until then, skip.

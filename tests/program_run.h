@@ -1,0 +1,28 @@
+// Running the built mrknee program from a test: its exit status and everything
+// it printed (stdout and stderr together).
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace mrknee::testing {
+
+struct ProgramRun {
+  int status;
+  std::string output;
+};
+
+inline ProgramRun runProgram(const std::string& args) {
+  const std::string cmd = std::string(MRKNEE_BINARY) + " " + args + " 2>&1";
+  ProgramRun r{-1, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+}  // namespace mrknee::testing
