@@ -2,17 +2,14 @@
 
 #include <cmath>
 
+#include "controllers/sensor.h"
+
 namespace mrknee::cli {
 
 namespace {
-// SplitMix64's finaliser: spreads nearby (seed, index) pairs over the whole
-// 64-bit state, so condition 1's stream is unrelated to condition 0's.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+// SplitMix64 spreads nearby (seed, index) pairs over the whole 64-bit state, so
+// condition 1's stream is unrelated to condition 0's.
+std::uint64_t mix(std::uint64_t x) { return controllers::splitmix64(x); }
 }  // namespace
 
 std::mt19937_64 conditionRng(std::uint64_t seed, std::uint64_t index) {
