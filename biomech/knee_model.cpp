@@ -168,11 +168,6 @@ KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* obse
   system_.realizeTopology();
 }
 
-gaits::JointReference KneeModel::hipDrive(double t) const {
-  if (scenario_.hip.motion == "locked") return {scenario_.hip.locked_rad, 0, 0, 0, 0, 0};
-  return reference_->at(t);
-}
-
 void KneeModel::setUpWalking() {
   const Scenario& sc = scenario_;
   terrain_ = std::make_unique<TerrainProfile>(sc.terrain);

@@ -49,8 +49,7 @@ class KneeModel {
   double kneeFlexion(const SimTK::State& s) const;
   double kneeFlexionRate(const SimTK::State& s) const;
   // The hip-prescribed thigh angle and derivatives at time t.
-  gaits::JointReference hipDrive(double t) const;
-  gaits::FourierSeries::Eval hipDriveThigh(double t) const;  // the thigh part alone
+  gaits::FourierSeries::Eval hipDriveThigh(double t) const;
 
  private:
   Scenario scenario_;
