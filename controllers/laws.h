@@ -26,6 +26,16 @@ struct Measurement {
   // with memory needs them, and a model-based observer would supply them on a
   // real knee (here it is assumed perfect). Zero for the other laws.
   actuators::BoucWenState damper_state;
+  // Walking only (zero on the bench): the hip's acceleration in the world frame,
+  // from the thigh IMU's accelerometer, for the model-based laws' nominal model.
+  double hip_ax = 0, hip_ay = 0;
+  // The pylon load sensor (walking only; has_load false on the bench): axial
+  // force, compression positive, and the ground reaction's moment about the knee
+  // axis, positive when it flexes the knee (centre of pressure behind the pylon).
+  bool has_load = false;
+  double pylon_axial_n = 0, pylon_moment_nm = 0;
+  double body_weight_n = 0;  // what the knee was configured for (its thresholds are in body weights)
+  int gait_event = 0;        // the gait event the load sensor detected at this sample (controllers::GaitEvent)
   double shank_rad() const { return thigh_rad - knee_rad; }
   double shank_d() const { return thigh_d - knee_d; }
 };
@@ -53,6 +63,7 @@ struct LawMemory {
   double sgn_integral_s = 0.0;  // SOSMC: integral of sgn(S) dt
   int fsm_state = 0;            // FSM: the current state
   double last_gait_percent = 0.0;
+  double fsm_peak_flexion_rad = 0.0;  // stance-aware FSM: the largest flexion in the current state
 };
 
 struct ControlOutput {
