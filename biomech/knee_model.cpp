@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "biomech/errors.h"
+#include "biomech/grf_data.h"
 
 namespace mrknee::biomech {
 
@@ -116,18 +117,28 @@ KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* obse
       gravity_(forces_, matter_, -YAxis, scenario.gravity_m_s2) {
   // Thigh frame: origin at the hip, y up along the segment; the pin's angle is
   // theta1. Shank frame: origin at the knee C; the knee pin's angle is theta2 - theta1.
-  if (scenario.mode == "walk")
+  if (scenario.mode == "swing") {
     thigh_ = MobilizedBody::Planar(matter_.Ground(), Transform(), segmentBody(scenario.thigh), Transform());
-  else
+  } else if (scenario.mode == "walk") {
+    // The rest of the body on a free planar hip, and the thigh's hip point on
+    // another (the socket's compliance joins them); the carrier is massless, its
+    // inertia is the prescribed thigh's.
+    body_ = MobilizedBody::Translation(matter_.Ground(), Transform(),
+                                       Body::Rigid(MassProperties(scenario.rig.body_mass_kg, Vec3(0), Inertia(0))),
+                                       Transform());
+    carrier_ = MobilizedBody::Translation(matter_.Ground(), Transform(), Body::Massless(), Transform());
+    thigh_ = MobilizedBody::Pin(carrier_, Transform(), segmentBody(scenario.thigh), Transform());
+  } else {
     thigh_ = MobilizedBody::Pin(matter_.Ground(), Transform(), segmentBody(scenario.thigh), Transform());
+  }
   shank_ = MobilizedBody::Pin(thigh_, Transform(Vec3(0, -scenario.thigh.length_m, 0)), segmentBody(scenario.shank),
                               Transform());
   Motion::Custom(thigh_, new HipMotion(*this));
   if (scenario.knee_stops.enabled) {
     const KneeStops& ks = scenario.knee_stops;
     // The knee pin's q is -flexion, so the extension stop is its upper bound.
-    Force::MobilityLinearStop(forces_, shank_, MobilizerQIndex(0), ks.stiffness_nm_per_rad, ks.dissipation_s_per_rad,
-                              -ks.flexion_rad, -ks.extension_rad);
+    knee_stop_ = Force::MobilityLinearStop(forces_, shank_, MobilizerQIndex(0), ks.stiffness_nm_per_rad,
+                                           ks.dissipation_s_per_rad, -ks.flexion_rad, -ks.extension_rad);
   }
 
   const geometry::Stations st = geometry::stationsOf(scenario.linkage);
@@ -139,7 +150,7 @@ KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* obse
   auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, damper_params);
   Force::Custom(forces_, damper);
   damper_ = damper;
-  if (scenario.mode == "walk") setUpWalking();
+  if (scenario.mode != "bench") setUpWalking();
   auto* knee_torque = new KneeTorqueElement(forces_, shank_, scenario.disturbance);
   Force::Custom(forces_, knee_torque);
   knee_torque_ = knee_torque;
@@ -163,6 +174,16 @@ KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* obse
                                             scenario.controller.lag_compensation ? nominalModel(scenario).damper.tau_s : 0.0,
                                             scenario.damper.i_max_a,
                                             damper_};
+  if (scenario.mode == "walk") {
+    parts.body_weight_n = bodyWeight(scenario);
+    parts.walk = [this](State& s) {
+      // An accelerometer reads the hip's acceleration: the state's, at this instant.
+      system_.realize(s, Stage::Acceleration);
+      const Vec3 a = carrier_.getBodyOriginAcceleration(s);
+      const PylonLoad l = pylonLoad(s);
+      return controllers::WalkTruth{a[0], a[1], l.axial_n, l.moment_nm};
+    };
+  }
   auto* controller = new controllers::SampledController(parts);
   system_.addEventHandler(controller);
   controller_ = controller;
@@ -176,10 +197,37 @@ void KneeModel::setUpWalking() {
   std::vector<ContactSphere> spheres{
       {ankle + Vec3(sc.foot.heel_m.x(), sc.foot.heel_m.y(), 0), sc.foot.radius_m, "heel"},
       {ankle + Vec3(sc.foot.toe_m.x(), sc.foot.toe_m.y(), 0), sc.foot.radius_m, "toe"}};
-  auto* foot = new FootContactElement(shank_, spheres, *terrain_, sc.contact);
+  auto* foot = new FootContactElement(forces_, shank_, spheres, *terrain_, sc.contact);
   Force::Custom(forces_, foot);
   foot_ = foot;
   path_ = std::make_unique<HipPath>(walkingHipPath(sc, *reference_, *terrain_));
+  if (sc.mode == "walk") setUpRig();
+}
+
+void KneeModel::setUpRig() {
+  const Scenario& sc = scenario_;
+  rig_ = RigSetup{sc.rig, sc.gait.cycle_s, sc.walk.speed_mps, measuredStanceFraction(sc.walk.speed_mps),
+                  bodyWeight(sc)};
+  auto* socket = new SocketElement(body_, carrier_, sc.rig);
+  Force::Custom(forces_, socket);
+  socket_ = socket;
+  auto* sound = new SoundLegElement(forces_, body_, rig_, *path_, *terrain_);
+  Force::Custom(forces_, sound);
+  sound_leg_ = sound;
+  system_.addEventHandler(new SoundLegStepper(*sound));
+  auto* regulator = new HipRegulatorElement(body_, rig_, *path_);
+  Force::Custom(forces_, regulator);
+  regulator_ = regulator;
+  const actuators::MrDamperElement* damper = damper_;
+  WorkSources src{&matter_, thigh_, shank_, socket, sound, regulator, foot_,
+                  knee_stop_.isEmptyHandle() ? nullptr : &knee_stop_,
+                  [damper](const State& s) {
+                    const actuators::DamperReading d = damper->read(s);
+                    return -d.force_n * d.velocity_m_s;  // the force resists lengthening
+                  }};
+  auto* ledger = new WorkLedger(forces_, src);
+  Force::Custom(forces_, ledger);
+  ledger_ = ledger;
 }
 
 PathPoint KneeModel::hipPath(double t) const { return path_ ? path_->at(t) : PathPoint{}; }
@@ -193,7 +241,77 @@ double KneeModel::thighAngle(const State& s) const { return thigh_.getOneQ(s, Mo
 double KneeModel::kneeFlexion(const State& s) const { return -shank_.getOneQ(s, MobilizerQIndex(0)); }
 double KneeModel::kneeFlexionRate(const State& s) const { return -shank_.getOneU(s, MobilizerUIndex(0)); }
 
+KneeModel::GroundReaction KneeModel::groundReaction(const State& s) const {
+  GroundReaction g{Vec3(0), Vec3(0), 0.0};
+  if (!foot_) return g;
+  for (int i = 0; i < foot_->sphereCount(); ++i) {
+    const FootContactElement::Reading r = foot_->read(s, i);
+    if (r.normal_force_n <= 0) continue;
+    g.force += r.force;
+    g.moment_about_knee_z += cross(r.contact_point - shank_.getBodyOriginLocation(s), r.force)[2];
+    g.cop += r.force[1] * r.contact_point;
+  }
+  if (g.force[1] > 0) g.cop /= g.force[1];
+  return g;
+}
+
+KneeModel::PylonLoad KneeModel::pylonLoad(const State& s) const {
+  // The pylon sensor sits between knee and foot; the foot is lumped into the
+  // shank, so it reads the ground reaction: along the pylon (up the shank's y
+  // axis) and its moment about the knee axis, flexion positive (a reaction
+  // behind the knee turns the shank backward, -z).
+  const GroundReaction g = groundReaction(s);
+  const Vec3 up = shank_.getBodyRotation(s) * Vec3(0, 1, 0);
+  return {dot(g.force, up), -g.moment_about_knee_z};
+}
+
+double bodyWeight(const Scenario& sc) {
+  return (sc.rig.body_mass_kg + sc.thigh.mass_kg + sc.shank.mass_kg) * sc.gravity_m_s2;
+}
+
+Vec3 KneeModel::hipLocation(const State& s) const {
+  return carrier_.isEmptyHandle() ? thigh_.getBodyOriginLocation(s) : body_.getBodyOriginLocation(s);
+}
+
+State KneeModel::initialWalkState(double t0) const {
+  // A consistent loaded state in single support: the body on its nominal path at
+  // the nominal speed, the socket compressed by the body's weight, the knee on
+  // its reference, and the leg lowered until its lowest sphere carries the whole
+  // weight at the Hertz depth, (W / k)^(2/3).
+  State s = system_.getDefaultState();
+  s.setTime(t0);
+  const PathPoint nom = path_->at(t0);
+  const gaits::JointReference ref = reference_->at(t0);
+  const double w_body = scenario_.rig.body_mass_kg * scenario_.gravity_m_s2;
+  const double squeeze = w_body / scenario_.rig.socket_stiffness_n_per_m;
+  shank_.setOneQ(s, MobilizerQIndex(0), -ref.knee);
+  shank_.setOneU(s, MobilizerUIndex(0), -ref.knee_d);
+  auto place = [&](double y_hip) {
+    body_.setQToFitTranslation(s, Vec3(nom.x, y_hip - squeeze, 0));
+    carrier_.setQToFitTranslation(s, Vec3(nom.x, y_hip, 0));
+    body_.setUToFitLinearVelocity(s, Vec3(nom.x_d, nom.y_d, 0));
+    carrier_.setUToFitLinearVelocity(s, Vec3(nom.x_d, nom.y_d, 0));
+    system_.realize(s, Stage::Time);
+    system_.prescribeQ(s);
+    system_.realize(s, Stage::Position);
+    system_.prescribeU(s);
+    system_.realize(s, Stage::Velocity);
+  };
+  place(nom.y + squeeze);
+  double gap = INFINITY;
+  for (int i = 0; i < foot_->sphereCount(); ++i) gap = std::min(gap, foot_->read(s, i).gap_m);
+  const double depth = std::pow(bodyWeight(scenario_) / scenario_.contact.stiffness_n_per_m15, 2.0 / 3.0);
+  place(nom.y + squeeze - gap - depth);
+  damper_->startInternalState(s);
+  if (sound_leg_->inStance(t0)) {
+    State& m = s;
+    sound_leg_->placeFoot(m);
+  }
+  return s;
+}
+
 State KneeModel::initialState(double t0, const State* carry) const {
+  if (scenario_.mode == "walk") return initialWalkState(t0);
   // A carried state keeps the controller's memory and the coil current of the
   // stride before; the mechanical state starts on the reference again.
   State s = carry ? *carry : system_.getDefaultState();

@@ -10,6 +10,7 @@
 
 #include "actuators/bpnn.h"
 #include "actuators/damper_element.h"
+#include "biomech/gait_rig.h"
 #include "biomech/hip_path.h"
 #include "biomech/knee_torque.h"
 #include "biomech/terrain.h"
@@ -36,6 +37,29 @@ class KneeModel {
   const FootContactElement* foot() const { return foot_; }
   const TerrainProfile* terrain() const { return terrain_.get(); }
   PathPoint hipPath(double t) const;  // zero on the bench
+  // Whole-cycle walking only (null otherwise): the rig's elements.
+  const SocketElement* socket() const { return socket_; }
+  const SoundLegElement* soundLeg() const { return sound_leg_; }
+  const HipRegulatorElement* regulator() const { return regulator_; }
+  const WorkLedger* ledger() const { return ledger_; }
+  const SimTK::MobilizedBody& body() const { return body_; }
+  const SimTK::MobilizedBody& carrier() const { return carrier_; }
+  const SimTK::Force& kneeStop() const { return knee_stop_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const SimTK::Force::Gravity& gravity() const { return gravity_; }
+  // The foot's ground reaction: force on the foot, its moment about the knee
+  // axis C (z), and the centre of pressure (vertical-force weighted).
+  struct GroundReaction {
+    SimTK::Vec3 force, cop;
+    double moment_about_knee_z;
+  };
+  GroundReaction groundReaction(const SimTK::State& s) const;
+  struct PylonLoad {
+    double axial_n, moment_nm;  // compression +; flexing the knee +
+  };
+  PylonLoad pylonLoad(const SimTK::State& s) const;
+  // The hip: the body's point when walking whole cycles, else the thigh's origin.
+  SimTK::Vec3 hipLocation(const SimTK::State& s) const;
   const actuators::MrDamperElement& damper() const { return *damper_; }
   const KneeTorqueElement& kneeTorque() const { return *knee_torque_; }
   const actuators::BpnnInverse* bpnn() const { return bpnn_.get(); }
@@ -62,6 +86,15 @@ class KneeModel {
   SimTK::GeneralForceSubsystem forces_;
   SimTK::Force::Gravity gravity_;
   void setUpWalking();
+  void setUpRig();
+  SimTK::State initialWalkState(double t0) const;
+  SimTK::MobilizedBody body_, carrier_;  // whole-cycle walking
+  RigSetup rig_{};
+  const SocketElement* socket_ = nullptr;         // owned by forces_
+  const SoundLegElement* sound_leg_ = nullptr;    // owned by forces_
+  const HipRegulatorElement* regulator_ = nullptr;  // owned by forces_
+  const WorkLedger* ledger_ = nullptr;            // owned by forces_
+  SimTK::Force knee_stop_;
   SimTK::MobilizedBody thigh_;  // a pin on the bench, planar when walking
   SimTK::MobilizedBody::Pin shank_;
   std::unique_ptr<TerrainProfile> terrain_;
@@ -72,6 +105,9 @@ class KneeModel {
   const controllers::ControllerMemoryElement* memory_ = nullptr;  // owned by forces_
   const controllers::SampledController* controller_ = nullptr;    // owned by system_
 };
+
+// The whole person's weight (N): the body and the prosthetic leg.
+double bodyWeight(const Scenario& sc);
 
 std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const controllers::InverseModel& inverse);
 // The seed's BP network for the scenario's nominal damper (trained, or loaded from the cache).

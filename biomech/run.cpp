@@ -22,7 +22,7 @@ class Recorder : public controllers::SampleObserver {
   Recorder(const Scenario& s, RunResult& out) : scenario_(s), out_(out), stations_(geometry::stationsOf(s.linkage)) {}
   void attach(const KneeModel* model) { model_ = model; }
 
-  bool onSample(const State& s, const controllers::Measurement&, const controllers::ControlOutput& c) override {
+  bool onSample(const State& s, const controllers::Measurement& m, const controllers::ControlOutput& c) override {
     const double t = s.getTime();
     const double thigh = model_->thighAngle(s), knee = model_->kneeFlexion(s);
     const double knee_ref = model_->reference().at(t).knee;
@@ -45,13 +45,70 @@ class Recorder : public controllers::SampleObserver {
                 c.sliding_surface,
                 c.saturated};
     out_.rows.push_back(r);
-    if (model_->foot()) watchFoot(s, t, r.gait_percent);
+    if (model_->ledger()) {
+      if (!recordWalk(s, m)) return false;
+    } else if (model_->foot()) {
+      watchFoot(s, t, r.gait_percent);
+    }
     if (!std::isfinite(knee) || !std::isfinite(model_->kneeFlexionRate(s)) || !std::isfinite(d.current_a)) {
       fail(t, "the state is not finite (knee " + std::to_string(knee * kDeg) + " deg)");
       return false;
     }
     return watchStroke(t, r.gait_percent, d.length_m);
   }
+
+ private:
+  // Whole-cycle walking: the rig's state beside the row. A body that has dropped
+  // twice the fall threshold below its path has fallen: the run ends there.
+  bool recordWalk(const State& s, const controllers::Measurement& m) {
+    const KneeModel& k = *model_;
+    const Vec3 hip = k.hipLocation(s);
+    const PathPoint nom = k.hipPath(s.getTime());
+    const KneeModel::GroundReaction g = k.groundReaction(s);
+    const KneeModel::PylonLoad load = k.pylonLoad(s);
+    const FootContactElement& foot = *k.foot();
+    const auto heel = foot.read(s, 0), toe = foot.read(s, 1);
+    auto slip_rate = [&](const FootContactElement::Reading& r) {
+      if (r.normal_force_n <= 0) return 0.0;
+      const Vec3 v = k.shank().findStationVelocityInGround(s, k.shank().findStationAtGroundPoint(s, r.contact_point));
+      return dot(v, Vec3(-r.normal[1], r.normal[0], 0));  // along the surface
+    };
+    WalkRow w{};
+    w.hip_x_m = hip[0];
+    w.hip_y_m = hip[1];
+    w.hip_nominal_y_m = nom.y;
+    w.grf_x_n = g.force[0];
+    w.grf_y_n = g.force[1];
+    w.cop_x_m = g.cop[0];
+    w.pylon_load_n = load.axial_n;
+    w.pylon_moment_nm = load.moment_nm;
+    w.gait_event = m.gait_event;
+    w.heel_gap_m = heel.gap_m;
+    w.toe_gap_m = toe.gap_m;
+    w.heel_force_n = heel.normal_force_n;
+    w.toe_force_n = toe.normal_force_n;
+    w.heel_slip_rate_m_s = slip_rate(heel);
+    w.toe_slip_rate_m_s = slip_rate(toe);
+    w.knee_rate_rad_s = k.kneeFlexionRate(s);
+    w.sound_leg_fy_n = k.soundLeg()->force(s)[1];
+    for (int c = 0; c < static_cast<int>(WorkChannel::Count); ++c)
+      w.work_j[c] = k.ledger()->work(s, static_cast<WorkChannel>(c));
+    w.mechanical_energy_j = k.matter().calcKineticEnergy(s) + k.gravity().calcPotentialEnergyContribution(s);
+    w.socket_energy_j = k.socket()->calcPotentialEnergy(s);
+    w.contact_energy_j = foot.elasticEnergy(s);
+    w.stop_energy_j = k.kneeStop().isEmptyHandle() ? 0.0 : k.kneeStop().calcPotentialEnergyContribution(s);
+    out_.walk_rows.push_back(w);
+    if (hip[1] < nom.y - 2 * scenario_.walk.fall_drop_m) {
+      fell_ = true;
+      fail(s.getTime(), "the body fell: the hip is " + std::to_string((nom.y - hip[1]) * 1e3) +
+                            " mm below its path (twice walk.fall_drop_mm)");
+      return false;
+    }
+    return true;
+  }
+
+ public:
+  bool fell_ = false;
 
  private:
   // Walking: clearance, trips and the heel strike, stride by stride. A stride's
@@ -168,6 +225,7 @@ RunResult run(const Scenario& input) {
   RunResult out;
   const double duration = scenario.sim.cycles * scenario.gait.cycle_s;
   out.rows.reserve(static_cast<size_t>(duration * scenario.controller.rate_hz) + 2);
+  if (scenario.mode == "walk") out.walk_rows.reserve(out.rows.capacity());
   Recorder recorder(scenario, out);
   KneeModel model(scenario, &recorder);
   recorder.attach(&model);
@@ -180,6 +238,8 @@ RunResult run(const Scenario& input) {
   std::vector<std::pair<double, double>> intervals;
   const double T = scenario.gait.cycle_s;
   if (scenario.mode == "walk") {
+    intervals.push_back({scenario.walk.start_pct / 100.0 * T, duration});
+  } else if (scenario.mode == "swing") {
     for (int k = 0; k < scenario.sim.cycles; ++k)
       intervals.push_back({(k + scenario.walk.toe_off_pct / 100.0) * T, (k + 1) * T + scenario.walk.after_heel_strike_s});
   } else {
@@ -213,8 +273,10 @@ RunResult run(const Scenario& input) {
     carried = stepper.getState();
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (scenario.mode == "walk") out.walk = recorder.walk_ ? *recorder.walk_ : WalkMetrics{};
+  if (scenario.mode == "swing") out.walk = recorder.walk_ ? *recorder.walk_ : WalkMetrics{};
   if (out.complete && !out.rows.empty()) out.metrics = computeMetrics(scenario, out.rows);
+  if (scenario.mode == "walk" && !out.rows.empty())
+    out.gait = computeWalkSummary(scenario, out.rows, out.walk_rows, recorder.fell_ ? 1 : 0);
   return out;
 }
 

@@ -2,6 +2,7 @@
 // sample, and compute the metrics over the evaluated cycles.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -61,6 +62,55 @@ struct WalkMetrics {
   bool heel_struck = false;
 };
 
+// Whole-cycle walking: what the rig does at each controller sample, beside SampleRow.
+struct WalkRow {
+  double hip_x_m, hip_y_m, hip_nominal_y_m;
+  double grf_x_n, grf_y_n, cop_x_m;
+  double pylon_load_n, pylon_moment_nm;  // the true load (the sensor's reading is the controller's)
+  int gait_event;                        // what the load sensor detected at this sample (controllers::GaitEvent)
+  double heel_gap_m, toe_gap_m, heel_force_n, toe_force_n;
+  double heel_slip_rate_m_s, toe_slip_rate_m_s;  // tangential velocity of each contact point (0 off the ground)
+  double knee_rate_rad_s;
+  double sound_leg_fy_n;
+  // Work done on the multibody system since the start, per source (WorkChannel order), J.
+  std::array<double, 7> work_j;
+  double mechanical_energy_j;  // kinetic + gravitational
+  double socket_energy_j, contact_energy_j, stop_energy_j;  // elastic stores
+};
+
+// Whole-cycle walking: one stride's figures (strides start at the reference heel strike).
+struct StrideMetrics {
+  int index = 0;
+  double start_s = 0, end_s = 0;
+  double rms_error_deg = 0, max_pos_error_deg = 0, max_neg_error_deg = 0;
+  double swing_rms_error_deg = 0, swing_max_pos_error_deg = 0, swing_max_neg_error_deg = 0;
+  double stance_peak_flexion_deg = 0, stance_peak_flexion_pct = 0;
+  double stance_pct = 0;                 // contact duration, % of the stride
+  double heel_strike_pct = 0;            // contact onset, % of the stride (may be late: > 100 wraps to the next)
+  double grf_first_peak_bw = 0, grf_first_peak_pct = 0;
+  double grf_vertical_max_bw = 0;
+  double heel_strike_impact_bw = 0;      // largest vertical reaction in the 50 ms after contact onset
+  double heel_strike_knee_velocity_deg_s = 0;
+  double peak_swing_flexion_deg = 0, peak_swing_flexion_pct = 0;
+  double min_toe_clearance_mm = 0, min_toe_clearance_pct = 0;
+  double foot_slip_mm = 0;               // largest net sliding of a loaded contact point in the stance
+  double hyperextension_deg = 0;         // beyond the extension stop
+  int buckling_events = 0, trips = 0;
+  // Work per stride (J): on the multibody system, per source, and the balance.
+  std::array<double, 7> work_j{};
+  double mechanical_energy_change_j = 0, stored_energy_change_j = 0;
+  double damper_dissipation_j = 0, socket_dissipation_j = 0, contact_dissipation_j = 0, stop_dissipation_j = 0;
+  double compensation_work_j = 0;        // sound leg + regulator: what the person supplies besides the thigh
+  double energy_residual_j = 0;          // change of mechanical energy minus the sum of the works
+};
+
+struct WalkSummary {
+  std::vector<StrideMetrics> strides;
+  StrideMetrics mean, sd;  // over the evaluated strides
+  int falls = 0;
+  double body_weight_n = 0;
+};
+
 struct RunResult {
   std::vector<SampleRow> rows;
   std::vector<StrokeEvent> stroke_events;
@@ -70,7 +120,9 @@ struct RunResult {
   double simulated_s = 0, wall_s = 0;
   long long integrator_steps = 0, realizations = 0, step_failures = 0;  // where the time goes
   std::optional<actuators::BpnnReport> bpnn;
-  std::optional<WalkMetrics> walk;  // the network's errors when controller.inverse is bpnn
+  std::optional<WalkMetrics> walk;  // swing replays (mode swing)
+  std::vector<WalkRow> walk_rows;   // whole-cycle walking (mode walk), one per row
+  std::optional<WalkSummary> gait;  // whole-cycle walking: per-stride metrics
   double realtimeFactor() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
 };
 
@@ -79,5 +131,8 @@ struct RunResult {
 RunResult run(const Scenario& scenario);
 
 Metrics computeMetrics(const Scenario& scenario, const std::vector<SampleRow>& rows);
+// The strides of a whole-cycle walking run (scenario resolved).
+WalkSummary computeWalkSummary(const Scenario& scenario, const std::vector<SampleRow>& rows,
+                               const std::vector<WalkRow>& walk, int falls);
 
 }  // namespace mrknee::biomech

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "biomech/errors.h"
+#include "biomech/grf_data.h"
 
 namespace mrknee::biomech {
 
@@ -15,9 +16,38 @@ void require(bool ok, const std::string& key, const std::string& what) {
 }
 }  // namespace
 
-void validate(const Scenario& s) {
+// Whole-cycle walking: what the rig can walk on.
+void validateWalk(const Scenario& s) {
+  // Building codes cap risers at 0.20 m (IRC R311.7.5.1: 7 3/4 in); a step taller
+  // than a third of the leg is climbed, not walked.
+  const double leg = s.thigh.length_m + s.shank.length_m;
+  if (s.terrain.type == "stairs")
+    require(s.terrain.stair_rise_m <= leg / 3, "terrain.stair_rise_mm",
+            "a step of " + std::to_string(s.terrain.stair_rise_m * 1e3) + " mm is taller than the leg can clear (" +
+                std::to_string(leg / 3 * 1e3) + " mm, a third of the leg)");
+  // The sound leg's feed-forward is the measured reaction at the walking speed.
+  const auto& grf = camargoGrfCurves();
+  const double v = s.walk.speed_mps;
+  if (v > 0 && !s.gait.extrapolate)
+    require(v >= grf.front().speed_mps - 0.005 && v <= grf.back().speed_mps + 0.005, "walk.speed_mps",
+            "outside the measured ground reactions (" + std::to_string(grf.front().speed_mps) + " to " +
+                std::to_string(grf.back().speed_mps) + " m/s); set gait.extrapolate: true to hold the nearest");
+}
+
+Scenario withModeDefaults(const Scenario& in) {
+  Scenario s = in;
+  const bool walk = s.mode == "walk";
+  if (s.sim.cycles == 0) s.sim.cycles = walk ? 12 : 3;
+  if (s.sim.eval_cycles == 0) s.sim.eval_cycles = std::min(s.sim.cycles, walk ? 10 : 1);
+  if (s.knee_stops.stiffness_nm_per_rad == 0) s.knee_stops.stiffness_nm_per_rad = walk ? 5000.0 : 500.0;
+  return s;
+}
+
+void validate(const Scenario& input) {
+  const Scenario s = withModeDefaults(input);
   require(s.sim.eval_cycles <= s.sim.cycles, "sim.eval_cycles", "cannot exceed sim.cycles");
-  require(s.gait.cycle_s == 0 || s.gait.cycle_s >= 0.2, "gait.cycle_s", "expected 0 (the gait's own) or at least 0.2 s");
+  require(s.gait.cycle_s == 0 || s.gait.cycle_s >= 0.2, "gait.cycle_s", "expected 0 (the mode's default) or at least 0.2 s");
+  if (s.mode == "walk") validateWalk(s);
   const geometry::Stations st = geometry::stationsOf(s.linkage);
   if (!s.linkage.use_stations) {
     require(s.linkage.l_cb_m < s.linkage.l_cd_m, "linkage.l_cb_mm", "must be shorter than linkage.l_cd_mm");
@@ -47,7 +77,7 @@ void validate(const Scenario& s) {
 
 // The incline the library gait is asked for.
 static double libraryIncline(const Scenario& s, std::string* warning) {
-  if (s.mode != "walk" || !s.gait.follow_terrain) return s.gait.incline_deg;
+  if (s.mode == "bench" || !s.gait.follow_terrain) return s.gait.incline_deg;
   const TerrainParams& t = s.terrain;
   if (t.type == "ramp") return t.incline_rad * 180 / M_PI;
   if (t.type != "stairs") return 0.0;
@@ -79,7 +109,8 @@ ResolvedGait resolveGait(const Scenario& s, std::string* warning) {
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string(g.file.empty() ? "key gait.source: " : "key gait.file: ") + e.what());
   }
-  const double cycle = g.cycle_s > 0 ? g.cycle_s : curves.stride_time_s;
+  // The bench plays the seed's 1 s cycle (section 2); walking, the gait's own.
+  const double cycle = g.cycle_s > 0 ? g.cycle_s : s.mode == "bench" ? 1.0 : curves.stride_time_s;
   require(cycle > 0, "gait.cycle_s", "this gait has no stride time of its own (a gait-percent file): set gait.cycle_s");
   return {std::move(curves), cycle};
 }
@@ -103,11 +134,11 @@ std::string strokeCoverage(const Scenario& s) {
 }
 
 Scenario resolveDefaults(const Scenario& s, std::string* warning) {
-  Scenario r = s;
+  Scenario r = withModeDefaults(s);
   const ResolvedGait g = resolveGait(s, warning);
   r.gait.cycle_s = g.cycle_s;
   if (r.walk.speed_mps <= 0) r.walk.speed_mps = g.curves.speed_mps;
-  if (r.mode == "walk") require(r.walk.speed_mps > 0, "walk.speed_mps", "this gait has no speed of its own: set walk.speed_mps");
+  if (r.mode != "bench") require(r.walk.speed_mps > 0, "walk.speed_mps", "this gait has no speed of its own: set walk.speed_mps");
   // The rate filter is a sampled first-order low-pass: stable at any cutoff, but
   // at or above the Nyquist frequency it no longer filters anything.
   const double nyquist_hz = 0.5 * r.controller.rate_hz;

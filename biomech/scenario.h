@@ -12,6 +12,7 @@
 #include "controllers/laws.h"
 #include "controllers/tracking_laws.h"
 #include "controllers/sensor.h"
+#include "biomech/rig_params.h"
 #include "biomech/terrain.h"
 #include "gaits/gaits.h"
 #include "geometry/geometry.h"
@@ -23,8 +24,11 @@ struct SegmentParams {
 };
 
 struct SimParams {
-  int cycles = 3;           // the first cycles let the controller settle
-  int eval_cycles = 1;      // metrics over the last eval_cycles cycles
+  // 0: the mode's default. The bench: 3 cycles, metrics over the last (the first
+  // let the controller settle). Walking: 12 strides, metrics over the last 10 (the
+  // first settles the rig from its initial state).
+  int cycles = 0;
+  int eval_cycles = 0;
   double accuracy = 1e-6;   // STACK.md: RK-Merson at 1e-6 met 1e-10 rad knee error
   std::string integrator = "rk-merson";
 };
@@ -41,7 +45,9 @@ struct GaitParams {
   // library, walking: the incline is the terrain's (a ramp's incline; for stairs,
   // the measured incline nearest their slope, as no stair kinematics are in the data).
   bool follow_terrain = true;
-  double cycle_s = 1.0;      // the seed's 1 Hz (section 2); 0: the gait's own stride time
+  // 0: the mode's default, the seed's 1 Hz on the bench (section 2), the gait's
+  // own stride time when walking (as the reference person walked).
+  double cycle_s = 0.0;
   double toe_off_pct = 60;  // start of swing, for the swing metrics (MODEL.md: near 60 %)
 };
 
@@ -102,7 +108,10 @@ struct KneeStops {
   bool enabled = true;
   double extension_rad = 0.0;               // flexion at the extension stop
   double flexion_rad = 140.0 * M_PI / 180;  // a typical prosthetic knee's flexion range
-  double stiffness_nm_per_rad = 500.0;      // 0.2 deg under the shank's ~2 N m gravity torque
+  // 0: the mode's default. The bench: 500 (0.2 deg under the shank's ~2 N m
+  // gravity torque). Walking: 5000, as a stop under body weight must be stiff
+  // (GAIT_RIG.md: at 500 N m/rad the loaded knee hyperextends 19 deg).
+  double stiffness_nm_per_rad = 0.0;
   double dissipation_s_per_rad = 2.0;       // Hunt-Crossley-like (Force::MobilityLinearStop)
 };
 
@@ -119,6 +128,13 @@ struct WalkParams {
   double toe_off_pct = 60.0;        // where each simulated swing starts (MODEL.md: toe-off near 60 %)
   double heel_strike_window_pct = 3.0;  // contact of the heel this close to 100 % is the heel strike, not a trip
   double after_heel_strike_s = 0.03;    // simulated past heel strike, for the impact force
+  // Whole-cycle walking (mode walk): where the run starts (prosthetic single
+  // support, the sound leg in swing) and what counts as a failure.
+  double start_pct = 30;
+  double buckling_flexion_rad = 25.0 * M_PI / 180;  // loaded knee flexed past this: buckling
+  double buckling_load_bw = 0.5;                    // "loaded": pylon load above this (body weights)
+  double fall_drop_m = 0.15;                        // hip this far below its nominal path: a fall
+  double contact_threshold_n = 20;                  // foot contact onset (force plates: 20 N, Camargo 2021)
 };
 
 // The rigid foot (no ankle, as the seed): heel and toe spheres on the shank, in
@@ -146,7 +162,10 @@ inline constexpr std::array<const char*, 8> kRenderParts{"thigh", "knee_link", "
 
 struct Scenario {
   std::string name = "seed-bench";
-  std::string mode = "bench";  // bench: hip fixed in space; walk: over the terrain
+  // bench: hip fixed in space (the seed's test); walk: whole strides over the
+  // terrain, stance under body weight and swing; swing: each stride's swing
+  // replayed on a prescribed hip (the earlier walk).
+  std::string mode = "bench";
   SimParams sim;
   GaitParams gait;
   HipParams hip;
@@ -162,6 +181,7 @@ struct Scenario {
   NominalFactors nominal;
   DisturbanceParams disturbance;
   WalkParams walk;
+  RigParams rig;
   FootParams foot;
   TerrainParams terrain;
   ContactParams contact;

@@ -142,11 +142,14 @@ void addRenderKeys(std::vector<KeyDef>& k) {
 std::vector<KeyDef> makeKeys() {
   std::vector<KeyDef> k;
   k.push_back(text("name", "a label for the run", {}, [](Scenario& s) -> std::string& { return s.name; }));
-  k.push_back(text("mode", "bench: hip fixed in space (the seed's test); walk: the hip moves over the terrain",
-                   {"bench", "walk"}, [](Scenario& s) -> std::string& { return s.mode; }));
+  k.push_back(text("mode",
+                   "bench: hip fixed in space (the seed's test); walk: whole strides over the terrain, stance under "
+                   "body weight and swing; swing: each stride's swing replayed on a prescribed hip",
+                   {"bench", "walk", "swing"}, [](Scenario& s) -> std::string& { return s.mode; }));
   // sim
-  k.push_back(integer("sim.cycles", "gait cycles simulated", 1, 1000, [](Scenario& s) -> int& { return s.sim.cycles; }));
-  k.push_back(integer("sim.eval_cycles", "last cycles the metrics cover", 1, 1000,
+  k.push_back(integer("sim.cycles", "gait cycles simulated; 0 = the mode's default (bench 3, walk 12)", 0, 1000,
+                      [](Scenario& s) -> int& { return s.sim.cycles; }));
+  k.push_back(integer("sim.eval_cycles", "last cycles the metrics cover; 0 = the mode's default (bench 1, walk 10)", 0, 1000,
                       [](Scenario& s) -> int& { return s.sim.eval_cycles; }));
   k.push_back(real("sim.accuracy", "integrator relative accuracy", 1e-14, 1e-1, 1,
                    [](Scenario& s) -> double& { return s.sim.accuracy; }));
@@ -174,7 +177,7 @@ std::vector<KeyDef> makeKeys() {
                       [](Scenario& s) -> bool& { return s.gait.extrapolate; }));
   k.push_back(boolean("gait.follow_terrain", "gait.source library, walking: take the incline from the terrain",
                       [](Scenario& s) -> bool& { return s.gait.follow_terrain; }));
-  k.push_back(real("gait.cycle_s", "gait cycle duration (s); 0 = the gait's own stride time", 0, 10, 1,
+  k.push_back(real("gait.cycle_s", "gait cycle duration (s); 0 = the mode's default (bench: the seed's 1 s; walking: the gait's own stride time)", 0, 10, 1,
                    [](Scenario& s) -> double& { return s.gait.cycle_s; }));
   k.push_back(real("gait.toe_off_pct", "gait percent where swing begins (swing metrics)", 1, 99, 1,
                    [](Scenario& s) -> double& { return s.gait.toe_off_pct; }));
@@ -210,6 +213,30 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.walk.heel_strike_window_pct; }));
   k.push_back(real("walk.after_heel_strike_s", "simulated past heel strike, for the impact (s)", 0, 1, 1,
                    [](Scenario& s) -> double& { return s.walk.after_heel_strike_s; }));
+  k.push_back(real("walk.start_pct", "mode walk: gait percent where the run starts (single support)", 15, 45, 1,
+                   [](Scenario& s) -> double& { return s.walk.start_pct; }));
+  k.push_back(real("walk.buckling_flexion_deg", "a loaded knee flexed past this is a buckling event (deg)", 1, 90, kDeg,
+                   [](Scenario& s) -> double& { return s.walk.buckling_flexion_rad; }));
+  k.push_back(real("walk.buckling_load_bw", "pylon load above which the knee counts as loaded (body weights)", 0, 5, 1,
+                   [](Scenario& s) -> double& { return s.walk.buckling_load_bw; }));
+  k.push_back(real("walk.fall_drop_mm", "hip this far below its nominal path is a fall (mm)", 1, 2000, 1e-3,
+                   [](Scenario& s) -> double& { return s.walk.fall_drop_m; }));
+  k.push_back(real("walk.contact_threshold_n", "foot contact onset for the stance metrics (N)", 0.1, 1000, 1,
+                   [](Scenario& s) -> double& { return s.walk.contact_threshold_n; }));
+  k.push_back(real("walk.body_mass_kg", "mode walk: mass of the body above the prosthetic leg (kg)", 1, 500, 1,
+                   [](Scenario& s) -> double& { return s.rig.body_mass_kg; }));
+  k.push_back(real("walk.socket_stiffness_n_per_m", "socket compliance: stiffness (N/m)", 1e2, 1e8, 1,
+                   [](Scenario& s) -> double& { return s.rig.socket_stiffness_n_per_m; }));
+  k.push_back(real("walk.socket_damping_ns_per_m", "socket compliance: damping (N s/m)", 0, 1e6, 1,
+                   [](Scenario& s) -> double& { return s.rig.socket_damping_ns_per_m; }));
+  k.push_back(real("walk.sound_leg_stiffness_n_per_m", "virtual sound leg: spring along the leg (N/m)", 0, 1e7, 1,
+                   [](Scenario& s) -> double& { return s.rig.sound_leg_stiffness_n_per_m; }));
+  k.push_back(real("walk.sound_leg_damping_ns_per_m", "virtual sound leg: damping along the leg (N s/m)", 0, 1e6, 1,
+                   [](Scenario& s) -> double& { return s.rig.sound_leg_damping_ns_per_m; }));
+  k.push_back(real("walk.sound_leg_offset_pct", "gait percent of the sound leg's heel strike", 30, 70, 1,
+                   [](Scenario& s) -> double& { return s.rig.sound_leg_offset_pct; }));
+  k.push_back(real("walk.regulator_time_s", "time constant of the regulator toward the nominal hip path (s)", 0.05, 1e3, 1,
+                   [](Scenario& s) -> double& { return s.rig.regulator_time_s; }));
   k.push_back(vec2("foot.heel_mm", "heel sphere centre from the ankle, shank frame (mm)",
                    [](Scenario& s) -> geometry::Vec2& { return s.foot.heel_m; }));
   k.push_back(vec2("foot.toe_mm", "toe sphere centre from the ankle, shank frame (mm)",
@@ -234,6 +261,14 @@ std::vector<KeyDef> makeKeys() {
   k.push_back(real("contact.dissipation_s_per_m", "Hunt-Crossley dissipation c", 0, 100, 1,
                    [](Scenario& s) -> double& { return s.contact.dissipation_s_per_m; }));
   k.push_back(real("contact.friction", "Coulomb friction coefficient", 0, 5, 1, [](Scenario& s) -> double& { return s.contact.friction; }));
+  k.push_back(text("contact.friction_model", "bristle (holds a loaded foot: stiction) | smooth-coulomb (creeps)",
+                   {"bristle", "smooth-coulomb"}, [](Scenario& s) -> std::string& { return s.contact.friction_model; }));
+  k.push_back(real("contact.bristle_stiffness_n_per_m", "bristle friction: tangential stiffness (N/m)", 1, 1e9, 1,
+                   [](Scenario& s) -> double& { return s.contact.bristle_stiffness_n_per_m; }));
+  k.push_back(real("contact.bristle_damping_ns_per_m", "bristle friction: tangential damping (N s/m)", 0, 1e7, 1,
+                   [](Scenario& s) -> double& { return s.contact.bristle_damping_ns_per_m; }));
+  k.push_back(real("contact.transition_mm_s", "smooth Coulomb: velocity scale of tanh (mm/s)", 1e-3, 1e4, 1e-3,
+                   [](Scenario& s) -> double& { return s.contact.transition_m_s; }));
   // knee end stops
   k.push_back(boolean("knee.stops_enabled", "mechanical end stops of the knee",
                       [](Scenario& s) -> bool& { return s.knee_stops.enabled; }));
@@ -241,7 +276,7 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.knee_stops.extension_rad; }));
   k.push_back(real("knee.flexion_stop_deg", "knee flexion at the flexion stop (deg)", 10, 180, kDeg,
                    [](Scenario& s) -> double& { return s.knee_stops.flexion_rad; }));
-  k.push_back(real("knee.stop_stiffness_nm_per_rad", "end stop stiffness (N m/rad)", 0, 1e7, 1,
+  k.push_back(real("knee.stop_stiffness_nm_per_rad", "end stop stiffness (N m/rad); 0 = the mode's default (bench 500, walk 5000)", 0, 1e7, 1,
                    [](Scenario& s) -> double& { return s.knee_stops.stiffness_nm_per_rad; }));
   k.push_back(real("knee.stop_dissipation_s_per_rad", "end stop dissipation (s/rad)", 0, 1e3, 1,
                    [](Scenario& s) -> double& { return s.knee_stops.dissipation_s_per_rad; }));

@@ -60,43 +60,86 @@ TerrainProfile::Nearest TerrainProfile::nearest(const Vec2& c) const {
   return best;
 }
 
+namespace {
+constexpr double kAirRelaxS = 5e-3;  // a bristle off the ground relaxes with this time constant
+}
+
+void FootContactElement::realizeTopology(State& s) const {
+  if (bristle()) bristle_z_ = forces_.allocateZ(s, Vector(sphereCount(), 0.0));
+}
+
 FootContactElement::Contact FootContactElement::contact(const State& s, int i) const {
   const ContactSphere& sp = spheres_[i];
   const Vec3 c3 = shank_.findStationLocationInGround(s, sp.station);
   const TerrainProfile::Nearest n = terrain_.nearest(Vec2(c3[0], c3[1]));
   // Signed distance of the centre from the surface: negative below it.
   const double signed_d = n.inside ? -n.distance : n.distance;
-  Contact out{{0.0, signed_d - sp.radius_m, n.point}, Vec3(0), Vec3(0, 1, 0)};
+  Contact out{{0.0, signed_d - sp.radius_m, n.point, Vec3(0), c3, Vec3(0, 1, 0)}, Vec3(0, 1, 0), Vec3(0), 0.0};
   const double depth = -out.r.gap_m;
-  if (depth <= 0 || n.distance < 1e-12) return out;
+  const double z = bristle() ? forces_.getZ(s)[bristle_z_ + i] : 0.0;
+  if (depth <= 0 || n.distance < 1e-12) {
+    out.bristle_rate = -z / kAirRelaxS;
+    return out;
+  }
   // The normal points from the ground to the centre (out of the ground).
   Vec2 normal = (Vec2(c3[0], c3[1]) - n.point) / n.distance;
   if (n.inside) normal = -normal;
   const Vec3 nrm(normal[0], normal[1], 0);
-  const Vec3 v = shank_.findStationVelocityInGround(s, sp.station);
+  out.normal = nrm;
+  out.r.normal = nrm;
+  out.r.contact_point = c3 - sp.radius_m * nrm;
+  // The foot is rigid and rotates: friction sees the velocity of the contact point.
+  const Vec3 v = shank_.findStationVelocityInGround(s, shank_.findStationAtGroundPoint(s, out.r.contact_point));
+  out.velocity = v;
   const double depth_rate = -dot(v, nrm);
   const double fn = std::max(0.0, p_.stiffness_n_per_m15 * std::pow(depth, 1.5) * (1 + 1.5 * p_.dissipation_s_per_m * depth_rate));
-  const Vec3 vt = v - dot(v, nrm) * nrm;
-  const double speed = vt.norm();
-  const Vec3 ft = speed > 0 ? -p_.friction * fn * std::tanh(speed / p_.transition_m_s) * vt / speed : Vec3(0);
+  const Vec3 tangent(-nrm[1], nrm[0], 0);  // along the surface, forward on level ground
+  const double vt = dot(v, tangent);
+  double ft = 0;
+  if (bristle()) {
+    const double z_s = std::max(p_.friction * fn / p_.bristle_stiffness_n_per_m, p_.bristle_min_m);
+    out.bristle_rate = vt - std::abs(vt) * z / z_s;
+    const double cone = p_.friction * fn;
+    ft = std::clamp(-(p_.bristle_stiffness_n_per_m * z + p_.bristle_damping_ns_per_m * out.bristle_rate), -cone, cone);
+  } else {
+    ft = -p_.friction * fn * std::tanh(vt / p_.transition_m_s);
+  }
   out.r.normal_force_n = fn;
-  out.force = fn * nrm + ft;
-  out.normal = nrm;
+  out.r.force = fn * nrm + ft * tangent;
   return out;
 }
 
 FootContactElement::Reading FootContactElement::read(const State& s, int i) const { return contact(s, i).r; }
 
+void FootContactElement::realizeAcceleration(const State& s) const {
+  if (!bristle()) return;
+  Vector& zdot = forces_.updZDot(s);
+  for (int i = 0; i < sphereCount(); ++i) zdot[bristle_z_ + i] = contact(s, i).bristle_rate;
+}
+
+double FootContactElement::power(const State& s) const {
+  double p = 0;
+  for (int i = 0; i < sphereCount(); ++i) {
+    const Contact c = contact(s, i);
+    p += dot(c.r.force, c.velocity);
+  }
+  return p;
+}
+
+double FootContactElement::elasticEnergy(const State& s) const {
+  double e = 0;
+  for (int i = 0; i < sphereCount(); ++i) {
+    const double depth = -read(s, i).gap_m;
+    if (depth > 0) e += 0.4 * p_.stiffness_n_per_m15 * std::pow(depth, 2.5);
+  }
+  return e;
+}
+
 void FootContactElement::calcForce(const State& s, Vector_<SpatialVec>& body_forces, Vector_<Vec3>&, Vector&) const {
   for (int i = 0; i < sphereCount(); ++i) {
     const Contact c = contact(s, i);
-    if (c.r.normal_force_n > 0) {
-      // Applied at the sphere's lowest point toward the ground (the contact point).
-      const Vec3 p_ground = shank_.findStationLocationInGround(s, spheres_[i].station);
-      const Vec3 arm_ground = -spheres_[i].radius_m * c.normal;
-      const Vec3 station = shank_.findStationAtGroundPoint(s, p_ground + arm_ground);
-      shank_.applyForceToBodyPoint(s, station, c.force, body_forces);
-    }
+    if (c.r.normal_force_n > 0)
+      shank_.applyForceToBodyPoint(s, shank_.findStationAtGroundPoint(s, c.r.contact_point), c.r.force, body_forces);
   }
 }
 

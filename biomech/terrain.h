@@ -49,6 +49,17 @@ struct ContactParams {
   double dissipation_s_per_m = 1.0;  // Hunt-Crossley c: f = k delta^1.5 (1 + 1.5 c delta')
   double friction = 0.8;             // Coulomb coefficient, rubber sole on floor
   double transition_m_s = 0.05;      // smooth Coulomb: mu f_n tanh(v / v_t)
+  // Friction law: "bristle" holds a loaded foot still (stiction), "smooth-coulomb"
+  // creeps at the speed where mu f_n tanh(v / v_t) balances the load.
+  std::string friction_model = "bristle";
+  // Bristle (LuGre-type, Canudas de Wit et al. 1995, IEEE TAC 40:419, without the
+  // Stribeck term): a tangential deflection z per sphere, z' = v - |v| z / z_s with
+  // z_s = mu f_n / k_t, force -(k_t z + c_t z') within the Coulomb cone. k_t puts
+  // 1 mm of elastic deflection under 0.25 body weights of braking; c_t damps the
+  // loaded foot (about critical with a few kg).
+  double bristle_stiffness_n_per_m = 2e5;
+  double bristle_damping_ns_per_m = 1.5e3;
+  double bristle_min_m = 5e-4;  // z_s floor: keeps z' bounded in a light contact (touch-down)
 };
 
 struct ContactSphere {
@@ -60,14 +71,23 @@ struct ContactSphere {
 // Contact of the foot's spheres with the terrain.
 class FootContactElement : public SimTK::Force::Custom::Implementation {
  public:
-  FootContactElement(const SimTK::MobilizedBody& shank, std::vector<ContactSphere> spheres, const TerrainProfile& terrain,
-                     const ContactParams& p)
-      : shank_(shank), spheres_(std::move(spheres)), terrain_(terrain), p_(p) {}
+  FootContactElement(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& shank,
+                     std::vector<ContactSphere> spheres, const TerrainProfile& terrain, const ContactParams& p)
+      : forces_(forces), shank_(shank), spheres_(std::move(spheres)), terrain_(terrain), p_(p) {}
   struct Reading {
     double normal_force_n, gap_m;  // gap: distance of the sphere's surface above the ground (< 0: penetrating)
     SimTK::Vec2 point;             // the nearest ground point
+    SimTK::Vec3 force;             // on the foot, in ground (normal and friction)
+    SimTK::Vec3 contact_point;     // where it acts: the sphere's point nearest the ground
+    SimTK::Vec3 normal;            // out of the ground
   };
   Reading read(const SimTK::State& s, int sphere) const;
+  // Power of the contact forces on the foot (W), and the elastic energy of the
+  // Hertz law, (2/5) k depth^2.5 per sphere (J).
+  double power(const SimTK::State& s) const;
+  double elasticEnergy(const SimTK::State& s) const;
+  void realizeTopology(SimTK::State& s) const override;
+  void realizeAcceleration(const SimTK::State& s) const override;
   int sphereCount() const { return static_cast<int>(spheres_.size()); }
   const ContactSphere& sphere(int i) const { return spheres_[i]; }
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
@@ -77,11 +97,15 @@ class FootContactElement : public SimTK::Force::Custom::Implementation {
  private:
   struct Contact {
     Reading r;
-    SimTK::Vec3 force;   // on the sphere, in ground
-    SimTK::Vec3 normal;  // out of the ground
+    SimTK::Vec3 normal;     // out of the ground
+    SimTK::Vec3 velocity;   // of the contact point
+    double bristle_rate;    // z' of the bristle law
   };
   Contact contact(const SimTK::State& s, int i) const;
+  bool bristle() const { return p_.friction_model == "bristle"; }
 
+  const SimTK::GeneralForceSubsystem& forces_;
+  mutable SimTK::ZIndex bristle_z_;  // one deflection per sphere (bristle friction only)
   SimTK::MobilizedBody shank_;
   std::vector<ContactSphere> spheres_;
   const TerrainProfile& terrain_;

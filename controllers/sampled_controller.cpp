@@ -55,6 +55,15 @@ bool SampledController::sample(State& s) const {
   m.shank_ref_d = ref.shank_d();
   m.shank_ref_dd = ref.shank_dd();
   if (parts_.damper) m.damper_state = parts_.damper->internalState(s);
+  if (parts_.walk) {
+    const WalkTruth w = parts_.walk(s);
+    m.hip_ax = w.hip_ax;
+    m.hip_ay = w.hip_ay;
+    m.has_load = true;
+    m.pylon_axial_n = w.pylon_axial_n;
+    m.pylon_moment_nm = w.pylon_moment_nm;
+    m.body_weight_n = parts_.body_weight_n;
+  }
 
   ControlOutput out = parts_.law->compute(m, mem.law);
   if (parts_.lag_compensation_tau_s > 0) {

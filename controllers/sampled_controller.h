@@ -63,6 +63,14 @@ class ActuatorPort {
 // The thigh's true angle, rate and acceleration at a time (the hip drive).
 using ThighTruth = std::function<gaits::FourierSeries::Eval(double t)>;
 
+// What walking adds to the sensors' truth: the hip's acceleration (the thigh
+// IMU's accelerometer) and the pylon's load (axial force, compression +, and the
+// ground reaction's moment about the knee axis, flexing +).
+struct WalkTruth {
+  double hip_ax, hip_ay, pylon_axial_n, pylon_moment_nm;
+};
+using WalkSensing = std::function<WalkTruth(SimTK::State& s)>;
+
 struct SampledControllerParts {
   double period_s;
   const ControlLaw* law;                       // owned by the caller, outlives the system
@@ -76,6 +84,8 @@ struct SampledControllerParts {
   double lag_compensation_tau_s = 0.0;  // 0: off
   double i_max_a = 0.0;
   const actuators::MrDamperElement* damper = nullptr;  // for the law's internal states (Bouc-Wen); may be null
+  WalkSensing walk;            // null on the bench and in swing replays
+  double body_weight_n = 0.0;  // walking: what the knee is configured for
 };
 
 class SampledController : public SimTK::PeriodicEventHandler {

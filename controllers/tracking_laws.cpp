@@ -13,10 +13,15 @@ struct Errors {
 };
 Errors shankErrors(const Measurement& m) { return {m.shank_ref_rad - m.shank_rad(), m.shank_ref_d - m.shank_d()}; }
 
-// M21 theta1'' + M22 a + C2 + G2: the torque that gives the shank acceleration a.
+// M21 theta1'' + M22 a + C2 + G2 (+ the hip's acceleration): the torque that
+// gives the shank acceleration a. A hip accelerating by (ax, ay) acts on the
+// shank like gravity does: m2 r2 (ax cos theta2 + ay sin theta2), from the shank
+// COM's acceleration projected on d(COM)/d(theta2) = r2 (cos theta2, sin theta2).
 double inverseDynamics(const NominalModel& nominal, const Measurement& m, double shank_acc) {
   const ShankDynamicsTerms t = shankTerms(nominal, m.thigh_rad, m.shank_rad(), m.thigh_d);
-  return t.m21 * m.thigh_dd + t.m22 * shank_acc + t.c2 + t.g2;
+  const double hip = nominal.shank_mass_kg * nominal.shank_com_m *
+                     (m.hip_ax * std::cos(m.shank_rad()) + m.hip_ay * std::sin(m.shank_rad()));
+  return t.m21 * m.thigh_dd + t.m22 * shank_acc + t.c2 + t.g2 + hip;
 }
 }  // namespace
 

@@ -1,0 +1,147 @@
+// The whole-cycle walking rig (GAIT_RIG.md): the rest of the body as a point
+// mass on a free planar hip, a compliant socket between it and the prosthetic
+// thigh (whose angle the person prescribes), a virtual sound leg that carries the
+// body in its own stance, and a weak regulator toward the nominal hip path. With
+// hip x and y free, single support leaves the leg one freedom (it vaults over
+// its foot), so the knee's stance motion comes out of the dynamics instead of
+// fighting a prescribed hip. Every element reports the power it puts into the
+// multibody system, so that each stride's work can be accounted for.
+#pragma once
+
+#include <Simbody.h>
+
+#include <functional>
+
+#include "biomech/hip_path.h"
+#include "biomech/rig_params.h"
+#include "biomech/terrain.h"
+
+namespace mrknee::biomech {
+
+
+// Everything the rig's elements read: the resolved walking parameters.
+struct RigSetup {
+  RigParams p;
+  double cycle_s, speed_mps, stance_fraction;  // of the sound leg (measured reaction)
+  double body_weight_n;                        // the whole person, prosthetic leg included
+};
+
+// 2-D spring-damper between the body's hip point and the thigh's (the socket).
+class SocketElement : public SimTK::Force::Custom::Implementation {
+ public:
+  SocketElement(const SimTK::MobilizedBody& body, const SimTK::MobilizedBody& carrier, const RigParams& p)
+      : body_(body), carrier_(carrier), k_(p.socket_stiffness_n_per_m), c_(p.socket_damping_ns_per_m) {}
+  // The force on the thigh's hip point (the opposite acts on the body).
+  SimTK::Vec3 forceOnThigh(const SimTK::State& s) const;
+  double power(const SimTK::State& s) const;  // into the multibody system (<= dV/dt: it dissipates)
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector&) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+
+ private:
+  SimTK::MobilizedBody body_, carrier_;
+  double k_, c_;
+};
+
+// The sound leg: in its stance (from its heel strike, for the measured stance
+// fraction), the measured reaction as feed-forward plus a spring-damper along the
+// line from its centre of pressure to the hip, whose rest length keeps the hip on
+// its nominal path. The centre of pressure is placed at each of its heel strikes
+// relative to where the body then is (under the hip at mid-stance), not at fixed
+// world footprints (those fell within 4 s in GAIT_RIG.md's prototype).
+class SoundLegElement : public SimTK::Force::Custom::Implementation {
+ public:
+  SoundLegElement(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& body, const RigSetup& rig,
+                  const HipPath& path, const TerrainProfile& terrain)
+      : forces_(forces), body_(body), rig_(rig), path_(path), terrain_(terrain) {}
+  SimTK::Vec3 force(const SimTK::State& s) const;  // on the body
+  double power(const SimTK::State& s) const;
+  bool inStance(double t) const;
+  SimTK::Vec2 footAnchor(const SimTK::State& s) const;
+  // Places the foot for the stance that starts at time t (the body's state now).
+  void placeFoot(SimTK::State& s) const;
+  double nextHeelStrike(double t, bool include_t) const;
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector&) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+  void realizeTopology(SimTK::State& s) const override;
+
+ private:
+  double phase(double t) const;  // of the sound leg, [0, 1)
+  const SimTK::GeneralForceSubsystem& forces_;
+  SimTK::MobilizedBody body_;
+  RigSetup rig_;
+  const HipPath& path_;
+  const TerrainProfile& terrain_;
+  mutable SimTK::DiscreteVariableIndex anchor_dv_;
+};
+
+// Places the sound foot at each of its heel strikes (a scheduled event: the
+// clock sets the cadence).
+class SoundLegStepper : public SimTK::ScheduledEventHandler {
+ public:
+  explicit SoundLegStepper(const SoundLegElement& leg) : leg_(leg) {}
+  SimTK::Real getNextEventTime(const SimTK::State& s, bool include_current_time) const override {
+    return leg_.nextHeelStrike(s.getTime(), include_current_time);
+  }
+  void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override { leg_.placeFoot(s); }
+
+ private:
+  const SoundLegElement& leg_;
+};
+
+// What the person's trunk and hip do to keep on the path: a critically damped
+// PD on the body toward the nominal hip path.
+class HipRegulatorElement : public SimTK::Force::Custom::Implementation {
+ public:
+  HipRegulatorElement(const SimTK::MobilizedBody& body, const RigSetup& rig, const HipPath& path)
+      : body_(body), rig_(rig), path_(path) {}
+  SimTK::Vec3 force(const SimTK::State& s) const;
+  double power(const SimTK::State& s) const;
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector&) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+
+ private:
+  SimTK::MobilizedBody body_;
+  RigSetup rig_;
+  const HipPath& path_;
+};
+
+// The work each source does on the multibody system, integrated exactly as
+// continuous states (J), so that a stride's energy can be balanced:
+// d(KE + PE_gravity)/dt = the sum of these powers.
+enum class WorkChannel { ThighDrive = 0, SoundLeg, Regulator, Damper, Socket, KneeStop, Contact, Count };
+inline constexpr const char* kWorkChannelNames[] = {"thigh_drive", "sound_leg", "regulator", "damper",
+                                                    "socket",      "knee_stop", "contact"};
+
+struct WorkSources {
+  const SimTK::SimbodyMatterSubsystem* matter;
+  SimTK::MobilizedBody thigh;  // the prescribed pin (its motion force is the thigh drive)
+  SimTK::MobilizedBody shank;
+  const SocketElement* socket;
+  const SoundLegElement* sound_leg;
+  const HipRegulatorElement* regulator;
+  const FootContactElement* foot;
+  const SimTK::Force* knee_stop;  // may be null
+  std::function<double(const SimTK::State&)> damper_power;
+};
+
+class WorkLedger : public SimTK::Force::Custom::Implementation {
+ public:
+  WorkLedger(const SimTK::GeneralForceSubsystem& forces, WorkSources src) : forces_(forces), src_(std::move(src)) {}
+  double work(const SimTK::State& s, WorkChannel c) const;
+  double power(const SimTK::State& s, WorkChannel c) const;  // needs Stage::Acceleration for the thigh drive
+  void calcForce(const SimTK::State&, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector&) const override {}
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+  void realizeTopology(SimTK::State& s) const override;
+  void realizeAcceleration(const SimTK::State& s) const override;
+
+ private:
+  const SimTK::GeneralForceSubsystem& forces_;
+  WorkSources src_;
+  mutable SimTK::ZIndex z0_;
+};
+
+}  // namespace mrknee::biomech

@@ -1,0 +1,21 @@
+// The whole-cycle walking rig's parameters (see gait_rig.h).
+#pragma once
+
+namespace mrknee::biomech {
+
+struct RigParams {
+  // Camargo 2021's subject: 761.5 N = 77.6 kg (shared/data/grf summary), less the
+  // prosthetic leg of seed Table 3 (1.02 + 2.36 kg).
+  double body_mass_kg = 74.2;
+  // Residual limb in the socket: about BW / 1 cm (LegSim, Driessen et al. 2023,
+  // Wearable Technologies, doi 10.1017/wtc.2023.6; GAIT_RIG.md): 76 kN/m, 2.4 kN s/m.
+  double socket_stiffness_n_per_m = 76e3, socket_damping_ns_per_m = 2.4e3;
+  // The sound leg's spring-damper along its centre of pressure to the hip, on top
+  // of the measured reaction (GAIT_RIG.md's prototype: 20 kN/m, 1.7 kN s/m).
+  double sound_leg_stiffness_n_per_m = 20e3, sound_leg_damping_ns_per_m = 1.7e3;
+  double sound_leg_offset_pct = 50;  // the sound leg's heel strike, half a stride after the prosthesis's
+  // A weak PD toward the nominal hip path, critically damped (GAIT_RIG.md: about 1 s).
+  double regulator_time_s = 1.0;
+};
+
+}  // namespace mrknee::biomech

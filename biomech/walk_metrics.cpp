@@ -1,0 +1,226 @@
+// Per-stride figures of a whole-cycle walking run, from its recorded rows.
+#include <algorithm>
+#include <cmath>
+
+#include "biomech/gait_rig.h"
+#include "biomech/knee_model.h"
+#include "biomech/run.h"
+
+namespace mrknee::biomech {
+
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+constexpr double kMergeGapS = 0.010;    // contacts closer than this are one (a bounce of the heel)
+constexpr double kImpactWindowS = 0.050;  // the heel strike's impact: the first 50 ms of contact
+
+struct Interval {
+  size_t begin, end;  // rows [begin, end)
+};
+
+// Contact intervals over the whole run: vertical reaction above the threshold.
+std::vector<Interval> contactIntervals(const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w, double thr) {
+  std::vector<Interval> out;
+  for (size_t i = 0; i < w.size(); ++i) {
+    if (w[i].grf_y_n <= thr) continue;
+    if (!out.empty() && rows[i].time_s - rows[out.back().end - 1].time_s <= kMergeGapS)
+      out.back().end = i + 1;
+    else
+      out.push_back({i, i + 1});
+  }
+  return out;
+}
+
+size_t firstRowAtOrAfter(const std::vector<SampleRow>& rows, double t) {
+  return static_cast<size_t>(
+      std::lower_bound(rows.begin(), rows.end(), t - 1e-9, [](const SampleRow& r, double v) { return r.time_s < v; }) -
+      rows.begin());
+}
+
+// Largest net sliding (m) of a contact point over its loaded stretches in [b, e).
+double slipOf(const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w, size_t b, size_t e, double thr,
+              bool heel) {
+  double worst = 0, run = 0;
+  for (size_t i = b; i < e; ++i) {
+    const double f = heel ? w[i].heel_force_n : w[i].toe_force_n;
+    if (f <= thr) {
+      run = 0;
+      continue;
+    }
+    const double dt = i + 1 < rows.size() ? rows[i + 1].time_s - rows[i].time_s : 0.0;
+    run += (heel ? w[i].heel_slip_rate_m_s : w[i].toe_slip_rate_m_s) * dt;
+    worst = std::max(worst, std::abs(run));
+  }
+  return worst;
+}
+
+// The fields that get a mean and SD over the evaluated strides.
+using Field = double StrideMetrics::*;
+constexpr Field kFields[] = {&StrideMetrics::rms_error_deg,
+                             &StrideMetrics::max_pos_error_deg,
+                             &StrideMetrics::max_neg_error_deg,
+                             &StrideMetrics::swing_rms_error_deg,
+                             &StrideMetrics::swing_max_pos_error_deg,
+                             &StrideMetrics::swing_max_neg_error_deg,
+                             &StrideMetrics::stance_peak_flexion_deg,
+                             &StrideMetrics::stance_peak_flexion_pct,
+                             &StrideMetrics::stance_pct,
+                             &StrideMetrics::heel_strike_pct,
+                             &StrideMetrics::grf_first_peak_bw,
+                             &StrideMetrics::grf_first_peak_pct,
+                             &StrideMetrics::grf_vertical_max_bw,
+                             &StrideMetrics::heel_strike_impact_bw,
+                             &StrideMetrics::heel_strike_knee_velocity_deg_s,
+                             &StrideMetrics::peak_swing_flexion_deg,
+                             &StrideMetrics::peak_swing_flexion_pct,
+                             &StrideMetrics::min_toe_clearance_mm,
+                             &StrideMetrics::min_toe_clearance_pct,
+                             &StrideMetrics::foot_slip_mm,
+                             &StrideMetrics::hyperextension_deg,
+                             &StrideMetrics::mechanical_energy_change_j,
+                             &StrideMetrics::stored_energy_change_j,
+                             &StrideMetrics::damper_dissipation_j,
+                             &StrideMetrics::socket_dissipation_j,
+                             &StrideMetrics::contact_dissipation_j,
+                             &StrideMetrics::stop_dissipation_j,
+                             &StrideMetrics::compensation_work_j,
+                             &StrideMetrics::energy_residual_j};
+
+}  // namespace
+
+WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w,
+                               int falls) {
+  WalkSummary out;
+  out.falls = falls;
+  out.body_weight_n = bodyWeight(sc);
+  const double T = sc.gait.cycle_s, bw = out.body_weight_n, thr = sc.walk.contact_threshold_n;
+  if (rows.empty()) return out;
+  const std::vector<Interval> contacts = contactIntervals(rows, w, thr);
+  const double t_last = rows.back().time_s;
+  for (int k = sc.sim.cycles - sc.sim.eval_cycles; k < sc.sim.cycles; ++k) {
+    const double t0 = k * T, t1 = (k + 1) * T;
+    if (t1 > t_last + 1.5 / sc.controller.rate_hz) break;  // the run ended before this stride did
+    StrideMetrics m;
+    m.index = k;
+    m.start_s = t0;
+    m.end_s = t1;
+    const size_t i0 = firstRowAtOrAfter(rows, t0), i1 = std::min(rows.size() - 1, firstRowAtOrAfter(rows, t1));
+    // Tracking, over the stride and over its swing (reference clock, as the bench).
+    double se = 0, ss = 0;
+    int n = 0, ns = 0;
+    m.max_pos_error_deg = m.max_neg_error_deg = m.swing_max_pos_error_deg = m.swing_max_neg_error_deg = 0;
+    for (size_t i = i0; i < i1; ++i) {
+      const double e = rows[i].error_deg;
+      se += e * e, ++n;
+      m.max_pos_error_deg = std::max(m.max_pos_error_deg, e);
+      m.max_neg_error_deg = std::min(m.max_neg_error_deg, e);
+      m.hyperextension_deg = std::max(m.hyperextension_deg, sc.knee_stops.extension_rad * kDeg - rows[i].knee_deg);
+      if (rows[i].gait_percent >= sc.gait.toe_off_pct) {
+        ss += e * e, ++ns;
+        m.swing_max_pos_error_deg = std::max(m.swing_max_pos_error_deg, e);
+        m.swing_max_neg_error_deg = std::min(m.swing_max_neg_error_deg, e);
+        if (rows[i].knee_deg > m.peak_swing_flexion_deg) {
+          m.peak_swing_flexion_deg = rows[i].knee_deg;
+          m.peak_swing_flexion_pct = rows[i].gait_percent;
+        }
+      }
+    }
+    m.rms_error_deg = n ? std::sqrt(se / n) : 0;
+    m.swing_rms_error_deg = ns ? std::sqrt(ss / ns) : 0;
+    // The stance: the long contact that starts near this stride's heel strike.
+    const Interval* stance = nullptr;
+    const Interval* next = nullptr;
+    for (const Interval& c : contacts) {
+      const double on = rows[c.begin].time_s, dur = rows[c.end - 1].time_s - on;
+      if (dur < 0.1 * T) continue;
+      if (!stance && on >= t0 - 0.2 * T && on < t0 + 0.3 * T) stance = &c;
+      else if (stance && on >= t1 - 0.2 * T && on < t1 + 0.3 * T) {
+        next = &c;
+        break;
+      }
+    }
+    const double pct_of = 100.0 / T;
+    size_t swing_begin = i0, swing_end = i1;
+    if (stance) {
+      const double on = rows[stance->begin].time_s, off = rows[stance->end - 1].time_s;
+      m.heel_strike_pct = (on - t0) * pct_of;
+      m.stance_pct = (off - on) * pct_of;
+      m.heel_strike_knee_velocity_deg_s = w[stance->begin].knee_rate_rad_s * kDeg;
+      const size_t half = stance->begin + (stance->end - stance->begin) / 2;
+      for (size_t i = stance->begin; i < stance->end; ++i) {
+        const double fy = w[i].grf_y_n / bw, pct = (rows[i].time_s - t0) * pct_of;
+        if (i < half && fy > m.grf_first_peak_bw) m.grf_first_peak_bw = fy, m.grf_first_peak_pct = pct;
+        if (i < half && rows[i].knee_deg > m.stance_peak_flexion_deg)
+          m.stance_peak_flexion_deg = rows[i].knee_deg, m.stance_peak_flexion_pct = pct;
+        if (rows[i].time_s <= on + kImpactWindowS) m.heel_strike_impact_bw = std::max(m.heel_strike_impact_bw, fy);
+      }
+      m.foot_slip_mm = 1e3 * std::max(slipOf(rows, w, stance->begin, stance->end, thr, true),
+                                      slipOf(rows, w, stance->begin, stance->end, thr, false));
+      swing_begin = stance->end;
+    }
+    const double t_next = next ? rows[next->begin].time_s : t1;
+    swing_end = firstRowAtOrAfter(rows, t_next);
+    for (size_t i = i0; i < std::min(i1 + 1, rows.size()); ++i)
+      m.grf_vertical_max_bw = std::max(m.grf_vertical_max_bw, w[i].grf_y_n / bw);
+    // Toe clearance in swing: from 5 % of the stride after toe-off (the toe
+    // leaving the ground) to heel_strike_window_pct before the next contact.
+    m.min_toe_clearance_mm = INFINITY;
+    if (swing_begin < rows.size()) {
+      const double from = rows[swing_begin].time_s + 0.05 * T;
+      const double to = t_next - sc.walk.heel_strike_window_pct / 100.0 * T;
+      for (size_t i = swing_begin; i < swing_end && i < rows.size(); ++i) {
+        if (rows[i].time_s < from || rows[i].time_s > to) continue;
+        if (w[i].toe_gap_m * 1e3 < m.min_toe_clearance_mm)
+          m.min_toe_clearance_mm = w[i].toe_gap_m * 1e3, m.min_toe_clearance_pct = rows[i].gait_percent;
+      }
+    }
+    if (!std::isfinite(m.min_toe_clearance_mm)) m.min_toe_clearance_mm = 0;
+    // Trips: any contact in the swing, between toe-off and the next stance.
+    for (const Interval& c : contacts) {
+      const double on = rows[c.begin].time_s;
+      if (c.begin > swing_begin && on < t_next - 1e-9 && &c != next) ++m.trips;
+    }
+    // Buckling: the loaded knee flexing past the threshold (onsets).
+    bool buckled = false;
+    for (size_t i = i0; i < i1; ++i) {
+      const bool b = w[i].pylon_load_n > sc.walk.buckling_load_bw * bw && rows[i].knee_deg > sc.walk.buckling_flexion_rad * kDeg;
+      if (b && !buckled) ++m.buckling_events;
+      buckled = b;
+    }
+    // Work and energy over the stride.
+    const WalkRow &a = w[i0], &z = w[i1];
+    double sum = 0;
+    for (size_t c = 0; c < a.work_j.size(); ++c) {
+      m.work_j[c] = z.work_j[c] - a.work_j[c];
+      sum += m.work_j[c];
+    }
+    const auto ch = [&m](WorkChannel c) { return m.work_j[static_cast<int>(c)]; };
+    m.mechanical_energy_change_j = z.mechanical_energy_j - a.mechanical_energy_j;
+    m.stored_energy_change_j = (z.socket_energy_j + z.contact_energy_j + z.stop_energy_j) -
+                               (a.socket_energy_j + a.contact_energy_j + a.stop_energy_j);
+    m.damper_dissipation_j = -ch(WorkChannel::Damper);
+    m.socket_dissipation_j = -ch(WorkChannel::Socket) - (z.socket_energy_j - a.socket_energy_j);
+    m.contact_dissipation_j = -ch(WorkChannel::Contact) - (z.contact_energy_j - a.contact_energy_j);
+    m.stop_dissipation_j = -ch(WorkChannel::KneeStop) - (z.stop_energy_j - a.stop_energy_j);
+    m.compensation_work_j = ch(WorkChannel::SoundLeg) + ch(WorkChannel::Regulator);
+    m.energy_residual_j = m.mechanical_energy_change_j - sum;
+    out.strides.push_back(m);
+  }
+  const double n = static_cast<double>(out.strides.size());
+  for (Field f : kFields) {
+    double mean = 0, var = 0;
+    for (const auto& s : out.strides) mean += s.*f;
+    mean = n > 0 ? mean / n : 0;
+    for (const auto& s : out.strides) var += (s.*f - mean) * (s.*f - mean);
+    out.mean.*f = mean;
+    out.sd.*f = n > 1 ? std::sqrt(var / (n - 1)) : 0;
+  }
+  for (const auto& s : out.strides) {
+    out.mean.buckling_events += s.buckling_events;  // totals, not means
+    out.mean.trips += s.trips;
+    for (size_t c = 0; c < s.work_j.size(); ++c) out.mean.work_j[c] += s.work_j[c] / std::max(1.0, n);
+  }
+  return out;
+}
+
+}  // namespace mrknee::biomech
