@@ -132,7 +132,10 @@ double WorkLedger::power(const State& s, WorkChannel c) const {
       // The generalized force that keeps the thigh on its prescribed angle.
       Vector motion_forces;
       src_.matter->findMotionForces(s, motion_forces);
-      return src_.thigh.getOneFromUPartition(s, 0, motion_forces) * src_.thigh.getOneU(s, MobilizerUIndex(0));
+      // Simbody returns them with the sign of a residual (what the motion removes from
+      // the applied forces); the power the drive puts in is the opposite, which the
+      // stride energy balance (tests) confirms.
+      return -src_.thigh.getOneFromUPartition(s, 0, motion_forces) * src_.thigh.getOneU(s, MobilizerUIndex(0));
     }
     case WorkChannel::SoundLeg:
       return src_.sound_leg->power(s);

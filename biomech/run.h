@@ -10,6 +10,7 @@
 
 #include "actuators/bpnn.h"
 
+#include "biomech/gait_rig.h"
 #include "biomech/scenario.h"
 
 namespace mrknee::biomech {
@@ -103,6 +104,13 @@ struct StrideMetrics {
   double compensation_work_j = 0;        // sound leg + regulator: what the person supplies besides the thigh
   double energy_residual_j = 0;          // change of mechanical energy minus the sum of the works
 };
+
+// The numeric stride fields by name (metrics.json, mean and SD).
+struct StrideField {
+  const char* name;
+  double StrideMetrics::*field;
+};
+const std::vector<StrideField>& strideFields();
 
 struct WalkSummary {
   std::vector<StrideMetrics> strides;

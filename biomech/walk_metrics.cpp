@@ -54,39 +54,41 @@ double slipOf(const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w,
   return worst;
 }
 
-// The fields that get a mean and SD over the evaluated strides.
-using Field = double StrideMetrics::*;
-constexpr Field kFields[] = {&StrideMetrics::rms_error_deg,
-                             &StrideMetrics::max_pos_error_deg,
-                             &StrideMetrics::max_neg_error_deg,
-                             &StrideMetrics::swing_rms_error_deg,
-                             &StrideMetrics::swing_max_pos_error_deg,
-                             &StrideMetrics::swing_max_neg_error_deg,
-                             &StrideMetrics::stance_peak_flexion_deg,
-                             &StrideMetrics::stance_peak_flexion_pct,
-                             &StrideMetrics::stance_pct,
-                             &StrideMetrics::heel_strike_pct,
-                             &StrideMetrics::grf_first_peak_bw,
-                             &StrideMetrics::grf_first_peak_pct,
-                             &StrideMetrics::grf_vertical_max_bw,
-                             &StrideMetrics::heel_strike_impact_bw,
-                             &StrideMetrics::heel_strike_knee_velocity_deg_s,
-                             &StrideMetrics::peak_swing_flexion_deg,
-                             &StrideMetrics::peak_swing_flexion_pct,
-                             &StrideMetrics::min_toe_clearance_mm,
-                             &StrideMetrics::min_toe_clearance_pct,
-                             &StrideMetrics::foot_slip_mm,
-                             &StrideMetrics::hyperextension_deg,
-                             &StrideMetrics::mechanical_energy_change_j,
-                             &StrideMetrics::stored_energy_change_j,
-                             &StrideMetrics::damper_dissipation_j,
-                             &StrideMetrics::socket_dissipation_j,
-                             &StrideMetrics::contact_dissipation_j,
-                             &StrideMetrics::stop_dissipation_j,
-                             &StrideMetrics::compensation_work_j,
-                             &StrideMetrics::energy_residual_j};
-
 }  // namespace
+
+const std::vector<StrideField>& strideFields() {
+  static const std::vector<StrideField> fields{
+      {"rms_error_deg", &StrideMetrics::rms_error_deg},
+      {"max_pos_error_deg", &StrideMetrics::max_pos_error_deg},
+      {"max_neg_error_deg", &StrideMetrics::max_neg_error_deg},
+      {"swing_rms_error_deg", &StrideMetrics::swing_rms_error_deg},
+      {"swing_max_pos_error_deg", &StrideMetrics::swing_max_pos_error_deg},
+      {"swing_max_neg_error_deg", &StrideMetrics::swing_max_neg_error_deg},
+      {"stance_peak_flexion_deg", &StrideMetrics::stance_peak_flexion_deg},
+      {"stance_peak_flexion_pct", &StrideMetrics::stance_peak_flexion_pct},
+      {"stance_pct", &StrideMetrics::stance_pct},
+      {"heel_strike_pct", &StrideMetrics::heel_strike_pct},
+      {"grf_first_peak_bw", &StrideMetrics::grf_first_peak_bw},
+      {"grf_first_peak_pct", &StrideMetrics::grf_first_peak_pct},
+      {"grf_vertical_max_bw", &StrideMetrics::grf_vertical_max_bw},
+      {"heel_strike_impact_bw", &StrideMetrics::heel_strike_impact_bw},
+      {"heel_strike_knee_velocity_deg_s", &StrideMetrics::heel_strike_knee_velocity_deg_s},
+      {"peak_swing_flexion_deg", &StrideMetrics::peak_swing_flexion_deg},
+      {"peak_swing_flexion_pct", &StrideMetrics::peak_swing_flexion_pct},
+      {"min_toe_clearance_mm", &StrideMetrics::min_toe_clearance_mm},
+      {"min_toe_clearance_pct", &StrideMetrics::min_toe_clearance_pct},
+      {"foot_slip_mm", &StrideMetrics::foot_slip_mm},
+      {"hyperextension_deg", &StrideMetrics::hyperextension_deg},
+      {"mechanical_energy_change_j", &StrideMetrics::mechanical_energy_change_j},
+      {"stored_energy_change_j", &StrideMetrics::stored_energy_change_j},
+      {"damper_dissipation_j", &StrideMetrics::damper_dissipation_j},
+      {"socket_dissipation_j", &StrideMetrics::socket_dissipation_j},
+      {"contact_dissipation_j", &StrideMetrics::contact_dissipation_j},
+      {"stop_dissipation_j", &StrideMetrics::stop_dissipation_j},
+      {"compensation_work_j", &StrideMetrics::compensation_work_j},
+      {"energy_residual_j", &StrideMetrics::energy_residual_j}};
+  return fields;
+}
 
 WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w,
                                int falls) {
@@ -207,7 +209,7 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
     out.strides.push_back(m);
   }
   const double n = static_cast<double>(out.strides.size());
-  for (Field f : kFields) {
+  for (const auto& [name, f] : strideFields()) {
     double mean = 0, var = 0;
     for (const auto& s : out.strides) mean += s.*f;
     mean = n > 0 ? mean / n : 0;

@@ -28,21 +28,98 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   fs::rename(tmp, path);
 }
 
+namespace {
+const char* gaitEventLabel(int e) {
+  static const char* names[] = {"", "heel_strike", "foot_flat", "heel_off", "toe_off"};
+  return e >= 0 && e < 5 ? names[e] : "";
+}
+}  // namespace
+
 std::string timeseriesCsv(const biomech::RunResult& r) {
+  const bool walk = !r.walk_rows.empty();
   std::string s =
       "time_s,gait_percent,thigh_deg,shank_deg,knee_deg,knee_ref_deg,error_deg,current_cmd_A,current_A,"
-      "damper_length_mm,damper_velocity_mm_s,damper_force_N,knee_torque_Nm,desired_torque_Nm\n";
+      "damper_length_mm,damper_velocity_mm_s,damper_force_N,knee_torque_Nm,desired_torque_Nm";
+  // Whole-cycle walking: the hip, the ground reaction and the load sensor's truth.
+  if (walk) s += ",hip_x_m,hip_y_m,hip_path_y_m,grf_x_N,grf_y_N,pylon_load_N,pylon_moment_Nm,toe_clearance_mm,gait_event";
+  s += "\n";
   auto back = std::back_inserter(s);
-  for (const auto& x : r.rows) {
+  for (size_t i = 0; i < r.rows.size(); ++i) {
+    const auto& x = r.rows[i];
     // NaN desired torque (a law that asks for no torque) is written empty.
     const std::string desired = std::isnan(x.desired_torque_nm) ? "" : fmt::format("{:.6f}", x.desired_torque_nm);
-    fmt::format_to(back, "{:.6f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n",
+    fmt::format_to(back, "{:.6f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}",
                    x.time_s, x.gait_percent, x.thigh_deg, x.shank_deg, x.knee_deg, x.knee_ref_deg, x.error_deg,
                    x.current_cmd_a, x.current_a, x.damper_length_mm, x.damper_velocity_mm_s, x.damper_force_n,
                    x.knee_torque_nm, desired);
+    if (walk && i < r.walk_rows.size()) {
+      const auto& w = r.walk_rows[i];
+      fmt::format_to(back, ",{:.6f},{:.6f},{:.6f},{:.3f},{:.3f},{:.3f},{:.4f},{:.3f},{}", w.hip_x_m, w.hip_y_m, w.hip_nominal_y_m, w.grf_x_n,
+                     w.grf_y_n, w.pylon_load_n, w.pylon_moment_nm, w.toe_gap_m * 1e3,
+                     gaitEventLabel(w.gait_event));
+    }
+    s += '\n';
   }
   return s;
 }
+
+namespace {
+nlohmann::ordered_json strideJson(const biomech::StrideMetrics& m, bool with_counts) {
+  nlohmann::ordered_json j;
+  if (with_counts) {
+    j["stride"] = m.index;
+    j["start_s"] = m.start_s;
+  }
+  for (const auto& f : biomech::strideFields()) j[f.name] = m.*(f.field);
+  if (with_counts) {
+    j["buckling_events"] = m.buckling_events;
+    j["trips"] = m.trips;
+  }
+  nlohmann::ordered_json w;
+  for (int c = 0; c < static_cast<int>(biomech::WorkChannel::Count); ++c) w[biomech::kWorkChannelNames[c]] = m.work_j[c];
+  j["work_J"] = w;
+  return j;
+}
+
+// Whole-cycle walking: the headline figures at the top level (sweeps read them by
+// name), then each stride, and the mean and SD over the evaluated strides.
+void walkJson(nlohmann::ordered_json& j, const biomech::WalkSummary& g) {
+  const auto& m = g.mean;
+  double worst_slip = 0, min_clear = INFINITY, max_grf = 0, max_hyper = 0;
+  for (const auto& s : g.strides) {
+    worst_slip = std::max(worst_slip, s.foot_slip_mm);
+    min_clear = std::min(min_clear, s.min_toe_clearance_mm);
+    max_grf = std::max(max_grf, s.grf_vertical_max_bw);
+    max_hyper = std::max(max_hyper, s.hyperextension_deg);
+  }
+  j["strides_evaluated"] = g.strides.size();
+  j["body_weight_N"] = g.body_weight_n;
+  j["falls"] = g.falls;
+  j["buckling_events"] = m.buckling_events;
+  j["trips"] = m.trips;
+  j["min_toe_clearance_mm"] = std::isfinite(min_clear) ? nlohmann::ordered_json(min_clear) : nlohmann::ordered_json();
+  j["foot_slip_mm"] = worst_slip;
+  j["grf_vertical_peak_bw"] = m.grf_first_peak_bw;
+  j["grf_vertical_peak_pct"] = m.grf_first_peak_pct;
+  j["grf_vertical_max_bw"] = max_grf;
+  j["heel_strike_impact_bw"] = m.heel_strike_impact_bw;
+  j["heel_strike_knee_velocity_deg_s"] = m.heel_strike_knee_velocity_deg_s;
+  j["stance_peak_flexion_deg"] = m.stance_peak_flexion_deg;
+  j["stance_peak_flexion_pct"] = m.stance_peak_flexion_pct;
+  j["stance_pct"] = m.stance_pct;
+  j["hyperextension_deg"] = max_hyper;
+  j["damper_work_per_stride_J"] = m.work_j[static_cast<int>(biomech::WorkChannel::Damper)];
+  j["thigh_drive_work_per_stride_J"] = m.work_j[static_cast<int>(biomech::WorkChannel::ThighDrive)];
+  j["compensation_work_j"] = m.compensation_work_j;
+  j["stride_rms_error_sd_deg"] = g.sd.rms_error_deg;
+  j["stride_swing_rms_error_sd_deg"] = g.sd.swing_rms_error_deg;
+  auto list = nlohmann::ordered_json::array();
+  for (const auto& s : g.strides) list.push_back(strideJson(s, true));
+  j["strides"] = list;
+  j["stride_mean"] = strideJson(g.mean, false);
+  j["stride_sd"] = strideJson(g.sd, false);
+}
+}  // namespace
 
 std::string motionMot(const biomech::RunResult& r) {
   // OpenSim storage format. The hip is fixed and the pelvis upright, so hip
@@ -63,6 +140,11 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
     // No metrics of a run that did not finish: they would describe a different run.
     j["failure"] = r.failure;
     j["samples_recorded"] = r.rows.size();
+    if (r.gait) {
+      // A walk that fell still says how far it got.
+      j["falls"] = r.gait->falls;
+      j["strides_completed"] = r.gait->strides.size();
+    }
     j["mrknee_version"] = kVersion;
     return j.dump(2) + "\n";
   }
@@ -102,6 +184,7 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
                                                          : nlohmann::ordered_json();
     j["peak_contact_force_N"] = w.peak_contact_force_n;
   }
+  if (r.gait) walkJson(j, *r.gait);
   if (r.bpnn) {
     // Deterministic for its seed, so it belongs with the metrics.
     j["bpnn"] = {{"train_max_error_A", r.bpnn->train_max_error_a},

@@ -49,6 +49,34 @@ std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r
         "-");
     row("peak contact force at heel strike (N)", fmt::format("{:.0f}", w.peak_contact_force_n), "-");
   }
+  if (r.gait) {
+    const biomech::WalkSummary& g = *r.gait;
+    const biomech::StrideMetrics &m = g.mean, &sd = g.sd;
+    auto pm = [](double a, double b, const char* f) { return fmt::format(fmt::runtime(f), a, b); };
+    out += fmt::format("  walking, {} strides evaluated (mean +/- SD over strides)\n", g.strides.size());
+    // Healthy references: shared/data/grf (Camargo 2021) and GAIT_RIG.md.
+    row("swing RMS error (deg)", pm(m.swing_rms_error_deg, sd.swing_rms_error_deg, "{:.2f} +/- {:.2f}"), "-");
+    row("stance duration (% of stride)", pm(m.stance_pct, sd.stance_pct, "{:.1f} +/- {:.1f}"), "healthy 59 (Camargo)");
+    row("stance peak flexion (deg @ %)", pm(m.stance_peak_flexion_deg, m.stance_peak_flexion_pct, "{:.1f} @ {:.0f}"),
+        "healthy 15-20; MPKs less");
+    row("1st vertical GRF peak (BW @ %)", pm(m.grf_first_peak_bw, m.grf_first_peak_pct, "{:.2f} @ {:.0f}"),
+        "1.04 @ 11 (Camargo normal)");
+    double max_grf = 0, slip = 0, clear = INFINITY;
+    for (const auto& s : g.strides) {
+      max_grf = std::max(max_grf, s.grf_vertical_max_bw);
+      slip = std::max(slip, s.foot_slip_mm);
+      clear = std::min(clear, s.min_toe_clearance_mm);
+    }
+    row("largest vertical GRF (BW)", fmt::format("{:.2f}", max_grf), "-");
+    row("heel strike impact (BW, first 50 ms)", fmt::format("{:.2f}", m.heel_strike_impact_bw), "-");
+    row("min toe clearance (mm)", fmt::format("{:.1f}", clear), "healthy 12.9 +/- 4.5 (Winter 1992)");
+    row("trips / buckling / falls", fmt::format("{} / {} / {}", m.trips, m.buckling_events, g.falls), "-");
+    row("foot slip per stance, worst (mm)", fmt::format("{:.2f}", slip), "-");
+    row("work per stride: damper (J)", fmt::format("{:.2f}", m.work_j[static_cast<int>(biomech::WorkChannel::Damper)]), "-");
+    row("work per stride: thigh drive (J)",
+        fmt::format("{:.2f}", m.work_j[static_cast<int>(biomech::WorkChannel::ThighDrive)]), "-");
+    row("compensation (sound leg + regulator, J)", fmt::format("{:.2f}", m.compensation_work_j), "-");
+  }
   if (r.bpnn)
     row("BP network inverse: max train error", fmt::format("{:.4f} A", r.bpnn->train_max_error_a),
         fmt::format("0.026 (section 3.4, no unit); ours {:.4f} of Imax, validation {:.4f} A{}",
