@@ -21,6 +21,10 @@ bool resolveNamed(const GaitShowOptions& o, biomech::ResolvedGait& g) {
   s.gait.speed_mps = o.speed_mps;
   s.gait.incline_deg = o.incline_deg;
   s.gait.extrapolate = o.extrapolate;
+  // As walking resolves it: the gait's own stride time (the bench plays 1 s),
+  // at the incline asked for rather than the terrain's.
+  s.mode = "walk";
+  s.gait.follow_terrain = false;
   s.gait.cycle_s = 0;
   std::string warning;
   try {

@@ -191,7 +191,7 @@ TEST(ScenarioFormat, EverySectionAppearsOnce) {
 TEST(Cli, WalkingRunWritesTheWalkingMetrics) {
   const fs::path out = tempDir("walk");
   const Result r = runProgram(
-      "simulate --quiet --set mode=walk --set gait.source=library --set gait.speed_mps=1.3 --set gait.cycle_s=0 "
+      "simulate --quiet --set mode=swing --set gait.source=library --set gait.speed_mps=1.3 --set gait.cycle_s=0 "
       "--set controller.type=pd-ct --set controller.actuator=ideal-torque --set sim.cycles=2 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));

@@ -1,4 +1,4 @@
-// Walking over terrain (mode: walk): clearance, trips and heel strike.
+// Swing replays over terrain (mode: swing): clearance, trips and heel strike.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,7 +15,8 @@ namespace {
 // so what the foot does is the geometry's (rigid ankle, the hip path model).
 biomech::Scenario walking() {
   biomech::Scenario s;
-  s.mode = "walk";
+  s.mode = "swing";
+  s.gait.cycle_s = 1.0;  // the timings below are in seconds of a 1 s cycle
   s.controller.type = "pd-ct";
   s.controller.actuator = "ideal-torque";
   s.sim.cycles = 2;
@@ -127,7 +128,7 @@ TEST(Walk, FootContactIsSimbodysHuntCrossleyLaw) {
   p.stiffness_n_per_m15 = 4.0 / 3.0 * std::sqrt(r) * E / std::pow(2.0, 1.5);
   p.dissipation_s_per_m = c;
   p.friction = 0;
-  auto* foot = new biomech::FootContactElement(body, {{Vec3(0), r, "ball"}}, terrain, p);
+  auto* foot = new biomech::FootContactElement(forces, body, {{Vec3(0), r, "ball"}}, terrain, p);
   Force::Custom(forces, foot);
   sys.realizeTopology();
   State s = sys.getDefaultState();
