@@ -20,7 +20,7 @@ HipPath::HipPath(const Scenario& s, double speed_mps, double height0_m)
   if (t.type == "ramp") {
     ramp_ = std::tan(t.incline_rad);
   } else if (t.type == "stairs") {
-    slope_ = t.stair_rise_m / t.stair_run_m;
+    slope_ = TerrainProfile::stairSign(t) * t.stair_rise_m / t.stair_run_m;
     xa_ = t.feature_x_m;
     xb_ = t.feature_x_m + t.stair_count * t.stair_run_m;
   }

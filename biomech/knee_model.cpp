@@ -107,14 +107,15 @@ std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const
   throw InputError("key controller.type: unknown controller " + c.type);
 }
 
-KneeModel::KneeModel(const Scenario& scenario, controllers::SampleObserver* observer)
-    : scenario_(scenario),
-      reference_(std::make_unique<gaits::GaitReference>(resolveGait(scenario).curves, scenario.gait.cycle_s)),
-      bpnn_(scenario.controller.inverse == "bpnn" ? makeBpnn(scenario) : nullptr),
-      law_(makeControlLaw(scenario, controllers::InverseModel{bpnn_.get()})),
+KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observer)
+    : scenario_(resolveDefaults(input)),  // idempotent on a resolved scenario
+      reference_(std::make_unique<gaits::GaitReference>(resolveGait(scenario_).curves, scenario_.gait.cycle_s)),
+      bpnn_(scenario_.controller.inverse == "bpnn" ? makeBpnn(scenario_) : nullptr),
+      law_(makeControlLaw(scenario_, controllers::InverseModel{bpnn_.get()})),
       matter_(system_),
       forces_(system_),
-      gravity_(forces_, matter_, -YAxis, scenario.gravity_m_s2) {
+      gravity_(forces_, matter_, -YAxis, scenario_.gravity_m_s2) {
+  const Scenario& scenario = scenario_;
   // Thigh frame: origin at the hip, y up along the segment; the pin's angle is
   // theta1. Shank frame: origin at the knee C; the knee pin's angle is theta2 - theta1.
   if (scenario.mode == "swing") {

@@ -82,7 +82,7 @@ static double libraryIncline(const Scenario& s, std::string* warning) {
   if (t.type == "ramp") return t.incline_rad * 180 / M_PI;
   if (t.type != "stairs") return 0.0;
   const auto range = gaits::gaitForRange();
-  const double slope_deg = std::atan2(t.stair_rise_m, t.stair_run_m) * 180 / M_PI;
+  const double slope_deg = std::atan2(TerrainProfile::stairSign(t) * t.stair_rise_m, t.stair_run_m) * 180 / M_PI;
   const double nearest = std::clamp(slope_deg, range.incline_min_deg, range.incline_max_deg);
   if (warning && nearest != slope_deg)
     *warning = "no stair kinematics in the data: the stairs' " + std::to_string(slope_deg) +

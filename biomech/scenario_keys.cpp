@@ -249,6 +249,8 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.terrain.incline_rad; }));
   k.push_back(real("terrain.stair_rise_mm", "stair rise (mm)", 1, 500, 1e-3, [](Scenario& s) -> double& { return s.terrain.stair_rise_m; }));
   k.push_back(real("terrain.stair_run_mm", "stair run (mm)", 50, 1000, 1e-3, [](Scenario& s) -> double& { return s.terrain.stair_run_m; }));
+  k.push_back(text("terrain.stair_direction", "stairs: up | down", {"up", "down"},
+                   [](Scenario& s) -> std::string& { return s.terrain.stair_direction; }));
   k.push_back(integer("terrain.stair_count", "number of steps", 1, 100, [](Scenario& s) -> int& { return s.terrain.stair_count; }));
   k.push_back(real("terrain.feature_x_mm", "where the stairs or the obstacle begin along the path (mm)", -1e5, 1e5, 1e-3,
                    [](Scenario& s) -> double& { return s.terrain.feature_x_m; }));

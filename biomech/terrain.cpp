@@ -18,15 +18,16 @@ TerrainProfile::TerrainProfile(const TerrainParams& p) {
     slope_ = std::tan(p.incline_rad);
     v_ = {Vec2(-kFar, -kFar * slope_), Vec2(kFar, kFar * slope_)};
   } else if (p.type == "stairs") {
+    const double rise = stairSign(p) * p.stair_rise_m;
     v_ = {Vec2(-kFar, 0)};
     for (int i = 0; i < p.stair_count; ++i) {
-      v_.push_back(Vec2(x0 + i * p.stair_run_m, i * p.stair_rise_m));
-      v_.push_back(Vec2(x0 + i * p.stair_run_m, (i + 1) * p.stair_rise_m));
+      v_.push_back(Vec2(x0 + i * p.stair_run_m, i * rise));
+      v_.push_back(Vec2(x0 + i * p.stair_run_m, (i + 1) * rise));
     }
-    const double top = p.stair_count * p.stair_rise_m;
+    const double top = p.stair_count * rise;
     v_.push_back(Vec2(x0 + p.stair_count * p.stair_run_m, top));
     v_.push_back(Vec2(kFar, top));
-    slope_ = p.stair_rise_m / p.stair_run_m;
+    slope_ = rise / p.stair_run_m;
   } else if (p.type == "obstacle") {
     const double h = p.obstacle_height_m, x1 = x0 + p.obstacle_length_m;
     v_ = {Vec2(-kFar, 0), Vec2(x0, 0), Vec2(x0, h), Vec2(x1, h), Vec2(x1, 0), Vec2(kFar, 0)};

@@ -18,6 +18,7 @@ struct TerrainParams {
   double incline_rad = 0.0;    // ramp
   double stair_rise_m = 0.17, stair_run_m = 0.28;  // a common building-code step (17 cm by 28 cm)
   int stair_count = 4;
+  std::string stair_direction = "up";  // up | down (each step lower by the rise)
   double feature_x_m = 1.0;    // where the stairs or the obstacle begin along the path
   double obstacle_height_m = 0.05, obstacle_length_m = 0.10;
 };
@@ -35,6 +36,7 @@ class TerrainProfile {
   };
   Nearest nearest(const SimTK::Vec2& c) const;
   double meanSlope() const { return slope_; }
+  static double stairSign(const TerrainParams& p) { return p.stair_direction == "down" ? -1.0 : 1.0; }
   const std::vector<SimTK::Vec2>& vertices() const { return v_; }
 
  private:

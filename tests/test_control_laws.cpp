@@ -40,7 +40,8 @@ struct ReferenceTorque {
   double max_abs_nm = 0, max_rate_nm_s = 0, max_shank_acc = 0;
 };
 ReferenceTorque referenceTorque(const biomech::Scenario& s) {
-  const gaits::GaitReference ref(gaits::builtinGait(s.gait.source), s.gait.cycle_s);
+  const double cycle = biomech::resolveDefaults(s).gait.cycle_s;
+  const gaits::GaitReference ref(gaits::builtinGait(s.gait.source), cycle);
   const controllers::NominalModel nom = biomech::nominalModel(s);
   auto tau = [&](double t) {
     const auto j = ref.at(t);
@@ -49,7 +50,7 @@ ReferenceTorque referenceTorque(const biomech::Scenario& s) {
   };
   ReferenceTorque out;
   const double h = 1e-4;
-  for (double t = 0; t < s.gait.cycle_s; t += h) {
+  for (double t = 0; t < cycle; t += h) {
     out.max_abs_nm = std::max(out.max_abs_nm, std::abs(tau(t)));
     out.max_rate_nm_s = std::max(out.max_rate_nm_s, std::abs(tau(t + h) - tau(t)) / h);
     out.max_shank_acc = std::max(out.max_shank_acc, std::abs(ref.at(t).shank_dd()));

@@ -182,7 +182,7 @@ Comparison compareWithOde(const b::Scenario& s) {
     times.push_back(r.time_s);
     simbody.push_back(r.knee_deg * kRadPerDeg);
   }
-  const g::GaitReference reference(g::builtinGait(s.gait.source), s.gait.cycle_s);
+  const g::GaitReference reference(g::builtinGait(s.gait.source), b::resolveDefaults(s).gait.cycle_s);
   ShankOde ode(s, &reference);
   const std::vector<double> fine = ode.kneeAt(times, 5e-5);
   const std::vector<double> coarse = ode.kneeAt(times, 1e-4);
