@@ -147,6 +147,7 @@ KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observe
   const Vec3 station_d(st.d_shank.x(), st.d_shank.y(), 0);
   // The ideal actuator replaces the damper: the knee then feels only what the law asks for.
   actuators::DamperParams damper_params = scenario.damper;
+  if (scenario.damper_force_scale != 1.0) actuators::scaleDamperForces(damper_params, scenario.damper_force_scale);
   if (scenario.controller.actuator == "ideal-torque") damper_params.enabled = false;
   auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, damper_params);
   Force::Custom(forces_, damper);

@@ -161,7 +161,7 @@ controllers::NominalModel nominalModel(const Scenario& s) {
   m.gravity_m_s2 = s.gravity_m_s2;
   m.linkage = s.linkage;
   m.damper = s.damper;
-  actuators::scaleDamperForces(m.damper, s.nominal.damper_force);
+  actuators::scaleDamperForces(m.damper, s.nominal.damper_force * s.damper_force_scale);
   auto& law = m.damper.law;
   law.a_s_per_mm *= s.nominal.damper_a;
   law.k_per_s *= s.nominal.damper_k;

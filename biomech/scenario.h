@@ -176,6 +176,10 @@ struct Scenario {
   geometry::LinkageParams linkage;
   actuators::DamperParams damper;
   std::string stroke_limit = "report";  // report | error
+  // Scales every force of the damper law (plant and nominal model): a
+  // stance-capable damper. The seed's gives at most about 6 N m at 2 A
+  // (GAIT_RIG.md); rotary MR knees of the Rheo class give tens of N m.
+  double damper_force_scale = 1.0;
   ControllerParams controller;
   controllers::SensorParams sensor;
   NominalFactors nominal;

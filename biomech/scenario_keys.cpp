@@ -296,6 +296,9 @@ std::vector<KeyDef> makeKeys() {
   // damper, seed section 3 and MODEL.md
   k.push_back(boolean("damper.enabled", "false removes the damper", [](Scenario& s) -> bool& { return s.damper.enabled; }));
   using actuators::DamperModel;
+  k.push_back(real("damper.force_scale",
+                   "scales every force of the damper law (plant and nominal): 1 = the seed's damper, about 10 "
+                   "for a stance-capable knee", 0.01, 1000, 1, [](Scenario& s) -> double& { return s.damper_force_scale; }));
   k.push_back(choice<DamperModel>("damper.model", "force law: the seed's sigmoid, Bingham, or Spencer's Bouc-Wen",
                                   {{"sigmoid", DamperModel::Sigmoid}, {"bingham", DamperModel::Bingham},
                                    {"bouc-wen", DamperModel::BoucWen}},
