@@ -37,6 +37,11 @@ void validate(const Scenario& s) {
           "damper.bouc_wen.c0_a_ns_per_mm", "c0 + c1 must be positive");
   require(s.controller.constant_current_a <= d.i_max_a, "controller.constant.current_a",
           "must not exceed damper.i_max_a");
+  // The gap between the heel-strike and toe-off loads is the detectors' hysteresis.
+  require(s.load_sensor.heel_strike_bw > s.load_sensor.toe_off_bw, "load_sensor.heel_strike_bw",
+          "must be above load_sensor.toe_off_bw");
+  require(s.controller.fsm.walk.heel_strike_bw > s.controller.fsm.walk.toe_off_bw, "controller.fsm.walk.heel_strike_bw",
+          "must be above controller.fsm.walk.toe_off_bw");
   require(!(s.controller.type == "fsm" || s.controller.type == "constant") || s.controller.actuator == "mr-damper",
           "controller.actuator", "ideal-torque needs a torque law (sosmc, smc, pd, pd-ct), not " + s.controller.type);
   // A sampled controller needs the integrator to stop at every sample; far above

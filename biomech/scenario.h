@@ -10,6 +10,7 @@
 #include "actuators/damper_element.h"
 #include "controllers/fsm_law.h"
 #include "controllers/laws.h"
+#include "controllers/load_sensor.h"
 #include "controllers/tracking_laws.h"
 #include "controllers/sensor.h"
 #include "biomech/terrain.h"
@@ -159,6 +160,7 @@ struct Scenario {
   std::string stroke_limit = "report";  // report | error
   ControllerParams controller;
   controllers::SensorParams sensor;
+  controllers::LoadSensorParams load_sensor;  // the pylon load sensor (walking)
   NominalFactors nominal;
   DisturbanceParams disturbance;
   WalkParams walk;

@@ -381,6 +381,30 @@ std::vector<KeyDef> makeKeys() {
       &controllers::FsmParams::extension_rate_rad_s);
   fsm("swing_min_flexion_deg", "FSM: flexion before late swing may start (deg)", 0, 180, kDeg,
       &controllers::FsmParams::swing_min_flexion_rad);
+  // controller.fsm.walk: the stance-aware FSM, used when walking with the pylon load sensor
+  auto fsmWalk = [&k](const std::string& name, const std::string& doc, double lo, double hi, double scale,
+                      double controllers::FsmWalkParams::*f) {
+    k.push_back(real("controller.fsm.walk." + name, doc, lo, hi, scale,
+                     [f](Scenario& s) -> double& { return s.controller.fsm.walk.*f; }));
+  };
+  using FW = controllers::FsmWalkParams;
+  fsmWalk("stance_flexion_a", "walking FSM current in stance flexion (A)", 0, 100, 1, &FW::stance_flexion_a);
+  fsmWalk("stance_extension_a", "walking FSM current in stance extension (A)", 0, 100, 1, &FW::stance_extension_a);
+  fsmWalk("pre_swing_a", "walking FSM current in pre-swing (A)", 0, 100, 1, &FW::pre_swing_a);
+  fsmWalk("swing_flexion_a", "walking FSM current in swing flexion (A)", 0, 100, 1, &FW::swing_flexion_a);
+  fsmWalk("swing_extension_a", "walking FSM current in swing extension (A)", 0, 100, 1, &FW::swing_extension_a);
+  fsmWalk("heel_strike_bw", "walking FSM: pylon load that starts stance (body weights)", 0, 10, 1, &FW::heel_strike_bw);
+  fsmWalk("pre_swing_bw", "walking FSM: load below which stance releases to pre-swing (body weights)", 0, 10, 1,
+          &FW::pre_swing_bw);
+  fsmWalk("toe_off_bw", "walking FSM: load below which pre-swing becomes swing (body weights)", 0, 10, 1, &FW::toe_off_bw);
+  fsmWalk("heel_off_cop_mm", "walking FSM: CoP forward of the pylon that starts pre-swing (mm)", -1000, 1000, 1e-3,
+          &FW::heel_off_cop_m);
+  fsmWalk("cop_min_load_bw", "walking FSM: load below which the CoP is not trusted (body weights)", 0, 10, 1,
+          &FW::cop_min_load_bw);
+  fsmWalk("extension_rate_deg_s", "walking FSM: knee extension rate that ends stance flexion (deg/s)", 0, 1e4, kDeg,
+          &FW::extension_rate_rad_s);
+  fsmWalk("swing_min_flexion_deg", "walking FSM: swing flexion peak before swing extension may start (deg)", 0, 180,
+          kDeg, &FW::swing_min_flexion_rad);
   // sensor
   k.push_back(integer("sensor.adc_bits", "knee potentiometer ADC bits (0 = ideal)", 0, 32,
                       [](Scenario& s) -> int& { return s.sensor.adc_bits; }));
@@ -400,6 +424,25 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.sensor.imu_rate_noise_rad_s; }));
   k.push_back(real("sensor.velocity_cutoff_hz", "low-pass cutoff of the knee rate (Hz)", 1e-3, 1e5, 1,
                    [](Scenario& s) -> double& { return s.sensor.velocity_cutoff_hz; }));
+  // load_sensor: the pylon's axial force and knee moment, and the gait events from them (walking)
+  auto load = [&k](const std::string& name, const std::string& doc, double lo, double hi, double scale,
+                   double controllers::LoadSensorParams::*f) {
+    k.push_back(real("load_sensor." + name, doc, lo, hi, scale, [f](Scenario& s) -> double& { return s.load_sensor.*f; }));
+  };
+  using LS = controllers::LoadSensorParams;
+  load("axial_noise_n", "axial force noise, standard deviation (N)", 0, 1e4, 1, &LS::axial_noise_n);
+  load("moment_noise_nm", "knee moment noise, standard deviation (N m)", 0, 1e3, 1, &LS::moment_noise_nm);
+  k.push_back(integer("load_sensor.adc_bits", "load sensor ADC bits (0 = ideal)", 0, 32,
+                      [](Scenario& s) -> int& { return s.load_sensor.adc_bits; }));
+  load("axial_full_scale_n", "axial force full scale, +- (N)", 1, 1e6, 1, &LS::axial_full_scale_n);
+  load("moment_full_scale_nm", "knee moment full scale, +- (N m)", 1e-3, 1e5, 1, &LS::moment_full_scale_nm);
+  k.push_back(integer("load_sensor.delay_samples", "load sensor delay (samples)", 0, controllers::kMaxLoadSensorDelay,
+                      [](Scenario& s) -> int& { return s.load_sensor.delay_samples; }));
+  load("heel_strike_bw", "heel strike: load rising past (body weights)", 0, 10, 1, &LS::heel_strike_bw);
+  load("toe_off_bw", "toe-off: load falling below (body weights)", 0, 10, 1, &LS::toe_off_bw);
+  load("foot_flat_cop_mm", "foot flat: CoP forward of the pylon past (mm)", -1000, 1000, 1e-3, &LS::foot_flat_cop_m);
+  load("heel_off_cop_mm", "heel off: CoP forward of the pylon past (mm)", -1000, 1000, 1e-3, &LS::heel_off_cop_m);
+  load("cop_min_load_bw", "load below which the CoP is not trusted (body weights)", 0, 10, 1, &LS::cop_min_load_bw);
   // nominal model of the controller, as factors on the plant
   k.push_back(real("nominal.shank_mass_factor", "nominal m2 / plant m2", 1e-3, 1e3, 1,
                    [](Scenario& s) -> double& { return s.nominal.shank_mass; }));
