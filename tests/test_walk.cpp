@@ -127,7 +127,7 @@ TEST(Walk, FootContactIsSimbodysHuntCrossleyLaw) {
   p.stiffness_n_per_m15 = 4.0 / 3.0 * std::sqrt(r) * E / std::pow(2.0, 1.5);
   p.dissipation_s_per_m = c;
   p.friction = 0;
-  auto* foot = new biomech::FootContactElement(body, {{Vec3(0), r, "ball"}}, terrain, p);
+  auto* foot = new biomech::FootContactElement(forces, body, {{Vec3(0), r, "ball"}}, terrain, p);
   Force::Custom(forces, foot);
   sys.realizeTopology();
   State s = sys.getDefaultState();
