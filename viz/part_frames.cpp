@@ -76,6 +76,31 @@ std::array<Eigen::Affine3d, kPartCount> partFrames(const LegDims& dims, const Ve
   return f;
 }
 
+double terrainHeight(const std::vector<Vec2>& terrain, double x) {
+  if (terrain.empty()) return 0.0;
+  if (x <= terrain.front().x()) return terrain.front().y();
+  for (size_t i = 0; i + 1 < terrain.size(); ++i) {
+    const Vec2 &a = terrain[i], &b = terrain[i + 1];
+    if (x <= b.x() && b.x() > a.x()) return a.y() + (x - a.x()) / (b.x() - a.x()) * (b.y() - a.y());
+  }
+  return terrain.back().y();  // beyond the end, and the top of a last riser
+}
+
+Vec2 pressureCentre(const LegDims& dims, const std::vector<Vec2>& terrain, const Pose& pose) {
+  const LegPoints p = legPoints(dims, pose.hip_m, pose.thigh_rad, pose.knee_rad);
+  const double shank = pose.thigh_rad - pose.knee_rad;
+  const Vec2 centres[2] = {p.ankle + rotate(shank, dims.heel_m), p.ankle + rotate(shank, dims.toe_m)};
+  double gap[2], weight[2];
+  for (int k = 0; k < 2; ++k) {
+    gap[k] = centres[k].y() - dims.foot_radius_m - terrainHeight(terrain, centres[k].x());
+    weight[k] = gap[k] < 0 ? std::pow(-gap[k], 1.5) : 0.0;
+  }
+  double x;
+  if (weight[0] + weight[1] > 0) x = (weight[0] * centres[0].x() + weight[1] * centres[1].x()) / (weight[0] + weight[1]);
+  else x = centres[gap[0] <= gap[1] ? 0 : 1].x();
+  return {x, terrainHeight(terrain, x)};
+}
+
 Eigen::Affine3d builtInStretch(Part part, const LegDims& dims) {
   const geometry::Stations st = geometry::stationsOf(dims.linkage);
   switch (part) {

@@ -1,6 +1,8 @@
 // PNG through libpng, into memory: the caller writes the file atomically.
 #include <png.h>
 
+#include <cstring>
+
 #include "viz/viz.h"
 
 namespace mrknee::viz {
@@ -41,6 +43,24 @@ std::string encodePng(const Image& image) {
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return bytes;
+}
+
+Image decodePng(const std::string& bytes) {
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()))
+    throw BadInput(std::string("not a PNG image: ") + png.message);
+  png.format = PNG_FORMAT_RGBA;
+  Image image;
+  image.width = static_cast<int>(png.width);
+  image.height = static_cast<int>(png.height);
+  image.rgba.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr)) {
+    png_image_free(&png);
+    throw BadInput(std::string("a broken PNG image: ") + png.message);
+  }
+  return image;
 }
 
 }  // namespace mrknee::viz

@@ -144,6 +144,67 @@ std::vector<Eigen::Affine3d> terrainSlabs(std::vector<Vec2> profile) {
   return slabs;
 }
 
+// The walking markers' meshes, beside the parts': a unit cylinder and cone
+// along +y (radius 1, y from 0 to 1; the arrow's shaft and head) and a unit
+// sphere (the hip's dot), drawn two-sided.
+constexpr int kShaft = kPartCount, kHead = kPartCount + 1, kDot = kPartCount + 2, kMeshSlots = kPartCount + 3;
+
+// Wound counter-clockwise seen from the side its normals point to, as the
+// built-in meshes are: the shader lights the front faces by their normals.
+void addTriangle(TriangleMesh& m, const Eigen::Vector3f (&p)[3], const Eigen::Vector3f (&n)[3]) {
+  const bool turned = (p[1] - p[0]).cross(p[2] - p[0]).dot(n[0] + n[1] + n[2]) < 0;
+  for (int k : {0, turned ? 2 : 1, turned ? 1 : 2}) {
+    m.positions.push_back(p[k]);
+    m.normals.push_back(n[k]);
+  }
+}
+
+TriangleMesh revolved(bool cone) {
+  constexpr int kSides = 16;
+  TriangleMesh m;
+  // The cone's side normal leans up by the half angle of a radius-1, height-1 cone.
+  const float up = cone ? 1.0f : 0.0f;
+  for (int i = 0; i < kSides; ++i) {
+    const float a0 = 2 * float(M_PI) * i / kSides, a1 = 2 * float(M_PI) * (i + 1) / kSides;
+    const Eigen::Vector3f r0(std::cos(a0), 0, std::sin(a0)), r1(std::cos(a1), 0, std::sin(a1));
+    const Eigen::Vector3f n0 = (r0 + Eigen::Vector3f(0, up, 0)).normalized(), n1 = (r1 + Eigen::Vector3f(0, up, 0)).normalized();
+    const Eigen::Vector3f top(0, 1, 0), bottom(0, 0, 0), down(0, -1, 0), yup(0, 1, 0);
+    const Eigen::Vector3f t0 = cone ? top : Eigen::Vector3f(r0 + top), t1 = cone ? top : Eigen::Vector3f(r1 + top);
+    addTriangle(m, {r0, t0, r1}, {n0, n0, n1});
+    if (!cone) {
+      addTriangle(m, {r1, t0, t1}, {n1, n0, n1});
+      addTriangle(m, {t0, top, t1}, {yup, yup, yup});
+    }
+    addTriangle(m, {r0, r1, bottom}, {down, down, down});
+  }
+  return m;
+}
+
+TriangleMesh sphere() {
+  constexpr int kAround = 16, kRings = 10;
+  TriangleMesh m;
+  auto at = [](int i, int j) {
+    const float a = 2 * float(M_PI) * i / kAround, b = float(M_PI) * j / kRings;
+    return Eigen::Vector3f(std::sin(b) * std::cos(a), std::cos(b), std::sin(b) * std::sin(a));
+  };
+  for (int j = 0; j < kRings; ++j)
+    for (int i = 0; i < kAround; ++i) {
+      const Eigen::Vector3f a = at(i, j), b = at(i + 1, j), c = at(i, j + 1), d = at(i + 1, j + 1);
+      addTriangle(m, {a, c, b}, {a, c, b});
+      addTriangle(m, {b, c, d}, {b, c, d});
+    }
+  return m;
+}
+
+Eigen::Affine3d placed(const Vec2& origin, double angle_rad, const Vec3& scale, double lift_m = 0) {
+  Eigen::Affine3d t = Eigen::Affine3d::Identity();
+  t.translate(Vec3(origin.x(), origin.y(), 0));
+  t.rotate(Eigen::AngleAxisd(angle_rad, Vec3::UnitZ()));
+  t.translate(Vec3(0, lift_m, 0));
+  t.scale(scale);
+  return t;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -155,19 +216,19 @@ struct Renderer::Impl {
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0, resolve_depth = 0;
   GLuint resolve_program = 0, empty_vao = 0;
   GLint u_mvp = -1, u_normal = -1, u_color = -1, u_lit = -1;
-  std::array<TriangleMesh, kPartCount> meshes;
-  std::array<GLint, kPartCount> first{};
-  std::array<GLsizei, kPartCount> count{};
-  std::array<Eigen::AlignedBox3f, kPartCount> boxes;  // of each mesh, in its frame
+  std::array<TriangleMesh, kMeshSlots> meshes;  // the parts', then the markers'
+  std::array<GLint, kMeshSlots> first{};
+  std::array<GLsizei, kMeshSlots> count{};
+  std::array<Eigen::AlignedBox3f, kMeshSlots> boxes;  // of each mesh, in its frame
   std::vector<Eigen::Affine3d> slabs;  // terrain instances (built-in terrain only)
   struct DrawItem {
-    Part part;
+    int mesh;  // a Part, or kShaft, kHead, kDot
     Eigen::Affine3d model;
     Rgb color;
     float alpha;
   };
   std::vector<DrawItem> items;  // this frame's, opaque ones first; reused between frames
-  size_t opaque_count = 0;
+  size_t opaque_count = 0, marker_start = 0;  // the markers come last, over the legs
   bool culling = false;  // GL_CULL_FACE, as last set
 
   void loadMeshes();
@@ -190,6 +251,9 @@ void Renderer::Impl::loadMeshes() {
     meshes[static_cast<int>(p)] = loadMesh(dir + "/" + partName(p) + ".obj", builtInStretch(p, scene.dims));
   }
   if (scene.meshes[static_cast<int>(Part::Terrain)].file.empty()) slabs = terrainSlabs(scene.terrain);
+  meshes[kShaft] = revolved(false);
+  meshes[kHead] = revolved(true);
+  meshes[kDot] = sphere();
 }
 
 void Renderer::Impl::createContext() {
@@ -262,11 +326,11 @@ Renderer::Renderer(const SceneDesc& scene, int width, int height, int samples) :
 
   // One buffer for every part (position and normal interleaved): a frame binds it once.
   std::vector<float> data;
-  for (Part p : kAllParts) {
-    const TriangleMesh& mesh = m.meshes[static_cast<int>(p)];
-    m.first[static_cast<int>(p)] = static_cast<GLint>(data.size() / 6);
-    m.count[static_cast<int>(p)] = static_cast<GLsizei>(mesh.positions.size());
-    for (const auto& v : mesh.positions) m.boxes[static_cast<int>(p)].extend(v);
+  for (int p = 0; p < kMeshSlots; ++p) {
+    const TriangleMesh& mesh = m.meshes[p];
+    m.first[p] = static_cast<GLint>(data.size() / 6);
+    m.count[p] = static_cast<GLsizei>(mesh.positions.size());
+    for (const auto& v : mesh.positions) m.boxes[p].extend(v);
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
       data.insert(data.end(), mesh.positions[i].data(), mesh.positions[i].data() + 3);
       data.insert(data.end(), mesh.normals[i].data(), mesh.normals[i].data() + 3);
@@ -314,22 +378,22 @@ void Renderer::Impl::draw(const DrawItem& item, const Eigen::Matrix4d& view_proj
   // The built-in meshes are closed and wound counter-clockwise from outside, so
   // their back faces need not be rasterized (half the multisampled work); a
   // user's mesh may be wound either way, or open, and is drawn two-sided.
-  const bool cull = scene.meshes[static_cast<int>(item.part)].file.empty();
+  const bool cull = item.mesh < kPartCount && scene.meshes[item.mesh].file.empty();
   if (cull != culling) {
     cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
     culling = cull;
   }
-  glDrawArrays(GL_TRIANGLES, first[static_cast<int>(item.part)], count[static_cast<int>(item.part)]);
+  glDrawArrays(GL_TRIANGLES, first[item.mesh], count[item.mesh]);
 }
 
 void Renderer::Impl::collect(const std::vector<LegInstance>& legs, const DrawOptions& options, const Vec3& toward_eye) {
   items.clear();
-  auto wanted = [&](Part p) { return options.only_part < 0 || options.only_part == static_cast<int>(p); };
+  auto wanted = [&](Part p) { return options.only_part == -1 || options.only_part == static_cast<int>(p); };
   const Rgb& terrain_color = scene.colors[static_cast<int>(Part::Terrain)];
+  const int terrain = static_cast<int>(Part::Terrain);
   if (wanted(Part::Terrain)) {
-    if (!scene.meshes[static_cast<int>(Part::Terrain)].file.empty())
-      items.push_back({Part::Terrain, Eigen::Affine3d::Identity(), terrain_color, 1.0f});
-    for (const auto& slab : slabs) items.push_back({Part::Terrain, slab, terrain_color, 1.0f});
+    if (!scene.meshes[terrain].file.empty()) items.push_back({terrain, Eigen::Affine3d::Identity(), terrain_color, 1.0f});
+    for (const auto& slab : slabs) items.push_back({terrain, slab, terrain_color, 1.0f});
   }
   // The ghost shows the reference knee; thigh and knee link would coincide with the actual leg.
   static constexpr Part kShankSide[] = {Part::DamperBody, Part::Rod, Part::Shell, Part::Pylon, Part::Foot};
@@ -341,7 +405,7 @@ void Renderer::Impl::collect(const std::vector<LegInstance>& legs, const DrawOpt
       if (p == Part::Terrain || !wanted(p)) continue;
       if (leg.ghost && std::find(std::begin(kShankSide), std::end(kShankSide), p) == std::end(kShankSide)) continue;
       const Rgb& c = leg.ghost ? options.ghost_color : scene.colors[static_cast<int>(p)];
-      items.push_back({p, behind * frames[static_cast<int>(p)], c, leg.alpha});
+      items.push_back({static_cast<int>(p), behind * frames[static_cast<int>(p)], c, leg.alpha});
     }
   };
   for (const auto& leg : legs)
@@ -349,6 +413,24 @@ void Renderer::Impl::collect(const std::vector<LegInstance>& legs, const DrawOpt
   opaque_count = items.size();
   for (const auto& leg : legs)
     if (leg.alpha < 1.0f || leg.ghost) addLeg(leg);
+  marker_start = items.size();
+  if (options.only_part != -1 && options.only_part != -2) return;
+  // The markers of each leg, in the legs' order (older strobe instants first).
+  constexpr double kShaftM = 0.006, kHeadM = 0.018, kHeadLengthM = 0.05;
+  for (const auto& leg : legs) {
+    if (leg.ghost) continue;
+    const Pose& p = leg.pose;
+    if (options.grf_m_per_n > 0 && p.grf_n.y() > options.grf_min_n) {
+      const double length = options.grf_m_per_n * p.grf_n.norm();
+      const double head = std::min(kHeadLengthM, 0.5 * length), head_r = kHeadM * head / kHeadLengthM;
+      const double angle = std::atan2(-p.grf_n.x(), p.grf_n.y());  // +y turned onto the force
+      const Vec2 base = pressureCentre(scene.dims, scene.terrain, p);
+      items.push_back({kShaft, placed(base, angle, Vec3(kShaftM, length - head, kShaftM)), options.grf_color, leg.alpha});
+      items.push_back({kHead, placed(base, angle, Vec3(head_r, head, head_r), length - head), options.grf_color, leg.alpha});
+    }
+    if (options.hip_marker_m > 0)
+      items.push_back({kDot, placed(p.hip_m, 0, Vec3::Constant(options.hip_marker_m)), options.hip_color, leg.alpha});
+  }
 }
 
 // The pixels that the items can cover: the projected corners of each mesh's
@@ -359,7 +441,7 @@ std::array<int, 4> Renderer::Impl::coveredRect(const Eigen::Matrix4d& view_proje
   const std::array<int, 4> all{0, 0, width, height};
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto& item : items) {
-    const Eigen::AlignedBox3f& b = boxes[static_cast<int>(item.part)];
+    const Eigen::AlignedBox3f& b = boxes[item.mesh];
     const Eigen::Matrix4d mvp = view_projection * item.model.matrix();
     for (int k = 0; k < 8; ++k) {
       const Eigen::Vector3f corner = b.corner(static_cast<Eigen::AlignedBox3f::CornerType>(k));
@@ -423,10 +505,16 @@ void Renderer::render(const Camera& camera, const std::vector<LegInstance>& legs
   glBindVertexArray(m.vao);
   glUniform1i(m.u_lit, options.lit ? 1 : 0);
   for (size_t i = 0; i < m.items.size(); ++i) {
-    if (i == m.opaque_count) {
+    if (i == m.opaque_count && i < m.marker_start) {
       // Translucent legs over the opaque ones: blended, and not hiding each other.
       glEnable(GL_BLEND);
       glDepthMask(GL_FALSE);
+    }
+    if (i == m.marker_start) {
+      // The markers over everything (a fresh depth buffer), hiding their own back.
+      glDepthMask(GL_TRUE);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      glEnable(GL_BLEND);
     }
     m.draw(m.items[i], vp, view);
   }

@@ -27,10 +27,16 @@ std::vector<Pose> readTimeseries(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw BadInput(path + ":1: empty file, expected the header of timeseries.csv");
   const std::vector<std::string> header = splitCsv(line);
-  const char* const names[] = {"time_s", "gait_percent", "thigh_deg", "knee_deg", "knee_ref_deg", "current_A"};
-  size_t col[6];
-  for (int k = 0; k < 6; ++k) {
+  // The pose's columns, then (whole-cycle walking) the hip and the ground reaction.
+  const char* const names[] = {"time_s",  "gait_percent", "thigh_deg", "knee_deg", "knee_ref_deg",
+                               "current_A", "hip_x_m",    "hip_y_m",   "grf_x_N",  "grf_y_N"};
+  constexpr int kPose = 6, kAll = 10;
+  size_t col[kAll];
+  int wanted = kPose;
+  for (int k = 0; k < kAll; ++k) {
     const auto it = std::find(header.begin(), header.end(), names[k]);
+    if (k == kPose && it == header.end()) break;  // not a whole-cycle walking run
+    if (k == kPose) wanted = kAll;
     if (it == header.end()) throw BadInput(path + ":1: no column " + names[k]);
     col[k] = static_cast<size_t>(it - header.begin());
   }
@@ -39,8 +45,8 @@ std::vector<Pose> readTimeseries(const std::string& path) {
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
     const std::vector<std::string> f = splitCsv(line);
-    double v[6];
-    for (int k = 0; k < 6; ++k) {
+    double v[kAll];
+    for (int k = 0; k < wanted; ++k) {
       char* end = nullptr;
       const std::string& text = col[k] < f.size() ? f[col[k]] : std::string();
       v[k] = std::strtod(text.c_str(), &end);
@@ -54,6 +60,11 @@ std::vector<Pose> readTimeseries(const std::string& path) {
     p.knee_rad = v[3] * kRad;
     p.knee_ref_rad = v[4] * kRad;
     p.current_a = v[5];
+    if (wanted == kAll) {
+      p.walking = true;
+      p.hip_m = Vec2(v[6], v[7]);
+      p.grf_n = Vec2(v[8], v[9]);
+    }
     if (!poses.empty() && !(p.time_s > poses.back().time_s))
       throw BadInput(path + ":" + std::to_string(number) + ": time_s does not increase");
     poses.push_back(p);
@@ -98,6 +109,8 @@ Pose poseAt(const std::vector<Pose>& poses, double t) {
   p.knee_ref_rad = mix(a.knee_ref_rad, b.knee_ref_rad);
   p.current_a = mix(a.current_a, b.current_a);
   p.hip_m = a.hip_m + w * (b.hip_m - a.hip_m);
+  p.walking = a.walking;
+  p.grf_n = a.grf_n + w * (b.grf_n - a.grf_n);
   return p;
 }
 

@@ -56,6 +56,10 @@ struct Pose {
   double thigh_rad = 0, knee_rad = 0, knee_ref_rad = 0;
   double current_a = 0;
   Vec2 hip_m = Vec2::Zero();  // the hip joint in the ground frame (zero on the bench)
+  // Whole-cycle walking (mode walk): hip_m is the recorded hip (timeseries.csv
+  // hip_x_m, hip_y_m) and grf_n the ground reaction on the foot (grf_x_N, grf_y_N).
+  bool walking = false;
+  Vec2 grf_n = Vec2::Zero();
 };
 
 // The joints of a pose in the ground frame, from geometry::stationsOf.
@@ -71,6 +75,16 @@ LegPoints legPoints(const LegDims& dims, const Vec2& hip_m, double thigh_rad, do
 // The terrain's frame is the ground's.
 std::array<Eigen::Affine3d, kPartCount> partFrames(const LegDims& dims, const Vec2& hip_m, double thigh_rad,
                                                    double knee_rad);
+// Where the ground reaction arrow starts: an estimate of the centre of
+// pressure from the pose alone, on the terrain's surface (the profile of
+// SceneDesc::terrain; level at y = 0 when it is empty). The heel and toe
+// spheres that press into the ground share it by their penetration to the
+// power 1.5 (as a Hunt-Crossley contact shares the load); when neither
+// presses in, the one nearer the ground.
+Vec2 pressureCentre(const LegDims& dims, const std::vector<Vec2>& terrain, const Pose& pose);
+// The height of a terrain profile at x (level beyond its ends; 0 when empty).
+double terrainHeight(const std::vector<Vec2>& terrain, double x);
+
 // How a built-in mesh is stretched to the scenario's lengths (identity for the
 // default leg); user meshes are not stretched.
 Eigen::Affine3d builtInStretch(Part p, const LegDims& dims);
@@ -158,8 +172,17 @@ struct DrawOptions {
   Rgb background{1, 1, 1};
   bool lit = true;  // false: every part its flat colour (tests measure the colours)
   Rgb ghost_color{0.2f, 0.75f, 0.35f};
-  // Only this part (tests), or all when < 0.
+  // Only this part (tests), or all when < 0; -2: the walking markers alone.
   int only_part = -1;
+  // Walking, for every leg but the ghost, drawn over the leg: the ground
+  // reaction on the foot as an arrow from its centre of pressure
+  // (pressureCentre), grf_m_per_n metres a newton (0: no arrow), when its
+  // vertical part is above grf_min_n; and the hip as a dot of hip_marker_m radius.
+  double grf_m_per_n = 0;
+  double grf_min_n = 20;  // the contact threshold of force plates (walk.contact_threshold_n)
+  Rgb grf_color{1.0f, 0.5f, 0.0f};  // orange
+  double hip_marker_m = 0;  // 0: no marker
+  Rgb hip_color{0.8f, 0.1f, 0.8f};  // magenta
 };
 
 class Renderer {
@@ -195,6 +218,8 @@ std::vector<std::string> poseOverlay(const Pose& pose);
 
 // The PNG file's bytes (RGB, 8 bits, no alpha).
 std::string encodePng(const Image& image);
+// A PNG file's bytes back to an image (alpha 255); throws BadInput.
+Image decodePng(const std::string& bytes);
 
 // Raw frames piped to the ffmpeg program (H.264 in MP4, yuv420p, the size
 // padded to even numbers). Throws BadInput when ffmpeg is not on the PATH.
@@ -214,8 +239,10 @@ class VideoWriter {
 // The full path of a program on the PATH, or "" when absent.
 std::string findProgram(const std::string& name);
 
-// The poses of a run's timeseries.csv (hip at zero: walking runs fill it in
-// from their hip path). Throws BadInput naming the file and line.
+// The poses of a run's timeseries.csv. A whole-cycle walking run's (with the
+// columns hip_x_m, hip_y_m, grf_x_N, grf_y_N) have walking set, their hip and
+// ground reaction; others have the hip at zero (swing replays fill it in from
+// their hip path). Throws BadInput naming the file and line.
 std::vector<Pose> readTimeseries(const std::string& path);
 // The pose at time t, linear between the samples; throws BadInput outside them.
 Pose poseAt(const std::vector<Pose>& poses, double t);
