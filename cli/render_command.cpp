@@ -86,12 +86,22 @@ double cycleStart(const Recording& rec, const RenderOptions& o) {
   return (cycleNumber(rec, o) - 1) * rec.scenario.gait.cycle_s;
 }
 
-// --from-percent .. --to-percent of the cycle, within what was recorded.
+// The first cycle of a span of --strides cycles ending with --cycle.
+int firstCycle(const Recording& rec, const RenderOptions& o) {
+  const int last = cycleNumber(rec, o);
+  if (o.strides > last)
+    throw InputError(fmt::format("--strides {}: only {} cycles up to cycle {}", o.strides, last, last));
+  return last - o.strides + 1;
+}
+
+// --from-percent of the first cycle .. --to-percent of the last, within what was recorded.
 Span spanOf(const Recording& rec, const RenderOptions& o, double default_from) {
   const double from = o.from_percent >= 0 ? o.from_percent : default_from, to = o.to_percent >= 0 ? o.to_percent : 100;
-  if (!(from < to)) throw InputError(fmt::format("--from-percent {} must be below --to-percent {}", from, to));
+  if (o.strides == 1 && !(from < to))
+    throw InputError(fmt::format("--from-percent {} must be below --to-percent {}", from, to));
   const double start = cycleStart(rec, o), T = rec.scenario.gait.cycle_s;
-  Span s{start + from / 100 * T, start + to / 100 * T};
+  const double first = (firstCycle(rec, o) - 1) * T;
+  Span s{first + from / 100 * T, start + to / 100 * T};
   // The recording ends just before the sample at its end time (biomech/run.cpp),
   // whose pose viz::poseAt holds from the last sample.
   const double period = rec.poses.size() > 1 ? rec.poses[1].time_s - rec.poses[0].time_s : 0;
@@ -101,8 +111,31 @@ Span spanOf(const Recording& rec, const RenderOptions& o, double default_from) {
   return s;
 }
 
-double swingStartPercent(const biomech::Scenario& s) {
-  return s.mode == "walk" ? s.walk.toe_off_pct : s.gait.toe_off_pct;
+// Where a strobe starts by default: the bench's and the swing replays' toe-off
+// (a strobe of the swing); whole-cycle walking, the stride's start.
+double strobeStartPercent(const biomech::Scenario& s) {
+  if (s.mode == "walk") return 0.0;
+  return s.mode == "swing" ? s.walk.toe_off_pct : s.gait.toe_off_pct;
+}
+
+// Walking pictures: the ground reaction arrow's scale (README "Rendering").
+constexpr double kArrowMPerBodyWeight = 0.5;
+constexpr double kHipDotM = 0.015;
+
+std::string arrowLegend(const biomech::Scenario& s) {
+  return fmt::format("arrow: ground reaction on the foot, {:.1f} m = 1 body weight ({:.0f} N); dot: hip",
+                     kArrowMPerBodyWeight, biomech::bodyWeight(s));
+}
+
+// The overlay of a frame; walking adds the ground reaction and the legend.
+std::vector<std::string> frameOverlay(const Recording& rec, const viz::Pose& p, bool markers) {
+  std::vector<std::string> lines = viz::poseOverlay(p);
+  if (!p.walking) return lines;
+  const double bw = biomech::bodyWeight(rec.scenario);
+  lines.push_back(fmt::format("ground reaction {:.0f}, {:.0f} N ({:.2f} body weight)   hip {:.3f}, {:.3f} m", p.grf_n.x(),
+                              p.grf_n.y(), p.grf_n.y() / bw, p.hip_m.x(), p.hip_m.y()));
+  if (markers) lines.push_back(arrowLegend(rec.scenario));
+  return lines;
 }
 
 double singleFrameTime(const Recording& rec, const RenderOptions& o) {
@@ -170,6 +203,12 @@ int draw(const RenderOptions& o, Recording& rec) {
   }();
   if (rec.poses.empty()) simulate(rec, o.quiet);
   placeHip(rec.scenario, rec.poses);
+  const bool walking = rec.scenario.mode == "walk", markers = walking && !o.no_markers;
+  if (markers) {
+    draw.grf_m_per_n = kArrowMPerBodyWeight / biomech::bodyWeight(rec.scenario);
+    draw.grf_min_n = rec.scenario.walk.contact_threshold_n;
+    draw.hip_marker_m = kHipDotM;
+  }
   viz::Image image;
   auto say = [&](const std::string& what) {
     if (!o.quiet) std::cout << what << "\n";
@@ -177,34 +216,42 @@ int draw(const RenderOptions& o, Recording& rec) {
 
   const bool sequence = !o.frames_dir.empty() || !o.video_file.empty();
   if (o.strobe > 0) {
-    const Span span = spanOf(rec, o, swingStartPercent(rec.scenario));
+    const Span span = spanOf(rec, o, strobeStartPercent(rec.scenario));
     std::vector<viz::Pose> shown;
     for (int k = 0; k < o.strobe; ++k)
       shown.push_back(viz::poseAt(rec.poses, o.strobe == 1 ? span.t1 : span.t0 + (span.t1 - span.t0) * k / (o.strobe - 1)));
     // Gait percent of the cycle drawn (the recorded column wraps to 0 at 100 %).
-    auto percentOf = [&](double t) { return 100 * (t - cycleStart(rec, o)) / rec.scenario.gait.cycle_s; };
+    const double T = rec.scenario.gait.cycle_s;
+    const int first = firstCycle(rec, o), last = cycleNumber(rec, o);
+    auto percentOf = [&](double t, int cycle) { return 100 * (t - (cycle - 1) * T) / T; };
     std::vector<viz::LegInstance> legs;
     for (int k = 0; k < o.strobe; ++k) {
       // Older instants fade and sit further back (2 mm each), the last one opaque in front.
+      // Walking spreads them along the path, where they overlap less: they fade less.
       const double age = o.strobe == 1 ? 0.0 : double(o.strobe - 1 - k) / (o.strobe - 1);
-      legs.push_back({shown[k], static_cast<float>(1.0 - 0.8 * age), 0.002 * (o.strobe - 1 - k), false});
+      legs.push_back({shown[k], static_cast<float>(1.0 - (walking ? 0.6 : 0.8) * age), 0.002 * (o.strobe - 1 - k), false});
     }
     renderer->render(cameraFor(o, rec, shown), legs, draw, image);
-    if (!o.no_overlay)
-      viz::drawOverlay(image, {fmt::format("{} instants, {:.2f} to {:.2f} s ({:.0f} to {:.0f} % of cycle {})", o.strobe,
-                                           span.t0, span.t1, percentOf(span.t0), percentOf(span.t1), cycleNumber(rec, o)),
-                               fmt::format("peak knee {:.1f} deg in the swing", [&] {
-                                 double m = 0;
-                                 for (const auto& p : shown) m = std::max(m, p.knee_rad * 180 / M_PI);
-                                 return m;
-                               }())});
+    double peak = 0;
+    for (const auto& p : shown) peak = std::max(peak, p.knee_rad * 180 / M_PI);
+    std::vector<std::string> lines{
+        first == last ? fmt::format("{} instants, {:.2f} to {:.2f} s ({:.0f} to {:.0f} % of cycle {})", o.strobe, span.t0,
+                                    span.t1, percentOf(span.t0, last), percentOf(span.t1, last), last)
+                      : fmt::format("{} instants, {:.2f} to {:.2f} s ({:.0f} % of cycle {} to {:.0f} % of cycle {})",
+                                    o.strobe, span.t0, span.t1, percentOf(span.t0, first), first,
+                                    percentOf(span.t1, last), last),
+        fmt::format(walking ? "peak knee {:.1f} deg of the instants shown" : "peak knee {:.1f} deg in the swing", peak)};
+    if (walking)
+      lines.push_back(fmt::format("hip from {:.2f} to {:.2f} m", shown.front().hip_m.x(), shown.back().hip_m.x()));
+    if (markers) lines.push_back(arrowLegend(rec.scenario));
+    if (!o.no_overlay) viz::drawOverlay(image, lines);
     const std::string out = o.out_file.empty() ? rec.default_out : o.out_file;
     writePng(out, image);
     say("wrote " + out);
   }
   if (sequence) {
-    // In walking runs only the swing is recorded: the default span starts there.
-    const Span span = spanOf(rec, o, rec.scenario.mode == "walk" ? swingStartPercent(rec.scenario) : 0.0);
+    // Swing replays record the swing only: the default span starts there.
+    const Span span = spanOf(rec, o, rec.scenario.mode == "swing" ? strobeStartPercent(rec.scenario) : 0.0);
     const double step = 1.0 / (o.fps * o.slowdown);
     const int n = static_cast<int>(std::floor((span.t1 - span.t0) / step + 1e-6)) + 1;
     std::vector<viz::Pose> shown;
@@ -217,7 +264,7 @@ int draw(const RenderOptions& o, Recording& rec) {
       viz::Camera at = camera;
       if (o.track) at.target_m.x() += shown[k].hip_m.x();
       renderer->render(at, legAndGhost(shown[k], !o.no_ghost), draw, image);
-      if (!o.no_overlay) viz::drawOverlay(image, viz::poseOverlay(shown[k]));
+      if (!o.no_overlay) viz::drawOverlay(image, frameOverlay(rec, shown[k], markers));
       if (video) video->add(image);
       if (!o.frames_dir.empty()) writePng((fs::path(o.frames_dir) / fmt::format("frame_{:05d}.png", k)).string(), image);
     }
@@ -230,7 +277,7 @@ int draw(const RenderOptions& o, Recording& rec) {
   if (o.strobe == 0 && (!sequence || o.at_percent >= 0 || o.at_time_s >= 0)) {
     const viz::Pose pose = viz::poseAt(rec.poses, singleFrameTime(rec, o));
     renderer->render(cameraFor(o, rec, {pose}), legAndGhost(pose, !o.no_ghost), draw, image);
-    if (!o.no_overlay) viz::drawOverlay(image, viz::poseOverlay(pose));
+    if (!o.no_overlay) viz::drawOverlay(image, frameOverlay(rec, pose, markers));
     const std::string out = o.out_file.empty() ? rec.default_out : o.out_file;
     writePng(out, image);
     say(fmt::format("wrote {} (t = {:.3f} s, {:.1f} % of the cycle)", out, pose.time_s, pose.gait_percent));
@@ -278,7 +325,9 @@ void addRenderCommand(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::Range(0.0, 100.0));
   sub->add_option("--at-time", o->at_time_s, "the frame at this time (s)")->check(CLI::NonNegativeNumber);
   sub->add_option("--cycle", o->cycle, "which gait cycle, from 1 (default: the last)")->check(CLI::PositiveNumber);
-  sub->add_option("--strobe", o->strobe, "one picture of N instants of the swing, older ones fading")
+  sub->add_option("--strides", o->strides, "the strobe, frames or video span this many cycles, ending with --cycle")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--strobe", o->strobe, "one picture of N instants of the swing (walking: along the path), older ones fading")
       ->check(CLI::Range(1, 100));
   sub->add_option("--from-percent", o->from_percent, "start of the strobe, frames or video (default: toe-off / 0)")
       ->check(CLI::Range(0.0, 100.0));
@@ -298,11 +347,12 @@ void addRenderCommand(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::Range(1.0, 150.0));
   sub->add_option("--distance", o->distance_m, "camera distance from the target (m; default: fitted to the leg)")
       ->check(CLI::PositiveNumber);
-  sub->add_flag("--track", o->track, "frames and video: the camera follows the hip forward (walking)");
+  sub->add_flag("--track", o->track, "frames and video: the camera follows the hip forward (walking: the recorded hip)");
   sub->add_option("--target", o->target_m, "the point looked at, x,y,z (m; default: the leg's centre)")->delimiter(',');
   sub->add_option("--background", o->background, "background colour #rrggbb (default #ffffff)");
   sub->add_flag("--no-overlay", o->no_overlay, "no text (time, gait percent, knee angle, current)");
   sub->add_flag("--no-ghost", o->no_ghost, "no translucent reference leg");
+  sub->add_flag("--no-markers", o->no_markers, "walking: no ground reaction arrow and no hip dot");
   sub->add_flag("--quiet", o->quiet, "print nothing on success");
   sub->callback([o, &action] { action = [o] { return renderCommand(*o); }; });
 }

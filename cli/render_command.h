@@ -1,6 +1,7 @@
 // `mrknee render (SCENARIO.yaml | --run DIR)`: pictures of the leg (viz/) from
 // a recorded run, or from a scenario simulated first: one frame, a strobe
-// image of the swing, a PNG sequence, an MP4 video (README "Rendering").
+// image of the swing (of strides along the path, walking), a PNG sequence, an
+// MP4 video (README "Rendering").
 #pragma once
 
 #include <functional>
@@ -22,6 +23,7 @@ struct RenderOptions {
   std::string out_file;                // the PNG of a frame or a strobe
   double at_percent = -1, at_time_s = -1;
   int cycle = 0;                       // 1-based; 0 = the last
+  int strides = 1;                     // the strobe, frames or video cover this many cycles, ending with `cycle`
   int strobe = 0;                      // instants of a strobe image (0: none)
   double from_percent = -1, to_percent = -1;  // the span of a strobe, frames or video
   std::string frames_dir, video_file;
@@ -34,13 +36,16 @@ struct RenderOptions {
   std::string background = "#ffffff";
   bool track = false;  // frames and video: the target follows the hip's x
   bool no_overlay = false, no_ghost = false, quiet = false;
+  bool no_markers = false;  // walking: no ground reaction arrow, no hip dot
 };
 
 int renderCommand(const RenderOptions& o);
 void addRenderCommand(CLI::App& app, std::function<int()>& action);
 
 // What viz/ needs from a scenario and its recording: the scene (dimensions,
-// meshes, colours, terrain) and the poses with the hip where the run had it.
+// meshes, colours, terrain) and the poses with the hip where the run had it:
+// recorded (mode walk, with the ground reaction), on the prescribed path (mode
+// swing), fixed (bench).
 viz::SceneDesc sceneOf(const biomech::Scenario& s);
 std::vector<viz::Pose> posesOf(const biomech::RunResult& r);
 void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses);

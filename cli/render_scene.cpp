@@ -28,7 +28,7 @@ viz::SceneDesc sceneOf(const biomech::Scenario& s) {
       throw InputError("key render." + std::string(viz::partName(p)) + ".color: " + e.what());
     }
   }
-  if (s.mode == "walk") {
+  if (s.mode == "walk" || s.mode == "swing") {  // the ground the foot walks on
     const biomech::TerrainProfile terrain(s.terrain);
     for (const auto& v : terrain.vertices()) scene.terrain.emplace_back(v[0], v[1]);
   }
@@ -39,7 +39,10 @@ std::vector<viz::Pose> posesOf(const biomech::RunResult& r) {
   constexpr double kRad = M_PI / 180.0;
   std::vector<viz::Pose> poses;
   poses.reserve(r.rows.size());
-  for (const auto& row : r.rows) {
+  // Whole-cycle walking: the hip and the ground reaction as recorded (one walk row a row).
+  const bool walking = !r.walk_rows.empty() && r.walk_rows.size() == r.rows.size();
+  for (size_t i = 0; i < r.rows.size(); ++i) {
+    const auto& row = r.rows[i];
     viz::Pose p;
     p.time_s = row.time_s;
     p.gait_percent = row.gait_percent;
@@ -47,14 +50,28 @@ std::vector<viz::Pose> posesOf(const biomech::RunResult& r) {
     p.knee_rad = row.knee_deg * kRad;
     p.knee_ref_rad = row.knee_ref_deg * kRad;
     p.current_a = row.current_a;
+    if (walking) {
+      const auto& w = r.walk_rows[i];
+      p.walking = true;
+      p.hip_m = viz::Vec2(w.hip_x_m, w.hip_y_m);
+      p.grf_n = viz::Vec2(w.grf_x_n, w.grf_y_n);
+    }
     poses.push_back(p);
   }
   return poses;
 }
 
 void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses) {
-  if (s.mode != "walk") return;  // the bench's hip is fixed at the origin
-  // The same pure path as the simulation's hip Motion (biomech/hip_path.h).
+  if (s.mode == "walk") {
+    // Whole-cycle walking: the body's hip is free; the recording says where it was
+    // (the socket keeps the thigh's hip point within about 1 cm of it).
+    if (!poses.empty() && !poses.front().walking)
+      throw InputError("mode walk: the time series has no hip_x_m, hip_y_m, grf_x_N, grf_y_N columns (a run "
+                       "recorded before whole-cycle walking, now mode swing?): simulate it again");
+    return;
+  }
+  if (s.mode != "swing") return;  // the bench's hip is fixed at the origin
+  // Swing replays: the same pure path as the simulation's hip Motion (biomech/hip_path.h).
   const gaits::GaitReference reference(biomech::resolveGait(s).curves, s.gait.cycle_s);
   const biomech::TerrainProfile terrain(s.terrain);
   const biomech::HipPath path = biomech::walkingHipPath(s, reference, terrain);

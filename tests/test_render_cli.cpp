@@ -177,9 +177,9 @@ TEST(RenderCliScenario, AScenarioIsSimulatedThenDrawn) {
   fs::remove_all(kept);
 }
 
-TEST(RenderCliScenario, AWalkingRunIsDrawnWithTheSimulationsHipPath) {
+TEST(RenderCliScenario, ASwingReplayIsDrawnWithTheSimulationsHipPath) {
   mrknee::biomech::Scenario s;
-  s.mode = "walk";
+  s.mode = "swing";
   s = mrknee::biomech::resolveDefaults(s);
   const mrknee::biomech::KneeModel model(s);
   std::vector<mrknee::viz::Pose> poses(3);
