@@ -107,6 +107,12 @@ Span spanOf(const Recording& rec, const RenderOptions& o, double default_from) {
   const double period = rec.poses.size() > 1 ? rec.poses[1].time_s - rec.poses[0].time_s : 0;
   s.t0 = std::max(s.t0, rec.poses.front().time_s);
   s.t1 = std::min(s.t1, rec.poses.back().time_s + period);
+  // Swing replays record each swing from the first controller sample at or
+  // after toe-off: a start between two recorded swings moves on to that sample.
+  const auto next = std::lower_bound(rec.poses.begin(), rec.poses.end(), s.t0,
+                                     [](const viz::Pose& p, double t) { return p.time_s < t; });
+  if (next != rec.poses.begin() && next != rec.poses.end() && next->time_s - (next - 1)->time_s > 3 * period)
+    s.t0 = next->time_s;
   if (!(s.t0 < s.t1)) throw InputError(fmt::format("{} to {} % of the cycle: not in the recording", from, to));
   return s;
 }
