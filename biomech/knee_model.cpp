@@ -178,6 +178,7 @@ KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observe
                                             damper_};
   if (scenario.mode == "walk") {
     parts.body_weight_n = bodyWeight(scenario);
+    parts.load_sensor = scenario.load_sensor;
     parts.walk = [this](State& s) {
       // An accelerometer reads the hip's acceleration: the state's, at this instant.
       system_.realize(s, Stage::Acceleration);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/scenario_yaml.h"
+#include "controllers/load_sensor.h"
 #include "cli/version.h"
 
 namespace mrknee::cli {
@@ -28,12 +29,6 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   fs::rename(tmp, path);
 }
 
-namespace {
-const char* gaitEventLabel(int e) {
-  static const char* names[] = {"", "heel_strike", "foot_flat", "heel_off", "toe_off"};
-  return e >= 0 && e < 5 ? names[e] : "";
-}
-}  // namespace
 
 std::string timeseriesCsv(const biomech::RunResult& r) {
   const bool walk = !r.walk_rows.empty();
@@ -56,7 +51,7 @@ std::string timeseriesCsv(const biomech::RunResult& r) {
       const auto& w = r.walk_rows[i];
       fmt::format_to(back, ",{:.6f},{:.6f},{:.6f},{:.3f},{:.3f},{:.3f},{:.4f},{:.3f},{}", w.hip_x_m, w.hip_y_m, w.hip_nominal_y_m, w.grf_x_n,
                      w.grf_y_n, w.pylon_load_n, w.pylon_moment_nm, w.toe_gap_m * 1e3,
-                     gaitEventLabel(w.gait_event));
+                     controllers::gaitEventName(static_cast<controllers::GaitEvent>(w.gait_event)));
     }
     s += '\n';
   }

@@ -59,9 +59,14 @@ bool SampledController::sample(State& s) const {
     const WalkTruth w = parts_.walk(s);
     m.hip_ax = w.hip_ax;
     m.hip_ay = w.hip_ay;
+    // The pylon load as the knee's sensor gives it (noise, ADC, delay), and the
+    // gait events detected from it.
+    const LoadReading load = senseLoad(parts_.load_sensor, parts_.sensor.seed, mem.load, w.pylon_axial_n,
+                                       w.pylon_moment_nm, parts_.body_weight_n);
     m.has_load = true;
-    m.pylon_axial_n = w.pylon_axial_n;
-    m.pylon_moment_nm = w.pylon_moment_nm;
+    m.pylon_axial_n = load.axial_n;
+    m.pylon_moment_nm = load.moment_nm;
+    m.gait_event = static_cast<int>(load.event);
     m.body_weight_n = parts_.body_weight_n;
   }
 

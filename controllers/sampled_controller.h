@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "controllers/laws.h"
+#include "controllers/load_sensor.h"
 #include "controllers/sensor.h"
 #include "gaits/gaits.h"
 
@@ -17,6 +18,7 @@ namespace mrknee::controllers {
 
 struct ControllerMemory {
   SensorMemory sensor;
+  LoadSensorMemory load;
   LawMemory law;
   double last_t = 0.0;
   double last_wanted_current_a = 0.0;  // for the lag's lead compensation
@@ -86,6 +88,7 @@ struct SampledControllerParts {
   const actuators::MrDamperElement* damper = nullptr;  // for the law's internal states (Bouc-Wen); may be null
   WalkSensing walk;            // null on the bench and in swing replays
   double body_weight_n = 0.0;  // walking: what the knee is configured for
+  LoadSensorParams load_sensor;
 };
 
 class SampledController : public SimTK::PeriodicEventHandler {

@@ -176,7 +176,7 @@ TEST_P(LevelWalking, NoFallNoBucklingNoTripAndClearsTheGround) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Controllers, LevelWalking, ::testing::Values("constant", "sosmc"));
+INSTANTIATE_TEST_SUITE_P(Controllers, LevelWalking, ::testing::Values("constant", "fsm", "sosmc"));
 
 TEST(WalkCycle, RunsRepeatByteForByte) {
   const fs::path a = fs::temp_directory_path() / "mrknee_walk_a", b = fs::temp_directory_path() / "mrknee_walk_b";
