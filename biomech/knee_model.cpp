@@ -306,10 +306,7 @@ State KneeModel::initialWalkState(double t0) const {
   const double depth = std::pow(bodyWeight(scenario_) / scenario_.contact.stiffness_n_per_m15, 2.0 / 3.0);
   place(nom.y + squeeze - gap - depth);
   damper_->startInternalState(s);
-  if (sound_leg_->inStance(t0)) {
-    State& m = s;
-    sound_leg_->placeFoot(m);
-  }
+  if (sound_leg_->inStance(t0)) sound_leg_->placeFoot(s);
   return s;
 }
 
