@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "biomech/prosthetic_thigh.h"
+
 namespace mrknee::biomech {
 
 namespace {
@@ -29,7 +31,12 @@ HipPath::HipPath(const Scenario& s, double speed_mps, double height0_m)
 HipPath walkingHipPath(const Scenario& sc, const gaits::GaitReference& reference, const TerrainProfile& terrain) {
   const double speed = sc.walk.speed_mps;  // resolved by resolveDefaults
   const double t_hs = sc.gait.cycle_s;
-  const gaits::JointReference r = reference.at(t_hs);
+  gaits::JointReference r = reference.at(t_hs);
+  if (sc.mode == "walk" && sc.walk.stance_thigh == "leg-line") {
+    // The prosthetic lands on a straight knee along the healthy leg line.
+    r.thigh = ProstheticThigh(sc, reference).at(t_hs).value;
+    r.knee = sc.knee_stops.extension_rad;
+  }
   auto rot = [](double a, SimTK::Vec2 v) {
     return SimTK::Vec2(std::cos(a) * v[0] - std::sin(a) * v[1], std::sin(a) * v[0] + std::cos(a) * v[1]);
   };

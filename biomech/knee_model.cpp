@@ -116,6 +116,7 @@ KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observe
       forces_(system_),
       gravity_(forces_, matter_, -YAxis, scenario_.gravity_m_s2) {
   const Scenario& scenario = scenario_;
+  if (scenario.mode == "walk") walk_thigh_ = std::make_unique<ProstheticThigh>(scenario, *reference_);
   // Thigh frame: origin at the hip, y up along the segment; the pin's angle is
   // theta1. Shank frame: origin at the knee C; the knee pin's angle is theta2 - theta1.
   if (scenario.mode == "swing") {
@@ -237,6 +238,7 @@ PathPoint KneeModel::hipPath(double t) const { return path_ ? path_->at(t) : Pat
 
 gaits::FourierSeries::Eval KneeModel::hipDriveThigh(double t) const {
   if (scenario_.hip.motion == "locked") return {scenario_.hip.locked_rad, 0, 0};
+  if (walk_thigh_) return walk_thigh_->at(t);
   return reference_->thighAt(t);
 }
 
@@ -287,8 +289,10 @@ State KneeModel::initialWalkState(double t0) const {
   const gaits::JointReference ref = reference_->at(t0);
   const double w_body = scenario_.rig.body_mass_kg * scenario_.gravity_m_s2;
   const double squeeze = w_body / scenario_.rig.socket_stiffness_n_per_m;
-  shank_.setOneQ(s, MobilizerQIndex(0), -ref.knee);
-  shank_.setOneU(s, MobilizerUIndex(0), -ref.knee_d);
+  // A straight stance leg starts on its extension stop.
+  const bool straight = scenario_.walk.stance_thigh == "leg-line";
+  shank_.setOneQ(s, MobilizerQIndex(0), straight ? -scenario_.knee_stops.extension_rad : -ref.knee);
+  shank_.setOneU(s, MobilizerUIndex(0), straight ? 0.0 : -ref.knee_d);
   auto place = [&](double y_hip) {
     body_.setQToFitTranslation(s, Vec3(nom.x, y_hip - squeeze, 0));
     carrier_.setQToFitTranslation(s, Vec3(nom.x, y_hip, 0));

@@ -13,6 +13,7 @@
 #include "biomech/gait_rig.h"
 #include "biomech/hip_path.h"
 #include "biomech/knee_torque.h"
+#include "biomech/prosthetic_thigh.h"
 #include "biomech/terrain.h"
 #include "biomech/scenario.h"
 #include "controllers/sampled_controller.h"
@@ -78,6 +79,7 @@ class KneeModel {
  private:
   Scenario scenario_;
   std::unique_ptr<gaits::GaitReference> reference_;
+  std::unique_ptr<ProstheticThigh> walk_thigh_;  // mode walk only
   std::unique_ptr<actuators::BpnnInverse> bpnn_;  // when controller.inverse is bpnn
   std::unique_ptr<controllers::ControlLaw> law_;
   std::unique_ptr<controllers::ActuatorPort> port_;

@@ -25,6 +25,10 @@ void validateWalk(const Scenario& s) {
     require(s.terrain.stair_rise_m <= leg / 3, "terrain.stair_rise_mm",
             "a step of " + std::to_string(s.terrain.stair_rise_m * 1e3) + " mm is taller than the leg can clear (" +
                 std::to_string(leg / 3 * 1e3) + " mm, a third of the leg)");
+  const auto& w = s.walk;
+  require(w.thigh_release_start_pct < w.thigh_release_end_pct && w.thigh_release_end_pct < w.thigh_catch_start_pct,
+          "walk.thigh_release_end_pct",
+          "expected walk.thigh_release_start_pct < walk.thigh_release_end_pct < walk.thigh_catch_start_pct");
   // The sound leg's feed-forward is the measured reaction at the walking speed.
   const auto& grf = camargoGrfCurves();
   const double v = s.walk.speed_mps;

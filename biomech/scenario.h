@@ -136,6 +136,15 @@ struct WalkParams {
   double buckling_load_bw = 0.5;                    // "loaded": pylon load above this (body weights)
   double fall_drop_m = 0.15;                        // hip this far below its nominal path: a fall
   double contact_threshold_n = 20;                  // foot contact onset (force plates: 20 N, Camargo 2021)
+  // The prosthetic thigh (prosthetic_thigh.h): "leg-line" follows the healthy leg
+  // line in stance, where the knee is straight, and the healthy thigh in swing;
+  // "healthy" prescribes the healthy thigh throughout. The blends, in gait
+  // percent: released from the end of the healthy second GRF peak (45 to 50 %,
+  // Camargo 2021) to just past toe-off (59 %), so that the knee flexes for swing
+  // as the load comes off it; caught back after the swing's lowest toe point
+  // (80 to 84 % in these runs), so that the retraction does not lower the toe.
+  std::string stance_thigh = "leg-line";
+  double thigh_release_start_pct = 50, thigh_release_end_pct = 65, thigh_catch_start_pct = 85;
 };
 
 // The rigid foot (no ankle, as the seed): heel and toe spheres on the shank, in

@@ -223,6 +223,14 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.walk.fall_drop_m; }));
   k.push_back(real("walk.contact_threshold_n", "foot contact onset for the stance metrics (N)", 0.1, 1000, 1,
                    [](Scenario& s) -> double& { return s.walk.contact_threshold_n; }));
+  k.push_back(text("walk.stance_thigh", "mode walk: prosthetic thigh in stance: leg-line (straight knee) | healthy",
+                   {"leg-line", "healthy"}, [](Scenario& s) -> std::string& { return s.walk.stance_thigh; }));
+  k.push_back(real("walk.thigh_release_start_pct", "leg-line thigh: gait percent where the release to the healthy thigh starts",
+                   1, 98, 1, [](Scenario& s) -> double& { return s.walk.thigh_release_start_pct; }));
+  k.push_back(real("walk.thigh_release_end_pct", "leg-line thigh: gait percent where the release ends", 2, 99, 1,
+                   [](Scenario& s) -> double& { return s.walk.thigh_release_end_pct; }));
+  k.push_back(real("walk.thigh_catch_start_pct", "leg-line thigh: gait percent where the retraction to heel strike starts",
+                   3, 99, 1, [](Scenario& s) -> double& { return s.walk.thigh_catch_start_pct; }));
   k.push_back(real("walk.body_mass_kg", "mode walk: mass of the body above the prosthetic leg (kg)", 1, 500, 1,
                    [](Scenario& s) -> double& { return s.rig.body_mass_kg; }));
   k.push_back(real("walk.socket_stiffness_n_per_m", "socket compliance: stiffness (N/m)", 1e2, 1e8, 1,

@@ -134,7 +134,8 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
     const Interval* next = nullptr;
     for (const Interval& c : contacts) {
       const double on = rows[c.begin].time_s, dur = rows[c.end - 1].time_s - on;
-      if (dur < 0.1 * T) continue;
+      // A short contact is a trip, unless the run's end cut it short.
+      if (dur < 0.1 * T && c.end < rows.size()) continue;
       if (!stance && on >= t0 - 0.2 * T && on < t0 + 0.3 * T) stance = &c;
       else if (stance && on >= t1 - 0.2 * T && on < t1 + 0.3 * T) {
         next = &c;

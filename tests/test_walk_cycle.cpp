@@ -153,8 +153,8 @@ TEST(WalkCycle, EveryStrideBalancesItsEnergy) {
 }
 
 // Level ground at Camargo's normal speed, 10 evaluated strides, at the defaults:
-// what the issue asks to hold and holds (the ground-reaction peaks, the slip and
-// the stride-to-stride regularity do not: README, "What walking shows").
+// what the issue asks to hold. The SOSMC's slip is the exception (README,
+// "What walking shows": its last stride lands early and slides 15 mm).
 class LevelWalking : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(LevelWalking, NoFallNoBucklingNoTripAndClearsTheGround) {
@@ -169,7 +169,20 @@ TEST_P(LevelWalking, NoFallNoBucklingNoTripAndClearsTheGround) {
     EXPECT_EQ(st.trips, 0) << "stride " << st.index;
     EXPECT_GE(st.min_toe_clearance_mm, 5.0) << "stride " << st.index;
     EXPECT_GT(st.stance_pct, 30.0) << "stride " << st.index;  // the foot bears weight every stride
+    // The issue's ground-reaction targets (healthy: 1.04 BW, Camargo normal).
+    EXPECT_GE(st.grf_first_peak_bw, 1.0) << "stride " << st.index;
+    EXPECT_LE(st.grf_first_peak_bw, 1.6) << "stride " << st.index;
+    EXPECT_LE(st.grf_vertical_max_bw, 2.0) << "stride " << st.index;
+    std::printf("  stride %d: slip %.2f mm, heel strike %.2f %%, first peak %.3f BW\n", st.index, st.foot_slip_mm,
+                st.heel_strike_pct, st.grf_first_peak_bw);
+    if (std::string(GetParam()) != "sosmc") EXPECT_LT(st.foot_slip_mm, 5.0) << "stride " << st.index;
   }
+  // The same gait stride after stride: the heel strikes within 1.5 % of the
+  // stride of its mean (about 17 ms; healthy step-to-step timing varies by 2 to 3 %
+  // of the stride, Hausdorff 1995), the first peak within 0.1 BW (the data's
+  // step-to-step SD, shared/data/grf: 0.03 to 0.11 BW).
+  EXPECT_LE(g.sd.heel_strike_pct, 1.5);
+  EXPECT_LE(g.sd.grf_first_peak_bw, 0.1);
   if (std::string(GetParam()) == "sosmc") {
     std::printf("  sosmc swing RMS %.2f +/- %.2f deg\n", g.mean.swing_rms_error_deg, g.sd.swing_rms_error_deg);
     EXPECT_LE(g.mean.swing_rms_error_deg, 6.0);  // the issue's target (the swing-only walk gave 16.3)
