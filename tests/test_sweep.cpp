@@ -157,6 +157,30 @@ TEST(SweepEngine, ShardsMergedEqualTheSingleRunByteForByte) {
   fs::remove_all(root);
 }
 
+TEST(SweepEngine, WalkingShardsMergeToTheWholeByteForByte) {
+  // Whole-cycle walking (two strides, one evaluated) by controller: a sweep's
+  // walking figures repeat byte for byte and shards merge to the whole.
+  const SweepSpec s = spec(
+      "set: {mode: walk, sim.cycles: 2, sim.eval_cycles: 1}\n"
+      "grid:\n  controller.type: [constant, sosmc]\n");
+  const fs::path root = tempDir("walk_shards");
+  const std::string single = runTo(s, root / "single", 2);
+  EXPECT_EQ(runTo(s, root / "again", 1), single);
+  MergeOptions m;
+  for (size_t k = 0; k < 2; ++k) {
+    runTo(s, root / "out" / std::to_string(k + 1), 1, Shard{k, 2});
+    m.dirs.push_back((root / "out" / std::to_string(k + 1)).string());
+  }
+  m.quiet = true;
+  ASSERT_EQ(mergeCommand(m), 0);
+  EXPECT_EQ(slurp(root / "out" / "results.csv"), single);
+  // The walking columns are filled: two strides run, one evaluated, no fall.
+  const auto header = single.substr(0, single.find('\n'));
+  EXPECT_NE(header.find("grf_vertical_peak_bw"), std::string::npos);
+  EXPECT_NE(single.find(",ok,"), std::string::npos) << single;
+  fs::remove_all(root);
+}
+
 TEST(SweepEngine, StoppedAndResumedEqualsUninterrupted) {
   const SweepSpec s = spec(kGrid);
   const fs::path root = tempDir("resume");
