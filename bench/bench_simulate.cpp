@@ -64,6 +64,15 @@ BENCHMARK_CAPTURE(Integrator, rk3_1e-6, "rk3", 1e-6)->Unit(benchmark::kMilliseco
 BENCHMARK_CAPTURE(Integrator, verlet_1e-3, "verlet", 1e-3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Integrator, rk_merson_1e-3, "rk-merson", 1e-3)->Unit(benchmark::kMillisecond);
 
+// Whole-cycle walking at its defaults (12 strides of Camargo normal, 13.4 s):
+// issue 12's target is 10x real time on one core.
+static void WalkingLevel(benchmark::State& st) {
+  biomech::Scenario s;
+  s.mode = "walk";
+  runScenario(st, s);
+}
+BENCHMARK(WalkingLevel)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 // One full realization of the model after the state changed: the unit of cost
 // of every integrator stage.
 static void OneRealization(benchmark::State& st) {
@@ -78,6 +87,22 @@ static void OneRealization(benchmark::State& st) {
   }
 }
 BENCHMARK(OneRealization)->Unit(benchmark::kMicrosecond);
+
+// The same for the walking model (body, socket, sound leg, contact, work ledger).
+static void OneWalkingRealization(benchmark::State& st) {
+  biomech::Scenario sc;
+  sc.mode = "walk";
+  const biomech::KneeModel model(sc);
+  SimTK::State s = model.initialState(0.3 * model.scenario().gait.cycle_s);
+  double t = s.getTime();
+  for (auto _ : st) {
+    t += 1e-6;
+    s.setTime(t);
+    model.system().realize(s, SimTK::Stage::Acceleration);
+    benchmark::DoNotOptimize(s.getUDot()[0]);
+  }
+}
+BENCHMARK(OneWalkingRealization)->Unit(benchmark::kMicrosecond);
 
 // The floor: Simbody alone on the same two-pin pendulum (gravity only, no Motion,
 // no damper), with a 1 kHz PeriodicEventHandler that does nothing. What this
