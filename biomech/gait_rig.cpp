@@ -129,6 +129,7 @@ double WorkLedger::work(const State& s, WorkChannel c) const {
 double WorkLedger::power(const State& s, WorkChannel c) const {
   switch (c) {
     case WorkChannel::ThighDrive: {
+      if (src_.hip_drive_power) return src_.hip_drive_power(s);
       // The generalized force that keeps the thigh on its prescribed angle.
       Vector motion_forces;
       src_.matter->findMotionForces(s, motion_forces);

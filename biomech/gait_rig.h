@@ -125,6 +125,7 @@ struct WorkSources {
   const FootContactElement* foot;
   const SimTK::Force* knee_stop;  // may be null
   std::function<double(const SimTK::State&)> damper_power;
+  std::function<double(const SimTK::State&)> hip_drive_power;  // a torque-driven thigh; null when prescribed
 };
 
 class WorkLedger : public SimTK::Force::Custom::Implementation {

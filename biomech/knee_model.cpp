@@ -135,7 +135,15 @@ KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observe
   }
   shank_ = MobilizedBody::Pin(thigh_, Transform(Vec3(0, -scenario.thigh.length_m, 0)), segmentBody(scenario.shank),
                               Transform());
-  Motion::Custom(thigh_, new HipMotion(*this));
+  if (torqueDrivenHip()) {
+    const WalkParams& w = scenario.walk;
+    auto* drive = new HipDriveElement(thigh_, *walk_thigh_,
+                                      {w.hip_stiffness_nm_per_rad, w.hip_damping_nms_per_rad, w.hip_strength_nm});
+    Force::Custom(forces_, drive);
+    hip_drive_ = drive;
+  } else {
+    Motion::Custom(thigh_, new HipMotion(*this));
+  }
   if (scenario.knee_stops.enabled) {
     const KneeStops& ks = scenario.knee_stops;
     // The knee pin's q is -flexion, so the extension stop is its upper bound.
@@ -169,7 +177,7 @@ KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observe
                                             law_.get(),
                                             scenario.sensor,
                                             reference_.get(),
-                                            [this](double t) { return hipDriveThigh(t); },
+                                            [this](State& s) { return thighTruth(s); },
                                             port_.get(),
                                             memory_,
                                             shank_,
@@ -228,7 +236,9 @@ void KneeModel::setUpRig() {
                   [damper](const State& s) {
                     const actuators::DamperReading d = damper->read(s);
                     return -d.force_n * d.velocity_m_s;  // the force resists lengthening
-                  }};
+                  },
+                  nullptr};
+  if (const HipDriveElement* drive = hip_drive_) src.hip_drive_power = [drive](const State& s) { return drive->power(s); };
   auto* ledger = new WorkLedger(forces_, src);
   Force::Custom(forces_, ledger);
   ledger_ = ledger;
@@ -240,6 +250,16 @@ gaits::FourierSeries::Eval KneeModel::hipDriveThigh(double t) const {
   if (scenario_.hip.motion == "locked") return {scenario_.hip.locked_rad, 0, 0};
   if (walk_thigh_) return walk_thigh_->at(t);
   return reference_->thighAt(t);
+}
+
+bool KneeModel::torqueDrivenHip() const { return scenario_.mode == "walk" && scenario_.walk.hip_drive == "torque"; }
+
+gaits::FourierSeries::Eval KneeModel::thighTruth(State& s) const {
+  if (!hip_drive_) return hipDriveThigh(s.getTime());
+  // A free thigh: its state, and the acceleration the IMU's gyro differentiates.
+  system_.realize(s, Stage::Acceleration);
+  return {thigh_.getOneQ(s, MobilizerQIndex(0)), thigh_.getOneU(s, MobilizerUIndex(0)),
+          thigh_.getOneUDot(s, MobilizerUIndex(0))};
 }
 
 double KneeModel::thighAngle(const State& s) const { return thigh_.getOneQ(s, MobilizerQIndex(0)); }
@@ -293,6 +313,11 @@ State KneeModel::initialWalkState(double t0) const {
   const bool straight = scenario_.walk.stance_thigh == "leg-line";
   shank_.setOneQ(s, MobilizerQIndex(0), straight ? -scenario_.knee_stops.extension_rad : -ref.knee);
   shank_.setOneU(s, MobilizerUIndex(0), straight ? 0.0 : -ref.knee_d);
+  if (hip_drive_) {
+    const gaits::FourierSeries::Eval th = walk_thigh_->at(t0);
+    thigh_.setOneQ(s, MobilizerQIndex(0), th.value);
+    thigh_.setOneU(s, MobilizerUIndex(0), th.d1);
+  }
   auto place = [&](double y_hip) {
     body_.setQToFitTranslation(s, Vec3(nom.x, y_hip - squeeze, 0));
     carrier_.setQToFitTranslation(s, Vec3(nom.x, y_hip, 0));

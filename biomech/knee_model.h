@@ -12,6 +12,7 @@
 #include "actuators/damper_element.h"
 #include "biomech/gait_rig.h"
 #include "biomech/hip_path.h"
+#include "biomech/hip_drive.h"
 #include "biomech/knee_torque.h"
 #include "biomech/prosthetic_thigh.h"
 #include "biomech/terrain.h"
@@ -75,6 +76,10 @@ class KneeModel {
   double kneeFlexionRate(const SimTK::State& s) const;
   // The hip-prescribed thigh angle and derivatives at time t.
   gaits::FourierSeries::Eval hipDriveThigh(double t) const;
+  // What the thigh sensor reads: the prescribed angle, or a torque-driven thigh's state.
+  gaits::FourierSeries::Eval thighTruth(SimTK::State& s) const;
+  bool torqueDrivenHip() const;
+  const HipDriveElement* hipDrive() const { return hip_drive_; }  // null unless walk.hip_drive is torque
 
  private:
   Scenario scenario_;
@@ -96,6 +101,7 @@ class KneeModel {
   const SoundLegElement* sound_leg_ = nullptr;    // owned by forces_
   const HipRegulatorElement* regulator_ = nullptr;  // owned by forces_
   const WorkLedger* ledger_ = nullptr;            // owned by forces_
+  const HipDriveElement* hip_drive_ = nullptr;    // owned by forces_
   SimTK::Force knee_stop_;
   SimTK::MobilizedBody thigh_;  // a pin on the bench, planar when walking
   SimTK::MobilizedBody::Pin shank_;

@@ -145,6 +145,13 @@ struct WalkParams {
   // (80 to 84 % in these runs), so that the retraction does not lower the toe.
   std::string stance_thigh = "leg-line";
   double thigh_release_start_pct = 50, thigh_release_end_pct = 65, thigh_catch_start_pct = 85;
+  // How the person drives the prosthetic thigh toward that angle (hip_drive.h):
+  // "motion" prescribes it against the clock; "torque" is a stiff PD of limited
+  // strength. Gains: about 50 rad/s on the leg's ~0.35 kg m^2 about the hip;
+  // strength 1.5 N m/kg of the 77.6 kg person (walking's peak hip moments are
+  // about 1 N m/kg, Winter 2009).
+  std::string hip_drive = "motion";
+  double hip_stiffness_nm_per_rad = 900, hip_damping_nms_per_rad = 35, hip_strength_nm = 115;
 };
 
 // The rigid foot (no ankle, as the seed): heel and toe spheres on the shank, in

@@ -231,6 +231,14 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.walk.thigh_release_end_pct; }));
   k.push_back(real("walk.thigh_catch_start_pct", "leg-line thigh: gait percent where the retraction to heel strike starts",
                    3, 99, 1, [](Scenario& s) -> double& { return s.walk.thigh_catch_start_pct; }));
+  k.push_back(text("walk.hip_drive", "mode walk: the thigh's drive: motion (prescribed) | torque (a hip of limited strength)",
+                   {"motion", "torque"}, [](Scenario& s) -> std::string& { return s.walk.hip_drive; }));
+  k.push_back(real("walk.hip_stiffness_nm_per_rad", "hip_drive torque: stiffness (N m/rad)", 1, 1e6, 1,
+                   [](Scenario& s) -> double& { return s.walk.hip_stiffness_nm_per_rad; }));
+  k.push_back(real("walk.hip_damping_nms_per_rad", "hip_drive torque: damping (N m s/rad)", 0, 1e5, 1,
+                   [](Scenario& s) -> double& { return s.walk.hip_damping_nms_per_rad; }));
+  k.push_back(real("walk.hip_strength_nm", "hip_drive torque: the hip's strength, where the torque saturates (N m)",
+                   1, 1e4, 1, [](Scenario& s) -> double& { return s.walk.hip_strength_nm; }));
   k.push_back(real("walk.body_mass_kg", "mode walk: mass of the body above the prosthetic leg (kg)", 1, 500, 1,
                    [](Scenario& s) -> double& { return s.rig.body_mass_kg; }));
   k.push_back(real("walk.socket_stiffness_n_per_m", "socket compliance: stiffness (N/m)", 1e2, 1e8, 1,

@@ -38,7 +38,7 @@ bool SampledController::sample(State& s) const {
   // Knee flexion = theta1 - theta2; the knee pin's coordinate is theta2 - theta1.
   const double true_knee = -parts_.shank.getOneQ(s, MobilizerQIndex(0));
   const KneeReading knee = senseKnee(parts_.sensor, mem.sensor, true_knee, dt);
-  const gaits::FourierSeries::Eval th = parts_.thigh_truth(t);
+  const gaits::FourierSeries::Eval th = parts_.thigh_truth(s);
   const ThighReading thigh = senseThigh(parts_.sensor, mem.sensor, th.value, th.d1, th.d2, dt);
   const gaits::JointReference ref = parts_.reference->at(t);
 

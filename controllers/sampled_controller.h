@@ -62,8 +62,8 @@ class ActuatorPort {
   virtual void hold(SimTK::State& s, const ControlOutput& out) const = 0;
 };
 
-// The thigh's true angle, rate and acceleration at a time (the hip drive).
-using ThighTruth = std::function<gaits::FourierSeries::Eval(double t)>;
+// The thigh's true angle, rate and acceleration in a state (the hip drive's).
+using ThighTruth = std::function<gaits::FourierSeries::Eval(SimTK::State& s)>;
 
 // What walking adds to the sensors' truth: the hip's acceleration (the thigh
 // IMU's accelerometer) and the pylon's load (axial force, compression +, and the

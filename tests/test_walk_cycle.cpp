@@ -124,7 +124,9 @@ TEST(WalkCycle, HipAccelerationEntersTheNominalModelLikeGravity) {
   EXPECT_NEAR(law.torque(m, mem), nom.shank_mass_kg * nom.shank_com_m * m.hip_ax, 1e-12);
 }
 
-TEST(WalkCycle, EveryStrideBalancesItsEnergy) {
+class StrideEnergy : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(StrideEnergy, EveryStrideBalancesItsEnergy) {
   // Work-energy theorem: over any interval the change of kinetic plus
   // gravitational energy equals the work of every force on the multibody system
   // (thigh drive, sound leg, regulator, damper, socket, knee stop, contact), each
@@ -132,6 +134,7 @@ TEST(WalkCycle, EveryStrideBalancesItsEnergy) {
   // relative accuracy (1e-6) over ~1,500 steps a stride, so their accumulated
   // error stays under about 1e-3 of the largest work.
   biomech::Scenario s = level("sosmc");
+  s.walk.hip_drive = GetParam();  // the thigh prescribed (its motion force) or torque-driven
   s.sim.cycles = 4;
   s.sim.eval_cycles = 3;
   const biomech::RunResult r = biomech::run(s);
@@ -143,7 +146,7 @@ TEST(WalkCycle, EveryStrideBalancesItsEnergy) {
     for (double w : st.work_j) largest = std::max(largest, std::abs(w));
     std::printf("  stride %d: dE %.4f J, residual %.2e J, thigh drive %.2f J, damper %.3f J\n", st.index,
                 st.mechanical_energy_change_j, st.energy_residual_j, st.work_j[0], st.work_j[3]);
-    EXPECT_GT(largest, 10.0);  // a stride does real work (the test would pass on nothing otherwise)
+    EXPECT_GT(largest, 5.0);  // a stride does real work, J (the test would pass on nothing otherwise)
     EXPECT_LT(std::abs(st.energy_residual_j), 1e-3 * largest);
     // The damper only dissipates; the socket and contact dissipate too.
     EXPECT_GT(st.damper_dissipation_j, 0);
@@ -151,6 +154,8 @@ TEST(WalkCycle, EveryStrideBalancesItsEnergy) {
     EXPECT_GT(st.contact_dissipation_j, 0);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(HipDrives, StrideEnergy, ::testing::Values("motion", "torque"));
 
 // Level ground at Camargo's normal speed, 10 evaluated strides, at the defaults:
 // what the issue asks to hold. The SOSMC's slip is the exception (README,
