@@ -9,6 +9,7 @@
 
 #include "biomech/errors.h"
 #include "cli/outputs.h"
+#include "cli/run_plots.h"
 #include "cli/scenario_yaml.h"
 
 namespace mrknee::cli {
@@ -107,6 +108,14 @@ int compareCommand(const CompareOptions& o) {
     writeRunDirectory((std::filesystem::path(dir) / rows[i].controller).string(), scenarios[i], rows[i].result, "",
                       o.force);
   writeFileAtomically((std::filesystem::path(dir) / "compare.csv").string(), compareCsv(rows));
+  if (runPlotsEnabled()) {
+    std::vector<const biomech::RunResult*> results;
+    for (const auto& r : rows) results.push_back(&r.result);
+    if (const std::string w = writeComparePlots((std::filesystem::path(dir) / "plots").string(), o.controllers,
+                                                scenarios, results);
+        !w.empty())
+      std::cerr << "mrknee: warning: " << dir << "/plots: " << w << "\n";
+  }
   if (!o.quiet) std::cout << compareTable(rows) << "  files in " << dir << "\n";
   for (const auto& r : rows)
     if (!r.result.complete) return 3;

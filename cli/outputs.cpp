@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli/run_plots.h"
 #include "cli/scenario_yaml.h"
 #include "controllers/load_sensor.h"
 #include "cli/version.h"
@@ -213,7 +215,7 @@ std::string runJson(const biomech::RunResult& r, const std::string& start_time_u
 }
 
 void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const biomech::RunResult& r,
-                       const std::string& start_time_utc, bool overwrite) {
+                       const std::string& start_time_utc, bool overwrite, bool plots) {
   // The files go to a hidden sibling first and the directory is renamed into
   // place: a killed run leaves the old directory or the new one, never a mix.
   const fs::path d = fs::path(dir).lexically_normal();
@@ -228,6 +230,9 @@ void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const
   writeFileAtomically((tmp / "motion.mot").string(), motionMot(r));
   writeFileAtomically((tmp / "metrics.json").string(), metricsJson(s, r));
   writeFileAtomically((tmp / "run.json").string(), runJson(r, start_time_utc));
+  if (plots && runPlotsEnabled())
+    if (const std::string w = writeRunPlots((tmp / "plots").string(), s, r); !w.empty())
+      std::cerr << "mrknee: warning: " << dir << "/plots: " << w << "\n";
   if (fs::exists(d)) {
     if (!overwrite) {
       fs::remove_all(tmp);

@@ -17,9 +17,11 @@ std::string runJson(const biomech::RunResult& r, const std::string& start_time_u
 
 // Writes every file of the run as the directory dir, all at once (a hidden
 // sibling renamed into place). An existing dir is replaced only when overwrite
-// is set; otherwise std::runtime_error and nothing changes.
+// is set; otherwise std::runtime_error and nothing changes. With plots (and
+// runPlotsEnabled()), dir/plots/ holds the run's pictures (cli/run_plots.h); a
+// plot that cannot be made is a warning on stderr, never an error.
 void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const biomech::RunResult& r,
-                       const std::string& start_time_utc, bool overwrite = false);
+                       const std::string& start_time_utc, bool overwrite = false, bool plots = true);
 // The time now, ISO 8601 UTC (run.json's start time).
 std::string utcNow();
 // base, or base-2, base-3, ...: the first that does not exist (default run directories).

@@ -9,18 +9,74 @@
 
 namespace mrknee::cli {
 
-namespace {
-std::string quoted(const std::string& s) {
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& plotPalette() {
+  // Okabe & Ito (2008), colour-blind safe, without the yellow (#F0E442) that is
+  // too pale on white; black last.
+  static const std::vector<std::string> p{"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"};
+  return p;
+}
+
+std::string gnuplotQuote(const std::string& s) {
   std::string q = "\"";
-  for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    if (c == '\n') {
+      q += "\\n";
+      continue;
+    }
+    q += c;
+  }
   return q + "\"";
 }
-}  // namespace
 
-bool gnuplotAvailable() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+std::string gnuplotPreamble() {
+  std::string s = "set encoding utf8\nset termoption noenhanced\n";
+  const auto& p = plotPalette();
+  for (size_t i = 0; i < p.size(); ++i)
+    s += fmt::format("set linetype {} lc rgb \"{}\" lw 2 pt 7 ps 0.7\n", i + 1, p[i]);
+  s += fmt::format("set linetype cycle {}\n", p.size());
+  s += "set grid lc rgb \"#D0D0D0\" lw 1\nset key inside top right Left reverse box opaque samplen 2.5 spacing 1.1 font \",10\"\n";
+  return s;
+}
+
+std::string gnuplotProgram() {
+  const char* env = std::getenv("MRKNEE_GNUPLOT");
+  return env && *env ? env : "gnuplot";
+}
+
+bool gnuplotAvailable() {
+  const std::string cmd = "command -v " + gnuplotQuote(gnuplotProgram()) + " >/dev/null 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
+
+void runGnuplot(const std::string& script_path, const std::string& script, const std::vector<std::string>& outputs,
+                const std::string& log_path) {
+  if (!gnuplotAvailable())
+    throw PlotError("gnuplot (" + gnuplotProgram() + ") is not installed (Debian package gnuplot-nox); no plots were made");
+  writeFileAtomically(script_path, script);
+  std::error_code ec;
+  for (const auto& o : outputs) fs::remove(gnuplotTemp(o), ec);
+  // Run in the script's directory: the script names its files relative to it,
+  // so it still works once a run directory has been renamed into place.
+  const fs::path gp(script_path);
+  const std::string cmd = "cd " + gnuplotQuote(gp.has_parent_path() ? gp.parent_path().string() : ".") + " && " +
+                          gnuplotQuote(gnuplotProgram()) + " " + gnuplotQuote(gp.filename().string()) +
+                          " >/dev/null 2>" + gnuplotQuote(fs::absolute(log_path).string());
+  const int rc = std::system(cmd.c_str());
+  bool whole = rc == 0;
+  for (const auto& o : outputs) whole = whole && fs::exists(gnuplotTemp(o)) && fs::file_size(gnuplotTemp(o), ec) > 0;
+  if (!whole) {
+    for (const auto& o : outputs) fs::remove(gnuplotTemp(o), ec);
+    throw PlotError("gnuplot failed on " + script_path + " (see " + log_path + "); no plots were made");
+  }
+  for (const auto& o : outputs) fs::rename(gnuplotTemp(o), o);
+  // An empty log says nothing.
+  if (fs::exists(log_path) && fs::file_size(log_path, ec) == 0) fs::remove(log_path, ec);
+}
 
 void plotLines(const PlotSpec& spec, const std::string& base) {
-  if (!gnuplotAvailable()) throw PlotError("gnuplot is not installed (Debian package gnuplot-nox); no plots were made");
   // One data block per series, separated by two blank lines (gnuplot's `index`).
   std::string data;
   for (const auto& s : spec.series) {
@@ -28,21 +84,32 @@ void plotLines(const PlotSpec& spec, const std::string& base) {
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) data += fmt::format("{:.9g} {:.9g}\n", s.x[i], s.y[i]);
     data += "\n\n";
   }
-  writeFileAtomically(base + ".dat", data);
+  const size_t ncolors = plotPalette().size();
+  const std::string name = fs::path(base).filename().string();  // the script runs in its directory
+  const char* with = spec.style == PlotStyle::Lines ? "lines" : spec.style == PlotStyle::Points ? "points" : "linespoints";
   std::string plot = "plot ";
-  for (size_t i = 0; i < spec.series.size(); ++i)
-    plot += fmt::format("{}{} index {} with linespoints title {}", i ? ", " : "", quoted(base + ".dat"), i,
-                        quoted(spec.series[i].label));
-  std::string script = fmt::format("set title {}\nset xlabel {}\nset ylabel {}\nset grid\nset key outside right\n",
-                                   quoted(spec.title), quoted(spec.xlabel), quoted(spec.ylabel));
-  script += fmt::format("set terminal pngcairo size 900,600\nset output {}\n{}\n", quoted(base + ".png"), plot);
-  script += fmt::format("set terminal svg size 900,600\nset output {}\n{}\n", quoted(base + ".svg"), plot);
-  writeFileAtomically(base + ".gp", script);
-  const std::string cmd = "gnuplot " + quoted(base + ".gp") + " 2>" + quoted(base + ".gnuplot.log");
-  if (std::system(cmd.c_str()) != 0) throw PlotError("gnuplot failed on " + base + ".gp (see " + base + ".gnuplot.log)");
-  std::error_code ec;  // an empty log says nothing
-  if (std::filesystem::exists(base + ".gnuplot.log") && std::filesystem::file_size(base + ".gnuplot.log", ec) == 0)
-    std::filesystem::remove(base + ".gnuplot.log", ec);
+  for (size_t i = 0; i < spec.series.size(); ++i) {
+    const auto& s = spec.series[i];
+    // Past the palette, the colours repeat with another dash: no two series look alike.
+    const size_t color = s.color >= 0 ? static_cast<size_t>(s.color) % ncolors : i % ncolors;
+    const int dash = s.dash > 0 ? s.dash : static_cast<int>(i / ncolors) + 1;
+    plot += fmt::format("{}{} index {} with {} lt {} dt {}{} title {}", i ? ", \\\n     " : "", gnuplotQuote(name + ".dat"),
+                        i, with, color + 1, dash, spec.style == PlotStyle::Points ? " ps 1.0" : "",
+                        gnuplotQuote(s.label));
+  }
+  std::string script = gnuplotPreamble();
+  script += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", gnuplotQuote(spec.title),
+                        gnuplotQuote(spec.xlabel), gnuplotQuote(spec.ylabel));
+  if (!spec.caption.empty())
+    script += fmt::format("set bmargin 7\nset label 1 {} at screen 0.02, screen 0.06 left font \",9\"\n",
+                          gnuplotQuote(spec.caption));
+  const std::string png = base + ".png", svg = base + ".svg";
+  script += fmt::format("set terminal pngcairo noenhanced size {},{} font \",11\"\nset output {}\n{}\n", spec.width, spec.height,
+                        gnuplotQuote(gnuplotTemp(name + ".png")), plot);
+  script += fmt::format("set terminal svg noenhanced size {},{} dynamic font \",11\"\nset output {}\n{}\nunset output\n", spec.width,
+                        spec.height, gnuplotQuote(gnuplotTemp(name + ".svg")), plot);
+  writeFileAtomically(base + ".dat", data);
+  runGnuplot(base + ".gp", script, {png, svg}, base + ".gnuplot.log");
 }
 
 }  // namespace mrknee::cli

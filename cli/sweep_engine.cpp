@@ -111,7 +111,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
         biomech::RunResult r;
         const ConditionRecord c = runCondition(spec, todo[i], &s, &r);
         if (o.keep_runs && c.status != "invalid")
-          writeRunDirectory((dir / "runs" / std::to_string(c.id)).string(), s, r, "");
+          writeRunDirectory((dir / "runs" / std::to_string(c.id)).string(), s, r, "", false, false);
         writeFileAtomically(conditionPath(o.out_dir, c.id), conditionJson(c, spec.hash).dump(2) + "\n");
         progress.conditionDone(c.status == "ok");
       }
