@@ -95,13 +95,29 @@ std::string table(const std::vector<geometry::VariantReport>& rs) {
 void plots(const std::vector<geometry::VariantReport>& rs, const fs::path& dir) {
   PlotSpec arm{"Moment arm of the damper about the knee", "knee flexion (deg)", "moment arm (mm)", {}};
   PlotSpec len{"Damper length over the gait cycle", "gait cycle (%)", "damper length (mm)", {}};
-  PlotSpec brk{"Braking torque at the gait's damper velocities", "gait cycle (%)", "braking torque (N m)", {}};
+  PlotSpec brk{"Braking torque at the gait's damper velocities (solid: at the current limit, dashed: at 0 A)",
+               "gait cycle (%)", "braking torque (N m, + opposes the knee's motion)", {}};
   // The same against knee angle (the view): each curve loops, flexing then extending.
-  PlotSpec brk_knee{"Braking torque against knee angle, at the gait's damper velocities", "knee flexion (deg)",
-                    "braking torque (N m)", {}};
-  for (const auto& r : rs) {
-    PlotSeries a{r.name, {}, {}}, l{r.name, {}, {}}, b0{r.name + " 0 A", {}, {}}, bi{r.name + " Imax", {}, {}};
-    PlotSeries k0{r.name + " 0 A", {}, {}}, ki{r.name + " Imax", {}, {}};
+  PlotSpec brk_knee{"Braking torque against knee angle, at the gait's damper velocities (solid: current limit, dashed: 0 A)",
+                    "knee flexion (deg)", "braking torque (N m, + opposes the knee's motion)", {}};
+  // Why the torque dips below zero (geometry/variants.cpp, actuators/sigmoid.cpp): the law's
+  // force changes sign where v + k x = 0 and carries the offset f0, not where the velocity does.
+  const std::string why_negative =
+      "Negative dips at the knee's velocity reversals are the damper law, not a fault: its force changes sign where\n"
+      "v + k x = 0 (the hysteresis shift k x) and carries the offset f0, so just after a reversal the damper still\n"
+      "pushes the old way and briefly assists the motion instead of braking it.";
+  brk.caption = brk_knee.caption = why_negative;
+  brk.height = brk_knee.height = 680;
+  brk.style = brk_knee.style = PlotStyle::Lines;
+  arm.style = len.style = PlotStyle::Lines;
+  for (size_t v = 0; v < rs.size(); ++v) {
+    const auto& r = rs[v];
+    // One colour per variant (past the palette, another dash pattern), the current by solid or dashed.
+    const size_t n = plotPalette().size();
+    const int color = static_cast<int>(v % n), base_dash = static_cast<int>(v / n) * 2;
+    PlotSeries a{r.name, {}, {}, color, base_dash + 1}, l{r.name, {}, {}, color, base_dash + 1};
+    PlotSeries b0{r.name + " 0 A", {}, {}, color, base_dash + 2}, bi{r.name + " Imax", {}, {}, color, base_dash + 1};
+    PlotSeries k0 = b0, ki = bi;
     for (const auto& p : r.arm) {
       a.x.push_back(p.knee_deg);
       a.y.push_back(p.moment_arm_m * 1e3);
@@ -118,12 +134,12 @@ void plots(const std::vector<geometry::VariantReport>& rs, const fs::path& dir) 
       ki.x.push_back(c.knee_deg);
       ki.y.push_back(c.braking_imax_nm);
     }
-    brk_knee.series.push_back(k0);
     brk_knee.series.push_back(ki);
+    brk_knee.series.push_back(k0);
     arm.series.push_back(a);
     len.series.push_back(l);
-    brk.series.push_back(b0);
     brk.series.push_back(bi);
+    brk.series.push_back(b0);
   }
   plotLines(arm, (dir / "moment_arm").string());
   plotLines(len, (dir / "damper_length").string());

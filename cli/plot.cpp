@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -100,6 +101,9 @@ void plotLines(const PlotSpec& spec, const std::string& base) {
   std::string script = gnuplotPreamble();
   script += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", gnuplotQuote(spec.title),
                         gnuplotQuote(spec.xlabel), gnuplotQuote(spec.ylabel));
+  // Room above the data for the legend (inside the plot area, over the top of the range).
+  const double key_fraction = std::min(0.6, 0.045 * static_cast<double>(spec.series.size()) + 0.04);
+  script += fmt::format("set offsets 0, 0, graph {:.3f}, 0\n", key_fraction / (1 - key_fraction));
   if (!spec.caption.empty())
     script += fmt::format("set bmargin 7\nset label 1 {} at screen 0.02, screen 0.06 left font \",9\"\n",
                           gnuplotQuote(spec.caption));

@@ -10,6 +10,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mrknee::cli {
@@ -17,6 +18,9 @@ namespace mrknee::cli {
 enum class PlotStyle { Lines, LinesPoints, Points };
 
 struct PlotSeries {
+  PlotSeries() = default;
+  PlotSeries(std::string l, std::vector<double> xs, std::vector<double> ys, int c = -1, int d = 0)
+      : label(std::move(l)), x(std::move(xs)), y(std::move(ys)), color(c), dash(d) {}
   std::string label;
   std::vector<double> x, y;
   int color = -1;  // index into plotPalette(); -1: by the series' position
@@ -24,6 +28,9 @@ struct PlotSeries {
 };
 
 struct PlotSpec {
+  PlotSpec() = default;
+  PlotSpec(std::string t, std::string xl, std::string yl, std::vector<PlotSeries> s = {})
+      : title(std::move(t)), xlabel(std::move(xl)), ylabel(std::move(yl)), series(std::move(s)) {}
   std::string title, xlabel, ylabel;
   std::vector<PlotSeries> series;
   PlotStyle style = PlotStyle::LinesPoints;

@@ -137,7 +137,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
   writeFileAtomically((dir / "results.csv").string(), resultsCsv(spec.keys, rows));
   for (const auto& [id, c] : rows) (c.status == "ok" ? sum.ok : c.status == "failed" ? sum.failed : sum.invalid)++;
   if (o.plots) {
-    const std::string warning = writeSweepPlots((dir / "plots").string(), spec.keys, rows);
+    const std::string warning = writeSweepPlots((dir / "plots").string(), spec.keys, rows, spec.mode);
     if (!warning.empty() && !o.quiet) std::cerr << "mrknee: warning: " << warning << "\n";
   }
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

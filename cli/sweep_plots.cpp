@@ -1,73 +1,107 @@
 #include "cli/sweep_plots.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <set>
 
+#include "biomech/scenario_keys.h"
 #include "cli/plot.h"
 
 namespace mrknee::cli {
 
 namespace {
-const char* const kHeadline[] = {"max_pos_error_deg",   "max_neg_error_deg",  "rms_error_deg",
-                                 "swing_rms_error_deg", "saturated_fraction", "electrical_energy_per_cycle_J"};
+struct Headline {
+  const char* metric;
+  const char* words;
+};
+const Headline kHeadline[] = {
+    {"max_pos_error_deg", "largest positive knee error (deg)"},
+    {"max_neg_error_deg", "largest negative knee error (deg)"},
+    {"rms_error_deg", "RMS knee error over the cycle (deg)"},
+    {"swing_rms_error_deg", "RMS knee error in swing (deg)"},
+    {"saturated_fraction", "fraction of samples at the current limit"},
+    {"electrical_energy_per_cycle_J", "coil electrical energy per cycle (J)"},
+};
 
 bool numeric(const biomech::KeyValue& v) { return std::holds_alternative<double>(v) || std::holds_alternative<long long>(v); }
 double asDouble(const biomech::KeyValue& v) {
   return std::holds_alternative<double>(v) ? std::get<double>(v) : static_cast<double>(std::get<long long>(v));
 }
-// gnuplot's enhanced text reads _ as a subscript; plotLines quotes the backslash.
-std::string literal(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '_' ? std::string("\\_") : std::string(1, c);
-  return out;
-}
 }  // namespace
 
+std::string keyInWords(const std::string& key) {
+  const biomech::KeyDef* def = biomech::findKey(key);
+  if (!def || def->doc.empty()) return key;
+  std::string words = def->doc.substr(0, def->doc.find(';'));
+  while (!words.empty() && words.back() == ' ') words.pop_back();
+  return words.empty() ? key : words;
+}
+
+std::string metricInWords(const std::string& metric) {
+  for (const auto& h : kHeadline)
+    if (metric == h.metric) return h.words;
+  return metric;
+}
+
 std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std::string>& keys,
-                            const std::map<size_t, ConditionRecord>& rows) {
+                            const std::map<size_t, ConditionRecord>& rows, const std::string& mode) {
   std::vector<const ConditionRecord*> ok;
   for (const auto& [id, c] : rows)
     if (c.status == "ok" && c.values.size() == keys.size()) ok.push_back(&c);
   if (ok.size() < 2) return "";
-  if (!gnuplotAvailable()) return "gnuplot is not installed (Debian package gnuplot-nox); no plots were made";
+  if (!gnuplotAvailable())
+    return "gnuplot (" + gnuplotProgram() + ") is not installed (Debian package gnuplot-nox); no plots were made";
   const auto& columns = sweepMetricColumns();
+  // Lines join the points of a grid only: a list's variants and a Monte Carlo's
+  // draws have no order between them.
+  const bool scatter = mode != "grid";
+  std::vector<size_t> distinct_count(keys.size());
+  for (size_t k = 0; k < keys.size(); ++k) {
+    std::set<std::string> distinct;
+    for (const auto* c : ok) distinct.insert(biomech::formatValue(c->values[k]));
+    distinct_count[k] = distinct.size();
+  }
   std::filesystem::create_directories(plots_dir);
   try {
     for (size_t k = 0; k < keys.size(); ++k) {
-      if (!numeric(ok.front()->values[k])) continue;
+      // Nothing to see against a key that does not vary.
+      if (!numeric(ok.front()->values[k]) || distinct_count[k] < 2) continue;
       // Lines per value of the other key only when there are two keys and it has
       // few values (a grid); a Monte Carlo's continuous draws would give a line per point.
       std::optional<size_t> other;
-      if (keys.size() == 2) {
-        std::set<std::string> distinct;
-        for (const auto* c : ok) distinct.insert(biomech::formatValue(c->values[1 - k]));
-        if (distinct.size() <= 8) other = 1 - k;
-      }
-      for (const char* metric : kHeadline) {
-        const size_t m = std::find(columns.begin(), columns.end(), metric) - columns.begin();
+      if (keys.size() == 2 && distinct_count[1 - k] >= 2 && distinct_count[1 - k] <= 8) other = 1 - k;
+      for (const auto& h : kHeadline) {
+        const size_t m = std::find(columns.begin(), columns.end(), h.metric) - columns.begin();
         // Lines keyed by the other key's value, numbers in numeric order (500 before 1000).
         std::map<std::pair<double, std::string>, std::vector<std::pair<double, double>>> lines;
         for (const auto* c : ok)
           if (m < c->metrics.size() && c->metrics[m]) {
             const auto& v = other ? c->values[*other] : c->values[k];
             const auto label = other ? std::make_pair(numeric(v) ? asDouble(v) : 0.0,
-                                                      literal(keys[*other] + "=" + biomech::formatValue(v)))
-                                     : std::make_pair(0.0, literal(metric));
+                                                      keyInWords(keys[*other]) + " = " + biomech::formatValue(v))
+                                     : std::make_pair(0.0, std::string(scatter ? (mode == "random" ? "each draw" : "each variant")
+                                                                                : "each condition"));
             lines[label].emplace_back(asDouble(c->values[k]), *c->metrics[m]);
           }
-        PlotSpec spec{literal(std::string(metric) + " vs " + keys[k]), literal(keys[k]), literal(metric), {}};
+        PlotSpec spec;
+        spec.title = fmt::format("{} against {}\n{} sweep, {} conditions ok", metricInWords(h.metric), keyInWords(keys[k]),
+                                 mode == "random" ? "Monte Carlo" : mode, ok.size());
+        spec.xlabel = keyInWords(keys[k]);
+        spec.ylabel = metricInWords(h.metric);
+        spec.style = scatter ? PlotStyle::Points : PlotStyle::LinesPoints;
+        spec.caption = fmt::format("swept key {}; metric {} of results.csv", keys[k], h.metric);
         for (auto& [order, pts] : lines) {
-          const std::string& label = order.second;
           std::sort(pts.begin(), pts.end());
-          PlotSeries s{label, {}, {}};
+          PlotSeries s{order.second, {}, {}};
           for (const auto& [x, y] : pts) s.x.push_back(x), s.y.push_back(y);
           spec.series.push_back(std::move(s));
         }
-        if (!spec.series.empty()) plotLines(spec, plots_dir + "/" + metric + "_vs_" + keys[k]);
+        if (!spec.series.empty()) plotLines(spec, plots_dir + "/" + h.metric + "_vs_" + keys[k]);
       }
     }
-  } catch (const PlotError& e) {
+  } catch (const std::exception& e) {
     return e.what();
   }
   return "";
