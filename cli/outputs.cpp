@@ -231,8 +231,11 @@ void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const
   writeFileAtomically((tmp / "metrics.json").string(), metricsJson(s, r));
   writeFileAtomically((tmp / "run.json").string(), runJson(r, start_time_utc));
   if (plots && runPlotsEnabled())
-    if (const std::string w = writeRunPlots((tmp / "plots").string(), s, r); !w.empty())
+    if (std::string w = writeRunPlots((tmp / "plots").string(), s, r); !w.empty()) {
+      // Name the files where they will be, not in the hidden sibling.
+      for (size_t at; (at = w.find(tmp.string())) != std::string::npos;) w.replace(at, tmp.string().size(), d.string());
       std::cerr << "mrknee: warning: " << dir << "/plots: " << w << "\n";
+    }
   if (fs::exists(d)) {
     if (!overwrite) {
       fs::remove_all(tmp);

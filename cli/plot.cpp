@@ -52,10 +52,15 @@ bool gnuplotAvailable() {
   return std::system(cmd.c_str()) == 0;
 }
 
+std::string gnuplotMissingMessage() {
+  const char* env = std::getenv("MRKNEE_GNUPLOT");
+  if (env && *env) return std::string("MRKNEE_GNUPLOT=") + env + ": no such program; no plots were made";
+  return "gnuplot is not installed (Debian package gnuplot-nox); no plots were made";
+}
+
 void runGnuplot(const std::string& script_path, const std::string& script, const std::vector<std::string>& outputs,
                 const std::string& log_path) {
-  if (!gnuplotAvailable())
-    throw PlotError("gnuplot (" + gnuplotProgram() + ") is not installed (Debian package gnuplot-nox); no plots were made");
+  if (!gnuplotAvailable()) throw PlotError(gnuplotMissingMessage());
   writeFileAtomically(script_path, script);
   std::error_code ec;
   for (const auto& o : outputs) fs::remove(gnuplotTemp(o), ec);

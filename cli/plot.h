@@ -53,6 +53,8 @@ std::string gnuplotQuote(const std::string& s);
 // The gnuplot program (MRKNEE_GNUPLOT or "gnuplot").
 std::string gnuplotProgram();
 bool gnuplotAvailable();
+// Why there are no plots when gnuplotAvailable() is false.
+std::string gnuplotMissingMessage();
 
 // Writes the script to script_path and runs gnuplot on it. The script writes each
 // of `outputs` under the name OUTPUT.tmp (use gnuplotTemp); when gnuplot succeeds

@@ -328,7 +328,7 @@ std::vector<PlotFigure> comparePlotFigures() {
 std::string writeRunPlots(const std::string& plots_dir, const biomech::Scenario& input, const biomech::RunResult& r) {
   try {
     if (!gnuplotAvailable())
-      return "gnuplot (" + gnuplotProgram() + ") is not installed (Debian package gnuplot-nox); no plots were made";
+      return gnuplotMissingMessage();
     if (r.rows.empty()) return "";
     const biomech::Scenario s = input.sim.cycles > 0 ? input : biomech::resolveDefaults(input);
     const bool walk = !r.walk_rows.empty();
@@ -363,7 +363,7 @@ std::string writeComparePlots(const std::string& plots_dir, const std::vector<st
                               const std::vector<const biomech::RunResult*>& results) {
   try {
     if (!gnuplotAvailable())
-      return "gnuplot (" + gnuplotProgram() + ") is not installed (Debian package gnuplot-nox); no plots were made";
+      return gnuplotMissingMessage();
     fs::create_directories(plots_dir);
     const std::string dat = "compare_plots.dat";
     std::string data = header();

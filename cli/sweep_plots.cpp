@@ -52,7 +52,7 @@ std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std:
     if (c.status == "ok" && c.values.size() == keys.size()) ok.push_back(&c);
   if (ok.size() < 2) return "";
   if (!gnuplotAvailable())
-    return "gnuplot (" + gnuplotProgram() + ") is not installed (Debian package gnuplot-nox); no plots were made";
+    return gnuplotMissingMessage();
   const auto& columns = sweepMetricColumns();
   // Lines join the points of a grid only: a list's variants and a Monte Carlo's
   // draws have no order between them.
