@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -198,18 +199,36 @@ std::string error_body(const std::string& dat, const std::vector<Cycle>& cycles,
   return b;
 }
 
+// Figures against time show the whole run up to kWholeRunCycles cycles, else
+// the last kLastCycles (a dozen strides of a 1 kHz current are a solid band).
+constexpr int kWholeRunCycles = 4, kLastCycles = 3;
+double shownFrom(const biomech::Scenario& s) {
+  return s.sim.cycles <= kWholeRunCycles ? 0.0 : (s.sim.cycles - kLastCycles) * cycleSeconds(s);
+}
+std::string shownSpan(const biomech::Scenario& s) {
+  return s.sim.cycles <= kWholeRunCycles ? "over the whole run"
+                                         : fmt::format("over the last {} of {} cycles", kLastCycles, s.sim.cycles);
+}
+
+// What the shade means (none when every cycle shown is evaluated).
+std::string evalNote(const biomech::Scenario& s) {
+  const double a = (s.sim.cycles - s.sim.eval_cycles) * cycleSeconds(s);
+  return a <= shownFrom(s) ? "; every cycle shown is evaluated" : "; shaded: the evaluated cycles";
+}
+
+// The time axis (what shownFrom says) and the evaluated cycles shaded.
 std::string evalWindow(const biomech::Scenario& s) {
-  const double T = cycleSeconds(s);
-  const double a = (s.sim.cycles - s.sim.eval_cycles) * T, b = s.sim.cycles * T;
-  return fmt::format(
-      "set object 1 rect from {0}, graph 0 to {1}, graph 1 behind fc rgb \"#E8E8E8\" fs solid 1.0 noborder\n"
-      "set label 1 \"evaluated cycles\" at {0}, graph 0.04 offset 0.5,0 left tc rgb \"#606060\" front\n",
-      a, b);
+  const double T = cycleSeconds(s), from = shownFrom(s), end = s.sim.cycles * T;
+  const double a = std::max(from, (s.sim.cycles - s.sim.eval_cycles) * T);
+  std::string w = from > 0 ? fmt::format("set xrange [{}:{}]\n", from, end) : "";
+  if (a <= from) return w;  // all of it evaluated: no shade
+  return w + fmt::format("set object 1 rect from {}, graph 0 to {}, graph 1 behind fc rgb \"#E8E8E8\" fs solid 1.0 noborder\n",
+                         a, end);
 }
 
 std::string current_body(const std::string& dat, const biomech::Scenario& s) {
-  std::string b = fmt::format("set title {}\n", q("Coil current, commanded and actual, over the whole run\n" + runLabel(s) +
-                                                    "; shaded: the evaluated cycles"));
+  std::string b = fmt::format("set title {}\n", q("Coil current, commanded and actual, " + shownSpan(s) + "\n" + runLabel(s) +
+                                                    evalNote(s)));
   b += "set xlabel \"time (s)\"\nset ylabel \"coil current (A)\"\nset key top left\nset offsets 0, 0, graph 0.22, 0\n";
   b += evalWindow(s);
   b += fmt::format("set yrange [{}:{}]\n", -0.05 * s.damper.i_max_a, 1.2 * s.damper.i_max_a);
@@ -225,7 +244,7 @@ std::string current_body(const std::string& dat, const biomech::Scenario& s) {
 
 std::string damper_body(const std::string& dat, const biomech::Scenario& s) {
   std::string b = "set multiplot layout 2,1 title " +
-                  q("Damper force and damper length over the whole run\n" + runLabel(s) + "; shaded: the evaluated cycles") +
+                  q("Damper force and damper length " + shownSpan(s) + "\n" + runLabel(s) + evalNote(s)) +
                   "\n";
   b += evalWindow(s);
   b += "set key top left\nset offsets 0, 0, graph 0.22, 0\nset lmargin 12\nset format x \"\"\nset xlabel \"\"\n";
@@ -250,8 +269,7 @@ std::string ground_body(const std::string& dat, const biomech::Scenario& s, cons
   const std::string unit = in_bw ? fmt::format("body weights, 1 BW = {:.0f} N", bw) : "N";
   const std::string scale = in_bw ? fmt::format("/{:.9g}", bw) : "";
   std::string b = "set multiplot layout 2,1 title " +
-                  q("Ground reaction on the prosthetic foot and toe clearance\n" + runLabel(s) +
-                    "; shaded: the evaluated strides") +
+                  q("Ground reaction on the prosthetic foot and toe clearance " + shownSpan(s) + "\n" + runLabel(s) + evalNote(s)) +
                   "\n";
   b += evalWindow(s);
   b += "set key top left\nset offsets 0, 0, graph 0.22, 0\nset lmargin 12\nset format x \"\"\nset xlabel \"\"\nset xzeroaxis lt -1 lw 1\n";
