@@ -99,16 +99,20 @@ void plotLines(const PlotSpec& spec, const std::string& base) {
     // Past the palette, the colours repeat with another dash: no two series look alike.
     const size_t color = s.color >= 0 ? static_cast<size_t>(s.color) % ncolors : i % ncolors;
     const int dash = s.dash > 0 ? s.dash : static_cast<int>(i / ncolors) + 1;
+    // Points past the palette take another shape (filled circle, square, triangle, ...).
+    const std::string points =
+        spec.style == PlotStyle::Points ? fmt::format(" pt {} ps 1.3", 7 + 2 * (i / ncolors) % 8) : "";
     plot += fmt::format("{}{} index {} with {} lt {} dt {}{} title {}", i ? ", \\\n     " : "", gnuplotQuote(name + ".dat"),
-                        i, with, color + 1, dash, spec.style == PlotStyle::Points ? " ps 1.0" : "",
-                        gnuplotQuote(s.label));
+                        i, with, color + 1, dash, points, gnuplotQuote(s.label));
   }
   std::string script = gnuplotPreamble();
   script += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", gnuplotQuote(spec.title),
                         gnuplotQuote(spec.xlabel), gnuplotQuote(spec.ylabel));
   // Room above the data for the legend (inside the plot area, over the top of the range).
   const double key_fraction = std::min(0.6, 0.045 * static_cast<double>(spec.series.size()) + 0.04);
-  script += fmt::format("set offsets 0, 0, graph {:.3f}, 0\n", key_fraction / (1 - key_fraction));
+  // Points are kept off the left and right edges.
+  const double side = spec.style == PlotStyle::Points ? 0.05 : 0.0;
+  script += fmt::format("set offsets graph {1}, graph {1}, graph {0:.3f}, 0\n", key_fraction / (1 - key_fraction), side);
   if (!spec.caption.empty())
     script += fmt::format("set bmargin 7\nset label 1 {} at screen 0.02, screen 0.06 left font \",9\"\n",
                           gnuplotQuote(spec.caption));

@@ -63,6 +63,12 @@ std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std:
     for (const auto* c : ok) distinct.insert(biomech::formatValue(c->values[k]));
     distinct_count[k] = distinct.size();
   }
+  // A list whose rows are named (a text key with a value per row, such as the
+  // geometry variants' name): a point per row, in the legend by its name.
+  std::optional<size_t> names;
+  if (mode == "list" && ok.size() <= 21)
+    for (size_t k = 0; k < keys.size() && !names; ++k)
+      if (std::holds_alternative<std::string>(ok.front()->values[k]) && distinct_count[k] == ok.size()) names = k;
   std::filesystem::create_directories(plots_dir);
   try {
     for (size_t k = 0; k < keys.size(); ++k) {
@@ -71,7 +77,8 @@ std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std:
       // Lines per value of the other key only when there are two keys and it has
       // few values (a grid); a Monte Carlo's continuous draws would give a line per point.
       std::optional<size_t> other;
-      if (keys.size() == 2 && distinct_count[1 - k] >= 2 && distinct_count[1 - k] <= 8) other = 1 - k;
+      if (names) other = *names;
+      else if (keys.size() == 2 && distinct_count[1 - k] >= 2 && distinct_count[1 - k] <= 8) other = 1 - k;
       for (const auto& h : kHeadline) {
         const size_t m = std::find(columns.begin(), columns.end(), h.metric) - columns.begin();
         // Lines keyed by the other key's value, numbers in numeric order (500 before 1000).
@@ -79,8 +86,9 @@ std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std:
         for (const auto* c : ok)
           if (m < c->metrics.size() && c->metrics[m]) {
             const auto& v = other ? c->values[*other] : c->values[k];
-            const auto label = other ? std::make_pair(numeric(v) ? asDouble(v) : 0.0,
-                                                      keyInWords(keys[*other]) + " = " + biomech::formatValue(v))
+            const auto label = names   ? std::make_pair(static_cast<double>(c->id), biomech::formatValue(v))
+                               : other ? std::make_pair(numeric(v) ? asDouble(v) : 0.0,
+                                                        keyInWords(keys[*other]) + " = " + biomech::formatValue(v))
                                      : std::make_pair(0.0, std::string(scatter ? (mode == "random" ? "each draw" : "each variant")
                                                                                 : "each condition"));
             lines[label].emplace_back(asDouble(c->values[k]), *c->metrics[m]);
