@@ -368,9 +368,8 @@ std::string writeRunPlots(const std::string& plots_dir, const biomech::Scenario&
     sc.figure(plots_dir, figureNamed(figures, "coil_current"), current_body(dat, s));
     sc.figure(plots_dir, figureNamed(figures, "damper"), damper_body(dat, s));
     if (walk) sc.figure(plots_dir, figureNamed(figures, "ground_reaction"), ground_body(dat, s, r));
-    std::string warning = runGnuplotCatching(plots_dir, sc, "run_plots");
-    if (warning.empty() && cycles.empty()) warning = "no evaluated cycle was simulated: no knee angle or error plot";
-    return warning;
+    // A run that failed before its evaluated cycles has no knee angle or error figure.
+    return runGnuplotCatching(plots_dir, sc, "run_plots");
   } catch (const std::exception& e) {
     return std::string("plots: ") + e.what();
   }
@@ -395,8 +394,9 @@ std::string writeComparePlots(const std::string& plots_dir, const std::vector<st
     if (lines.empty()) return "";
     writeFileAtomically((fs::path(plots_dir) / dat).string(), data);
     const biomech::Scenario& s = scenarios.front();
-    const std::string cyc = fmt::format("mean of the {} evaluated cycle{} (of {}) per controller", lines.front().second,
-                                        lines.front().second == 1 ? "" : "s", s.sim.cycles);
+    const size_t n = lines.front().second;
+    const std::string cyc = n == 1 ? fmt::format("the evaluated cycle (the last of {})", s.sim.cycles)
+                                   : fmt::format("mean of the {} evaluated cycles (of {}) per controller", n, s.sim.cycles);
     const auto figures = comparePlotFigures();
     auto series = [&](int column, const std::string& suffix) {
       std::string p;

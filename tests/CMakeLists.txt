@@ -12,4 +12,7 @@ target_compile_definitions(mrknee_tests PRIVATE
   MRKNEE_GAIT_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data/gait"
   MRKNEE_BINARY="$<TARGET_FILE:mrknee>")
 add_dependencies(mrknee_tests mrknee)
-gtest_discover_tests(mrknee_tests DISCOVERY_TIMEOUT 60)
+# The run plots (a gnuplot process per simulate or compare) are tested in
+# test_run_plots.cpp, which turns them back on; elsewhere they would add about a
+# sixth to the suite's time.
+gtest_discover_tests(mrknee_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT MRKNEE_NO_PLOTS=1)

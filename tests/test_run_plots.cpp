@@ -65,6 +65,12 @@ const std::string kShort = "--set sim.cycles=2 --set sim.eval_cycles=2 --quiet";
 #define REQUIRE_GNUPLOT() \
   if (!cli::gnuplotAvailable()) GTEST_SKIP() << "gnuplot is not installed"
 
+// ctest turns the run plots off for the other suites (tests/CMakeLists.txt); these want them.
+const bool kPlotsOn = [] {
+  ::unsetenv("MRKNEE_NO_PLOTS");
+  return true;
+}();
+
 }  // namespace
 
 TEST(RunPlots, SimulateWritesEachFigureAsAPngOfItsSizeAndAnSvg) {
@@ -153,6 +159,18 @@ TEST(RunPlots, MissingOrFailingGnuplotIsAWarningNotAFailure) {
     EXPECT_FALSE(fs::exists(out / "plots/knee_angle.png")) << envs[i];
     EXPECT_FALSE(fs::exists(out / "plots/knee_angle.png.tmp")) << envs[i];
   }
+  fs::remove_all(d);
+}
+
+TEST(RunPlots, AFailedRunKeepsItsExitStatusAndPlotsWhatItHas) {
+  REQUIRE_GNUPLOT();
+  const fs::path d = tempDir("failed");
+  // tests/test_cli.cpp: the simulated knee exceeds a stroke limit that is an error, in the first cycle.
+  const auto r = runProgram("simulate --set sim.cycles=1 --set controller.type=constant --set damper.length_max_mm=228 "
+                            "--set damper.stroke_limit=error --out " + d.string());
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  for (const char* f : {"coil_current.png", "damper.png"}) EXPECT_TRUE(pngSize(d / "plots" / f).ok) << f;
   fs::remove_all(d);
 }
 
