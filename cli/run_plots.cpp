@@ -354,7 +354,14 @@ std::string writeRunPlots(const std::string& plots_dir, const biomech::Scenario&
     fs::create_directories(plots_dir);
     const std::string dat = "run_plots.dat";
     const auto cycles = evaluatedCycles(s, r);
-    std::string data = header() + timeSeriesBlock(s, r, walk);
+    // A failed run's figures against time end where its recording does.
+    biomech::Scenario shown = s;
+    if (!r.complete) {
+      const int recorded = static_cast<int>(std::ceil(r.rows.back().time_s / cycleSeconds(s) - 1e-9));
+      shown.sim.cycles = std::clamp(recorded, 1, s.sim.cycles);
+      shown.sim.eval_cycles = std::min(s.sim.eval_cycles, shown.sim.cycles);
+    }
+    std::string data = header() + timeSeriesBlock(shown, r, walk);
     appendCycle(data, meanCycle(cycles), "the mean of the evaluated cycles");
     for (size_t k = 0; k < cycles.size(); ++k) appendCycle(data, cycles[k], fmt::format("evaluated cycle {}", k + 1));
     writeFileAtomically((fs::path(plots_dir) / dat).string(), data);
@@ -365,9 +372,9 @@ std::string writeRunPlots(const std::string& plots_dir, const biomech::Scenario&
       sc.figure(plots_dir, figureNamed(figures, "knee_angle"), knee_body(dat, cycles, s, r));
       sc.figure(plots_dir, figureNamed(figures, "knee_error"), error_body(dat, cycles, s, r));
     }
-    sc.figure(plots_dir, figureNamed(figures, "coil_current"), current_body(dat, s));
-    sc.figure(plots_dir, figureNamed(figures, "damper"), damper_body(dat, s));
-    if (walk) sc.figure(plots_dir, figureNamed(figures, "ground_reaction"), ground_body(dat, s, r));
+    sc.figure(plots_dir, figureNamed(figures, "coil_current"), current_body(dat, shown));
+    sc.figure(plots_dir, figureNamed(figures, "damper"), damper_body(dat, shown));
+    if (walk) sc.figure(plots_dir, figureNamed(figures, "ground_reaction"), ground_body(dat, shown, r));
     // A run that failed before its evaluated cycles has no knee angle or error figure.
     return runGnuplotCatching(plots_dir, sc, "run_plots");
   } catch (const std::exception& e) {

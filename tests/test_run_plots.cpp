@@ -174,6 +174,20 @@ TEST(RunPlots, AFailedRunKeepsItsExitStatusAndPlotsWhatItHas) {
   fs::remove_all(d);
 }
 
+TEST(RunPlots, AWalkThatFallsEarlyPlotsItsRecordingAgainstTime) {
+  // 12 cycles asked, the last 3 shown; a fall in the second stride (a 50 mm
+  // obstacle at 1 m, README) must still draw the figures against time over what
+  // was recorded, not over an empty window (gnuplot: "all points undefined").
+  REQUIRE_GNUPLOT();
+  const fs::path d = tempDir("fell");
+  const auto r = runProgram("simulate --set mode=walk --set terrain.type=obstacle --out " + d.string());
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  for (const char* f : {"coil_current.png", "damper.png", "ground_reaction.png"})
+    EXPECT_TRUE(pngSize(d / "plots" / f).ok) << f;
+  fs::remove_all(d);
+}
+
 TEST(RunPlots, DataFilesDoNotDependOnThePlots) {
   const fs::path d = tempDir("same");
   ASSERT_EQ(runProgram("simulate " + kShort + " --out " + (d / "with").string()).status, 0);
