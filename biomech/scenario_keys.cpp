@@ -142,6 +142,14 @@ void addRenderKeys(std::vector<KeyDef>& k) {
 std::vector<KeyDef> makeKeys() {
   std::vector<KeyDef> k;
   k.push_back(text("name", "a label for the run", {}, [](Scenario& s) -> std::string& { return s.name; }));
+  // The default run directory is runs/<name>: a name with a separator or a ".."
+  // would write outside runs/ (issue 13).
+  k.back().check = [](const KeyValue& v) -> std::string {
+    const auto& n = std::get<std::string>(v);
+    if (n.empty() || n == "." || n == ".." || n.find_first_of("/\\") != std::string::npos || n.find("..") != std::string::npos)
+      return "expected a plain word (no '/', '\\' or '..': runs go to runs/<name>), found '" + n + "'";
+    return "";
+  };
   k.push_back(text("mode",
                    "bench: hip fixed in space (the seed's test); walk: whole strides over the terrain, stance under "
                    "body weight and swing; swing: each stride's swing replayed on a prescribed hip",
@@ -587,6 +595,8 @@ std::string formatValue(const KeyValue& v) {
 }
 
 std::string checkValue(const KeyDef& def, const KeyValue& v) {
+  if (def.check && def.kind == KeyKind::Text)
+    if (std::string bad = def.check(v); !bad.empty()) return bad;
   std::ostringstream o;
   switch (def.kind) {
     case KeyKind::Real: {

@@ -25,6 +25,8 @@ struct KeyDef {
   std::vector<std::string> choices;  // Text: the allowed values
   std::function<void(Scenario&, const KeyValue&)> set;
   std::function<KeyValue(const Scenario&)> get;
+  // A further check of the value beyond kind and range: "" or what is wrong.
+  std::function<std::string(const KeyValue&)> check = {};
 };
 
 const std::vector<KeyDef>& scenarioKeys();

@@ -1,5 +1,6 @@
 #include "cli/input_file.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +9,8 @@
 namespace mrknee::cli {
 
 std::string readInputFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a " + what);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the " + what);
   std::stringstream text;

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -65,15 +66,33 @@ KeyValue convert(const KeyDef& def, const YAML::Node& node, const std::string& o
   fail(origin, node, def.key, "expected " + expected.at(def.kind) + ", found " + found);
 }
 
+// The first key of the table inside section `key` ("" when `key` is no section).
+std::string firstKeyIn(const std::string& key) {
+  for (const KeyDef& d : biomech::scenarioKeys())
+    if (d.key.compare(0, key.size() + 1, key + ".") == 0) return d.key;
+  return "";
+}
+
 void applyNode(biomech::Scenario& s, const YAML::Node& node, const std::string& prefix, const std::string& origin) {
+  // yaml-cpp keeps both entries of a repeated key and the later would silently
+  // win; YAML 1.2 (section 3.2.1.1) requires the keys of a map to be unique.
+  std::map<std::string, YAML::Mark> seen;
   for (const auto& kv : node) {
     const std::string name = kv.first.as<std::string>();
     const std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (const auto [it, fresh] = seen.emplace(name, kv.first.Mark()); !fresh)
+      fail(origin, kv.first, key,
+           "given twice (first at line " + std::to_string(it->second.line + 1) + "); a YAML map needs unique keys");
     if (key == kVersionKey) continue;
     const KeyDef* def = biomech::findKey(key);
     if (!def && kv.second.IsMap()) {
       applyNode(s, kv.second, key, origin);
       continue;
+    }
+    if (const std::string first = def ? "" : firstKeyIn(key); !first.empty()) {
+      const std::string found = kv.second.IsScalar() ? "'" + kv.second.Scalar() + "'"
+                                : kv.second.IsSequence() ? "a list" : "nothing";
+      fail(origin, kv.second, key, "is a section (a map of keys such as " + first + "), found " + found);
     }
     if (!def) {
       const std::string hint = biomech::closestKey(key);
@@ -108,7 +127,11 @@ void applyYaml(biomech::Scenario& s, const std::string& text, const std::string&
   } catch (const YAML::ParserException& e) {
     throw InputError(where(origin, e.mark) + ": not valid YAML: " + e.msg);
   }
-  if (root.IsNull()) return;
+  if (root.IsNull()) {
+    // Not an error (the defaults are a valid scenario) but rarely what was meant.
+    std::cerr << "mrknee: warning: " << origin << ": the scenario is empty; running the defaults\n";
+    return;
+  }
   if (!root.IsMap()) throw InputError(where(origin, root.Mark()) + ": a scenario is a map of keys");
   applyNode(s, root, "", origin);
 }

@@ -44,6 +44,31 @@ double rms(const FourierSeries& s, const std::vector<double>& p, const std::vect
     return std::sqrt(e / static_cast<double>(p.size()));
 }
 
+// How many strides a time-based recording holds: the smallest k in 2..10 for which
+// the knee repeats after 1/k of the span (RMS difference under 10 % of its range),
+// else 1. A simulate run's motion.mot holds sim.cycles strides (issue 13).
+int stridesIn(const std::vector<double>& time, const std::vector<double>& knee) {
+    const int n = 1000;
+    const double t0 = time.front(), span = time.back() - t0;
+    std::vector<double> u(n + 1);
+    for (int i = 0, j = 0; i <= n; ++i) {  // the knee on a uniform grid, linear between samples
+        const double t = t0 + span * i / n;
+        while (j + 2 < static_cast<int>(time.size()) && time[j + 1] < t) ++j;
+        const double w = std::clamp((t - time[j]) / (time[j + 1] - time[j]), 0.0, 1.0);
+        u[i] = knee[j] + w * (knee[j + 1] - knee[j]);
+    }
+    const auto [lo, hi] = std::minmax_element(u.begin(), u.end());
+    const double range = *hi - *lo;
+    if (!(range > 0)) return 1;
+    for (int k = 2; k <= 10; ++k) {
+        const int shift = n / k;
+        double e = 0;
+        for (int i = 0; i + shift <= n; ++i) e += std::pow(u[i + shift] - u[i], 2);
+        if (std::sqrt(e / (n + 1 - shift)) < 0.1 * range) return k;
+    }
+    return 1;
+}
+
 }  // namespace
 
 GaitCurves loadGaitFile(const std::string& path, const GaitFileMapping& m) {
@@ -110,6 +135,12 @@ GaitCurves loadGaitFile(const std::string& path, const GaitFileMapping& m) {
     } else {
         // One cycle: the first and last samples are consecutive heel strikes.
         const double t0 = phase.front(), span = phase.back() - phase.front();
+        if (const int k = stridesIn(phase, knee); k > 1)
+            throw GaitFileError(path, t.header_line, phaseCol,
+                                "the knee repeats every " + fmt("%.3g", span / k) + " s: the file holds about " +
+                                    std::to_string(k) + " strides, and a gait file is one stride. Keep the rows of one "
+                                    "stride (heel strike to the next heel strike, e.g. time " + fmt("%.3g", t0 + span * (k - 1) / k) +
+                                    " to " + fmt("%.3g", phase.back()) + " s) in a file of its own");
         for (double& p : phase) p = (p - t0) / span;
         g.stride_time_s = span;
     }

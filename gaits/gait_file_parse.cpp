@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -38,6 +39,10 @@ std::string trim(const std::string& s) {
 // The file's lines. Rejects unreadable, empty and binary files: text gait files hold no control bytes
 // other than tab / CR / LF, and any binary format (xlsx, .mat, .c3d) has NULs or others early on.
 std::vector<std::string> readLines(const std::string& path) {
+    // A directory opens as a stream on Linux and fails only on reading, with the
+    // library's "basic_filebuf::underflow error": name it first.
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw GaitFileError(path, 0, "", "is a directory, not a gait file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw GaitFileError(path, 0, "", "cannot open the file");
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
