@@ -125,6 +125,7 @@ int run(int argc, char** argv) {
   sweep->add_option("--shard", swp.shard, "run only shard K of N (id % N == K-1); default from SLURM_ARRAY_TASK_*");
   sweep->add_option("--out", swp.out_dir, "directory (default runs/sweep-<file name>)");
   sweep->add_flag("--resume", swp.resume, "skip the conditions already in DIR/conditions/");
+  sweep->add_flag("--force", swp.force, "rerun every condition of a sweep already in DIR");
   sweep->add_flag("--keep-runs", swp.keep_runs, "also write DIR/runs/<id>/ as simulate does");
   sweep->add_flag("--no-plots", swp.no_plots, "do not write DIR/plots/");
   sweep->add_flag("--quiet", swp.quiet, "no progress and no summary");

@@ -66,7 +66,15 @@ DamperRecord parseDamperRecord(const std::string& text, const std::string& origi
     if (!col.count(name)) {
       std::string found;
       for (const auto& h : header) found += (found.empty() ? "" : ", ") + h;
-      throw InputError(fmt::format("{}:{}: column {}: missing (found: {})", origin, header_line, name, found));
+      // One header cell holding the names split by another character: a CSV
+      // written with a ';' or tab delimiter (a spreadsheet's locale setting).
+      std::string hint;
+      if (header.size() == 1)
+        for (const char* sep : {";", "\t", "|"})
+          if (header[0].find(sep[0]) != std::string::npos)
+            hint = fmt::format("; the header has no ',' but '{}': the file must be comma-separated",
+                               sep[0] == '\t' ? "tab" : sep);
+      throw InputError(fmt::format("{}:{}: column {}: missing (found: {}){}", origin, header_line, name, found, hint));
     }
   };
   need("current_A");

@@ -56,8 +56,16 @@ ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario
     biomech::validate(s);
     s = biomech::resolveDefaults(s);
     biomech::RunResult r = biomech::run(s);
-    if (r.complete) c.metrics = sweepMetricValues(s, r);
-    else c = {id, "failed", "simulation failed " + r.failure, spec.keys, spec.conditions[id], {}};
+    if (r.complete) {
+      c.metrics = sweepMetricValues(s, r);
+      // A complete run that hit the stroke end or tripped has metrics, but not of
+      // the motion asked for: its status says so, as simulate's summary does.
+      const size_t trips = r.gait ? r.gait->mean.trips : r.walk ? r.walk->trips.size() : 0;
+      if (!r.stroke_events.empty())
+        c.status = "stroke-limit", c.error = fmt::format("{} stroke limit events", r.stroke_events.size());
+      else if (trips > 0)
+        c.status = "trips", c.error = fmt::format("{} trips", trips);
+    } else c = {id, "failed", "simulation failed " + r.failure, spec.keys, spec.conditions[id], {}};
     if (scenario) *scenario = s;
     if (result) *result = std::move(r);
   } catch (const InputError& e) {
@@ -113,7 +121,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
         if (o.keep_runs && c.status != "invalid")
           writeRunDirectory((dir / "runs" / std::to_string(c.id)).string(), s, r, "");
         writeFileAtomically(conditionPath(o.out_dir, c.id), conditionJson(c, spec.hash).dump(2) + "\n");
-        progress.conditionDone(c.status == "ok");
+        progress.conditionDone(c.status != "failed" && c.status != "invalid");
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(error_mutex);
@@ -135,7 +143,8 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
   for (auto& [id, c] : readConditions(o.out_dir, spec.hash))
     if (id < spec.conditions.size() && o.shard.contains(id)) rows.emplace(id, std::move(c));
   writeFileAtomically((dir / "results.csv").string(), resultsCsv(spec.keys, rows));
-  for (const auto& [id, c] : rows) (c.status == "ok" ? sum.ok : c.status == "failed" ? sum.failed : sum.invalid)++;
+  for (const auto& [id, c] : rows)
+    (c.status == "ok" ? sum.ok : c.status == "failed" ? sum.failed : c.status == "invalid" ? sum.invalid : sum.warned)++;
   if (o.plots) {
     const std::string warning = writeSweepPlots((dir / "plots").string(), spec.keys, rows);
     if (!warning.empty() && !o.quiet) std::cerr << "mrknee: warning: " << warning << "\n";
@@ -149,14 +158,19 @@ int sweepCommand(const SweepOptions& o) {
     const SweepSpec spec = loadSweep(o.sweep_file);
     SweepRunOptions r;
     r.out_dir = o.out_dir.empty() ? "runs/sweep-" + fs::path(o.sweep_file).stem().string() : o.out_dir;
+    // As simulate and compare: a finished sweep is not rerun over silently.
+    if (!o.resume && !o.force && fs::exists(fs::path(r.out_dir) / "sweep.yaml"))
+      throw InputError(r.out_dir + ": holds a sweep already; nothing was overwritten (--resume to run what is missing, "
+                       "--force to run it all again)");
     r.jobs = o.jobs;
     r.shard = !o.shard.empty() ? parseShard(o.shard) : shardFromSlurm().value_or(Shard{});
     r.resume = o.resume, r.keep_runs = o.keep_runs, r.quiet = o.quiet, r.plots = !o.no_plots;
     const SweepSummary s = runSweep(spec, r);
     if (!o.quiet)
-      std::cout << fmt::format("{} conditions (shard {}/{}): {} ok, {} failed, {} invalid; {} run, {} resumed, {:.1f} s\n"
+      std::cout << fmt::format("{} conditions (shard {}/{}): {} ok, {} stroke-limit or trips, {} failed, {} invalid; "
+                               "{} run, {} resumed, {:.1f} s\n"
                                "  files in {}\n",
-                               s.in_shard, r.shard.index + 1, r.shard.count, s.ok, s.failed, s.invalid, s.ran,
+                               s.in_shard, r.shard.index + 1, r.shard.count, s.ok, s.warned, s.failed, s.invalid, s.ran,
                                s.skipped, s.wall_s, r.out_dir);
     return s.failed + s.invalid > 0 ? 3 : 0;
   } catch (const InputError& e) {

@@ -36,6 +36,7 @@ struct SweepRunOptions {
 struct SweepSummary {
   size_t in_shard = 0, skipped = 0, ran = 0;  // skipped: already done (--resume)
   size_t ok = 0, failed = 0, invalid = 0;     // over every finished condition of the shard
+  size_t warned = 0;  // complete, but status stroke-limit or trips
   double wall_s = 0;
 };
 
@@ -50,7 +51,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o);
 struct SweepOptions {
   std::string sweep_file, shard, out_dir;  // out_dir "" = runs/sweep-<file stem>
   int jobs = 0;
-  bool resume = false, keep_runs = false, quiet = false, no_plots = false;
+  bool resume = false, force = false, keep_runs = false, quiet = false, no_plots = false;
 };
 // Exit status: 0 every condition ok, 2 bad input, 3 some condition failed or was invalid.
 int sweepCommand(const SweepOptions& o);

@@ -21,8 +21,12 @@ int mergeCommand(const MergeOptions& o) {
     std::vector<std::string> keys;
     std::map<size_t, ConditionRecord> rows;
     for (const auto& d : o.dirs) {
-      if (!fs::is_directory(d)) throw InputError(d + ": no such directory");
-      // `merge out/*` also matches out/results.csv and the like: skip, but say so.
+      if (!fs::exists(d)) throw InputError(d + ": no such directory");
+      // `merge out/*` also matches out/results.csv (a first merge's) and the like: skip, but say so.
+      if (!fs::is_directory(d)) {
+        if (!o.quiet) std::cerr << "mrknee: warning: " << d << ": not a directory, not a shard; skipped\n";
+        continue;
+      }
       if (!fs::exists(fs::path(d) / "sweep.yaml")) {
         if (!o.quiet) std::cerr << "mrknee: warning: " << d << ": no sweep.yaml, not a sweep directory; skipped\n";
         continue;

@@ -28,7 +28,7 @@ std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std:
                             const std::map<size_t, ConditionRecord>& rows) {
   std::vector<const ConditionRecord*> ok;
   for (const auto& [id, c] : rows)
-    if (c.status == "ok" && c.values.size() == keys.size()) ok.push_back(&c);
+    if (!c.metrics.empty() && c.values.size() == keys.size()) ok.push_back(&c);  // every complete run
   if (ok.size() < 2) return "";
   if (!gnuplotAvailable()) return "gnuplot is not installed (Debian package gnuplot-nox); no plots were made";
   const auto& columns = sweepMetricColumns();

@@ -23,7 +23,10 @@ const std::vector<std::string>& sweepMetricColumns() {
       "damper_length_min_mm", "damper_length_max_mm", "peak_damper_force_N", "electrical_energy_J",
       "electrical_energy_per_cycle_J", "saturated_fraction", "current_cmd_tv_per_cycle_A",
       "desired_torque_tv_per_cycle_Nm", "min_toe_clearance_mm", "min_toe_clearance_pct", "min_heel_clearance_mm",
-      "heel_strike_knee_velocity_deg_s", "peak_contact_force_N"};
+      "heel_strike_knee_velocity_deg_s", "peak_contact_force_N",
+      // Counts of metrics.json's lists (or its number, walking's trips): what
+      // makes a condition's status stroke-limit or trips (issue 13).
+      "stroke_limit_events", "trips"};
   return columns;
 }
 
@@ -32,7 +35,8 @@ std::vector<std::optional<double>> sweepMetricValues(const biomech::Scenario& s,
   std::vector<std::optional<double>> out;
   for (const auto& name : sweepMetricColumns()) {
     const auto it = j.find(name);
-    out.push_back(it != j.end() && it->is_number() ? std::optional<double>(it->get<double>()) : std::nullopt);
+    if (it != j.end() && it->is_array()) out.push_back(static_cast<double>(it->size()));
+    else out.push_back(it != j.end() && it->is_number() ? std::optional<double>(it->get<double>()) : std::nullopt);
   }
   return out;
 }

@@ -93,3 +93,59 @@ TEST(UserDefects, EmptyScenarioFileWarns) {
   EXPECT_TRUE(has(r.output, "warning")) << r.output;
   EXPECT_TRUE(has(r.output, "empty")) << r.output;
 }
+
+// 8. `merge sl/*` after a first merge also matches sl/results.csv: skipped, with a warning.
+TEST(UserDefects, MergeSkipsFilesAmongTheShardDirectories) {
+  TempDir d("merge");
+  write(d / "s.yaml", "set: {sim.cycles: 1, sim.eval_cycles: 1}\nlist: [{controller.rate_hz: 500}, {controller.rate_hz: 1000}]\n");
+  for (const char* k : {"1", "2"})
+    ASSERT_EQ(runProgram("sweep " + (d / "s.yaml") + " --quiet --no-plots --jobs 1 --shard " + k + "/2 --out " +
+                         (d / "sl/shard") + k).status, 0);
+  ASSERT_EQ(runProgram("merge --quiet " + (d / "sl/shard1") + " " + (d / "sl/shard2")).status, 0);
+  const auto r = runProgram("merge " + (d / "sl/shard1") + " " + (d / "sl/shard2") + " " + (d / "sl/results.csv"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "warning")) << r.output;
+  EXPECT_TRUE(has(r.output, "results.csv")) << r.output;
+}
+
+// 9. A sweep's table says what simulate says: stroke-limit events, and the status shows them.
+TEST(UserDefects, SweepResultsCarryStrokeLimitsAndTripsInColumnsAndStatus) {
+  TempDir d("strokesweep");
+  write(d / "s.yaml", "list: [{linkage.l_cb_mm: 60}]\n");
+  const auto r = runProgram("sweep " + (d / "s.yaml") + " --quiet --no-plots --jobs 1 --out " + (d / "out"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  const std::string csv = slurp(d.path / "out/results.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_TRUE(has(header, ",stroke_limit_events,trips,status,")) << header;
+  // simulate --set linkage.l_cb_mm=60 reports 4 stroke-limit events.
+  EXPECT_TRUE(has(csv, ",4,,stroke-limit,")) << csv;
+}
+
+// 10. A finished sweep directory is not rerun over without --resume or --force.
+TEST(UserDefects, SweepIntoAFinishedDirectoryIsRefused) {
+  TempDir d("sweepagain");
+  write(d / "s.yaml", "set: {sim.cycles: 1, sim.eval_cycles: 1}\nlist: [{controller.rate_hz: 500}]\n");
+  const std::string cmd = "sweep " + (d / "s.yaml") + " --quiet --no-plots --jobs 1 --out " + (d / "out");
+  ASSERT_EQ(runProgram(cmd).status, 0);
+  const auto before = fs::last_write_time(d.path / "out/results.csv");
+  const auto again = runProgram(cmd);
+  EXPECT_EQ(again.status, 2) << again.output;
+  EXPECT_TRUE(has(again.output, "--force")) << again.output;
+  EXPECT_EQ(fs::last_write_time(d.path / "out/results.csv"), before);
+  EXPECT_EQ(runProgram(cmd + " --resume").status, 0);
+  EXPECT_EQ(runProgram(cmd + " --force").status, 0);
+}
+
+// 16. A semicolon-separated damper file: the error says the delimiter is the problem.
+TEST(UserDefects, SemicolonDamperCsvGetsADelimiterHint) {
+  TempDir d("semicolon");
+  std::string csv = "time_s;displacement_mm;current_A;force_N\n";
+  for (int i = 0; i < 20; ++i) csv += std::to_string(i * 0.01) + ";" + std::to_string(i) + ";1;" + std::to_string(10 * i) + "\n";
+  write(d / "d.csv", csv);
+  const auto r = runProgram("damper identify " + (d / "d.csv") + " --model bingham --out " + (d / "id.yaml"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(has(r.output, "d.csv:1")) << r.output;
+  EXPECT_TRUE(has(r.output, "';'")) << r.output;
+  EXPECT_TRUE(has(r.output, "comma")) << r.output;
+  EXPECT_FALSE(fs::exists(d.path / "id.yaml"));
+}
