@@ -94,6 +94,18 @@ int firstCycle(const Recording& rec, const RenderOptions& o) {
   return last - o.strides + 1;
 }
 
+// What a recording covers, for messages about instants it does not have.
+std::string recordedRange(const Recording& rec) {
+  const double T = rec.scenario.gait.cycle_s, t0 = rec.poses.front().time_s;
+  const double period = rec.poses.size() > 1 ? rec.poses[1].time_s - t0 : 0;
+  const double t1 = rec.poses.back().time_s + period;
+  const int complete = T > 0 ? static_cast<int>(std::floor(t1 / T + 1e-6)) : 0;
+  std::string cycles = complete > 0 ? fmt::format("cycles 1 to {} of {:.3f} s", complete, T)
+                                    : fmt::format("no whole cycle of {:.3f} s", T);
+  return fmt::format("the recording has t = {:.3f} to {:.3f} s: {} (of the {} the scenario asked for)", t0, t1, cycles,
+                     rec.scenario.sim.cycles);
+}
+
 // --from-percent of the first cycle .. --to-percent of the last, within what was recorded.
 Span spanOf(const Recording& rec, const RenderOptions& o, double default_from) {
   const double from = o.from_percent >= 0 ? o.from_percent : default_from, to = o.to_percent >= 0 ? o.to_percent : 100;
@@ -113,7 +125,9 @@ Span spanOf(const Recording& rec, const RenderOptions& o, double default_from) {
                                      [](const viz::Pose& p, double t) { return p.time_s < t; });
   if (next != rec.poses.begin() && next != rec.poses.end() && next->time_s - (next - 1)->time_s > 3 * period)
     s.t0 = next->time_s;
-  if (!(s.t0 < s.t1)) throw InputError(fmt::format("{} to {} % of the cycle: not in the recording", from, to));
+  if (!(s.t0 < s.t1))
+    throw InputError(fmt::format("{} to {} % of cycle {}: not in the recording; {}", from, to, cycleNumber(rec, o),
+                                 recordedRange(rec)));
   return s;
 }
 
@@ -152,7 +166,8 @@ double singleFrameTime(const Recording& rec, const RenderOptions& o) {
   const viz::Pose* best = nullptr;
   for (const auto& p : rec.poses)
     if (p.time_s >= start && p.time_s < start + T && (!best || p.knee_rad > best->knee_rad)) best = &p;
-  if (!best) throw InputError("the cycle is not in the recording");
+  if (!best)
+    throw InputError(fmt::format("cycle {} is not in the recording; {}", cycleNumber(rec, o), recordedRange(rec)));
   return best->time_s;
 }
 
@@ -259,9 +274,8 @@ int draw(const RenderOptions& o, Recording& rec) {
     // Swing replays record the swing only: the default span starts there.
     const Span span = spanOf(rec, o, rec.scenario.mode == "swing" ? strobeStartPercent(rec.scenario) : 0.0);
     const double step = 1.0 / (o.fps * o.slowdown);
-    const int n = static_cast<int>(std::floor((span.t1 - span.t0) / step + 1e-6)) + 1;
-    std::vector<viz::Pose> shown;
-    for (int k = 0; k < n; ++k) shown.push_back(viz::poseAt(rec.poses, span.t0 + k * step));
+    const std::vector<viz::Pose> shown = sequencePoses(rec.poses, span.t0, span.t1, step);
+    const int n = static_cast<int>(shown.size());
     const viz::Camera camera = cameraFor(o, rec, shown, o.track);  // one camera for the whole sequence
     std::unique_ptr<viz::VideoWriter> video;
     if (!o.video_file.empty()) video = std::make_unique<viz::VideoWriter>(o.video_file, o.width, o.height, o.fps);
@@ -292,6 +306,16 @@ int draw(const RenderOptions& o, Recording& rec) {
 }
 
 }  // namespace
+
+std::vector<viz::Pose> sequencePoses(const std::vector<viz::Pose>& recording, double t0, double t1, double step) {
+  const int n = static_cast<int>(std::floor((t1 - t0) / step + 1e-6)) + 1;
+  std::vector<viz::Pose> shown;
+  for (int k = 0; k < n; ++k) shown.push_back(viz::poseAt(recording, t0 + k * step));
+  // The sample at a cycle's end is the next cycle's start (0 %); as the last
+  // frame it ends this one. A wrap inside the span is a new cycle and stays.
+  if (n > 1 && shown[n - 1].gait_percent < shown[n - 2].gait_percent) shown[n - 1].gait_percent = 100.0;
+  return shown;
+}
 
 int renderCommand(const RenderOptions& o) {
   std::string origin = o.scenario_file;

@@ -40,6 +40,9 @@ struct RenderOptions {
 };
 
 int renderCommand(const RenderOptions& o);
+// The frames of a sequence: the recording at t0, t0 + step, ... up to t1. A last
+// frame at the end of a cycle is labelled 100 %, not the next cycle's 0 %.
+std::vector<viz::Pose> sequencePoses(const std::vector<viz::Pose>& recording, double t0, double t1, double step);
 void addRenderCommand(CLI::App& app, std::function<int()>& action);
 
 // What viz/ needs from a scenario and its recording: the scene (dimensions,

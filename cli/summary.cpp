@@ -3,8 +3,23 @@
 #include <fmt/format.h>
 
 #include "actuators/damper_response.h"
+#include "biomech/scenario.h"
+
+#include <cmath>
 
 namespace mrknee::cli {
+
+namespace {
+// The peak flexion of the gait the run followed (not always the default's
+// Camargo normal), over 1000 points of its cycle.
+std::string referencePeak(const biomech::Scenario& s) {
+  const gaits::GaitCurves g = biomech::resolveGait(s).curves;
+  double peak = -INFINITY, at = 0;
+  for (int i = 0; i < 1000; ++i)
+    if (const double k = g.knee_deg.value(i / 1000.0); k > peak) peak = k, at = i / 10.0;
+  return fmt::format("reference gait: {} {:.1f} @ {:.0f} %", g.name, peak, at);
+}
+}  // namespace
 
 std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r) {
   const auto& m = r.metrics;
@@ -23,7 +38,7 @@ std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r
       "+9.4 at 62 % / -3.8 at 77 %");
   row("swing: RMS error (deg)", fmt::format("{:.2f}", m.swing_rms_error_deg), "-");
   row("peak knee flexion (deg @ %)", fmt::format("{:.1f} @ {:.0f}", m.peak_knee_flexion_deg, m.peak_knee_flexion_pct),
-      "reference gait: Camargo 66.0 @ 71 %");
+      referencePeak(s));
   row("damper length min (mm)", fmt::format("{:.1f}", m.damper_length_min_mm),
       "193.7 at 100 % (psi0 = 0 allows no less than 195)");
   row("damper length max (mm)", fmt::format("{:.1f}", m.damper_length_max_mm), "227 at 72 %");

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "cli/render_command.h"
 #include "program_run.h"
 
 namespace fs = std::filesystem;
@@ -148,4 +149,48 @@ TEST(UserDefects, SemicolonDamperCsvGetsADelimiterHint) {
   EXPECT_TRUE(has(r.output, "';'")) << r.output;
   EXPECT_TRUE(has(r.output, "comma")) << r.output;
   EXPECT_FALSE(fs::exists(d.path / "id.yaml"));
+}
+
+// 5. The summary's reference line is the gait the run followed.
+TEST(UserDefects, SummaryNamesTheReferenceGaitActuallyUsed) {
+  TempDir d("refgait");
+  const auto r = runProgram("simulate --set gait.source=schwartz2008-fast --out " + (d / "out"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "reference gait: schwartz2008-fast 61.1 @ 72 %")) << r.output;
+  EXPECT_FALSE(has(r.output, "Camargo 66.0")) << r.output;
+}
+
+// 12. A run that stopped early: the message says what the recording has.
+TEST(UserDefects, RenderOfAShortRunSaysWhatTheRecordingHas) {
+  TempDir d("shortrun");
+  ASSERT_EQ(runProgram("simulate --quiet --out " + (d / "run")).status, 0);
+  // What a run failing at 0.5 s leaves: the time series up to there.
+  const std::string csv = slurp(d.path / "run/timeseries.csv");
+  size_t end = 0;
+  for (int line = 0; line < 501; ++line) end = csv.find('\n', end) + 1;
+  write(d / "run/timeseries.csv", csv.substr(0, end));
+  const auto r = runProgram("render --run " + (d / "run") + " --out " + (d / "f.png"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(has(r.output, "cycle 3 is not in the recording")) << r.output;
+  EXPECT_TRUE(has(r.output, "t = 0.000 to 0.500 s")) << r.output;
+  EXPECT_FALSE(fs::exists(d.path / "f.png"));
+}
+
+// 13. A video's last frame at the end of a cycle is 100 % of it, not 0 % of the next.
+TEST(UserDefects, LastFrameAtTheCycleEndIsLabelledOneHundredPercent) {
+  std::vector<mrknee::viz::Pose> rec;
+  for (int i = 0; i <= 3000; ++i) {  // 3 cycles of 1 s at 1 kHz; the sample at 3 s starts a fourth
+    mrknee::viz::Pose p;
+    p.time_s = i / 1000.0;
+    p.gait_percent = (i % 1000) / 10.0;
+    rec.push_back(p);
+  }
+  const auto shown = mrknee::cli::sequencePoses(rec, 2.0, 3.0, 1.0 / 30);
+  ASSERT_EQ(shown.size(), 31u);
+  EXPECT_DOUBLE_EQ(shown.front().gait_percent, 0.0);
+  EXPECT_NEAR(shown.back().time_s, 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(shown.back().gait_percent, 100.0);
+  // A cycle boundary inside a span of two strides stays the new cycle's 0 %.
+  const auto two = mrknee::cli::sequencePoses(rec, 1.0, 3.0, 0.5);
+  EXPECT_DOUBLE_EQ(two[2].gait_percent, 0.0);
 }
