@@ -122,18 +122,73 @@ struct Subset {
   std::vector<size_t> starts, rows;  // segment starts (in the subset), original row indices
 };
 
-LeastSquaresFit fit(const std::vector<Param>& params, DamperParams& d, const Subset& data) {
-  Eigen::VectorXd p0(params.size());
-  for (size_t j = 0; j < params.size(); ++j) p0[j] = params[j].ref(d);
-  auto residuals = [&](const Eigen::VectorXd& p, Eigen::VectorXd& r) {
-    DamperParams t = d;
-    for (size_t j = 0; j < params.size(); ++j) params[j].ref(t) = p[j];
-    const std::vector<double> f = forcesAlong(t, data.motion, data.starts);
-    for (size_t k = 0; k < f.size(); ++k) r[k] = f[k] - data.force[k];
-  };
-  const LeastSquaresFit result = leastSquares(residuals, p0, static_cast<int>(data.force.size()));
-  for (size_t j = 0; j < params.size(); ++j) params[j].ref(d) = result.params[j];
-  return result;
+// A parameter's range, [-inf, inf] without one: a per-level value takes the range
+// of the law's key stored in the same field (its intercept, e.g. k1, c0_a).
+struct Range {
+  double lo = -INFINITY, hi = INFINITY;
+};
+Range rangeOf(const Param& p, const IdentifyOptions& o) {
+  Range r;
+  if (!o.bounds) return r;
+  DamperParams probe;
+  std::vector<Param> all = globalParams(o.model, o.fm_dependence);
+  for (const Param& s : shapeParams(o.model)) all.push_back(s);
+  for (const Param& g : all)
+    if (&g.ref(probe) == &p.ref(probe) && o.bounds(g.key, r.lo, r.hi)) break;
+  return r;
+}
+
+// Levenberg-Marquardt inside the keys' ranges by an active set: a value that
+// leaves its range is held at the nearer end and the others are refitted, until
+// none leaves (at most once per parameter). `at_bound` says which were held.
+LeastSquaresFit fit(const std::vector<Param>& params, DamperParams& d, const Subset& data, const IdentifyOptions& o,
+                    std::vector<bool>& at_bound) {
+  const size_t n = params.size();
+  std::vector<Range> range;
+  for (const Param& p : params) range.push_back(rangeOf(p, o));
+  at_bound.assign(n, false);
+  for (size_t j = 0; j < n; ++j)  // a start outside the range starts at its end
+    params[j].ref(d) = std::clamp(params[j].ref(d), range[j].lo, range[j].hi);
+  LeastSquaresFit full;
+  for (size_t pass = 0; pass <= n; ++pass) {
+    std::vector<size_t> free;
+    for (size_t j = 0; j < n; ++j)
+      if (!at_bound[j]) free.push_back(j);
+    Eigen::VectorXd p0(free.size());
+    for (size_t j = 0; j < free.size(); ++j) p0[j] = params[free[j]].ref(d);
+    auto residuals = [&](const Eigen::VectorXd& p, Eigen::VectorXd& r) {
+      DamperParams t = d;
+      for (size_t j = 0; j < free.size(); ++j) params[free[j]].ref(t) = p[j];
+      const std::vector<double> f = forcesAlong(t, data.motion, data.starts);
+      for (size_t k = 0; k < f.size(); ++k) r[k] = f[k] - data.force[k];
+    };
+    const LeastSquaresFit result = free.empty() ? LeastSquaresFit{} : leastSquares(residuals, p0, static_cast<int>(data.force.size()));
+    full = result;
+    full.params = Eigen::VectorXd(n), full.std_errors = Eigen::VectorXd::Zero(n);
+    bool left = false;
+    for (size_t j = 0; j < free.size(); ++j) {
+      const size_t k = free[j];
+      const double v = result.params[j];
+      full.std_errors[k] = result.std_errors[j];
+      if (v < range[k].lo || v > range[k].hi) {
+        params[k].ref(d) = v < range[k].lo ? range[k].lo : range[k].hi;
+        at_bound[k] = left = true;
+      } else {
+        params[k].ref(d) = v;
+      }
+    }
+    for (size_t j = 0; j < n; ++j) full.params[j] = params[j].ref(d);
+    if (!left) break;
+    if (pass == n || free.empty()) {  // every value held: the forces at the bounds
+      const std::vector<double> f = forcesAlong(d, data.motion, data.starts);
+      Eigen::VectorXd r(data.force.size());
+      for (size_t k = 0; k < f.size(); ++k) r[k] = f[k] - data.force[k];
+      full.residuals = r, full.rms = std::sqrt(r.squaredNorm() / r.size());
+      full.max_abs = r.cwiseAbs().maxCoeff(&full.worst_index);
+      break;
+    }
+  }
+  return full;
 }
 
 // A start that has the data's size of force: the start law's force parameters
@@ -148,9 +203,10 @@ void scaleStart(const std::vector<Param>& params, DamperParams& d, const Subset&
     if (p.force_like) p.ref(d) *= fy / ff;
 }
 
-std::vector<FittedValue> values(const std::vector<Param>& params, const LeastSquaresFit& f) {
+std::vector<FittedValue> values(const std::vector<Param>& params, const LeastSquaresFit& f,
+                                const std::vector<bool>& at_bound) {
   std::vector<FittedValue> v;
-  for (size_t j = 0; j < params.size(); ++j) v.push_back({params[j].key, f.params[j], f.std_errors[j]});
+  for (size_t j = 0; j < params.size(); ++j) v.push_back({params[j].key, f.params[j], f.std_errors[j], at_bound[j]});
   return v;
 }
 
@@ -287,8 +343,9 @@ IdentifyResult identifyDamper(const DamperMotion& m, const std::vector<double>& 
     lf.rows = sub.rows.size();
     DamperParams d = atCurrent(res.damper, lf.current_a);
     scaleStart(lp, d, sub);
-    const LeastSquaresFit f = fit(lp, d, sub);
-    lf.values = values(lp, f);
+    std::vector<bool> held;
+    const LeastSquaresFit f = fit(lp, d, sub, o, held);
+    lf.values = values(lp, f, held);
     lf.rms_n = f.rms, lf.max_abs_n = f.max_abs, lf.converged = f.converged;
     res.levels.push_back(lf);
   }
@@ -306,8 +363,9 @@ IdentifyResult identifyDamper(const DamperMotion& m, const std::vector<double>& 
   } else {
     currentDependence(res.damper, o.model, o.fm_dependence, res.levels, res.lines);
   }
-  const LeastSquaresFit f = fit(gp, res.damper, all);
-  res.values = values(gp, f);
+  std::vector<bool> held;
+  const LeastSquaresFit f = fit(gp, res.damper, all, o, held);
+  res.values = values(gp, f, held);
   res.fitted_force_n = forcesAlong(res.damper, m, segs);
   res.rms_n = f.rms, res.max_abs_n = f.max_abs, res.worst_row = f.worst_index, res.converged = f.converged;
   return res;

@@ -8,6 +8,7 @@
 // standard errors from the Jacobian at the optimum.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,16 @@ struct IdentifyOptions {
   // Only stage 3, from `start` scaled to the record's force: for records whose
   // current varies continuously (no levels to fit one by one).
   bool joint_only = false;
+  // The range of a fitted value, by its key below damper. (e.g. bouc_wen.k1_n_per_mm):
+  // false when it has none. The fit keeps every value inside it (a value that
+  // would leave it is held at the bound and the rest refitted, FittedValue::at_bound).
+  std::function<bool(const std::string& key, double& lo, double& hi)> bounds;
 };
 
 struct FittedValue {
   std::string key;  // a scenario key below damper., e.g. sigmoid.a_s_per_mm; per level: the row's name
   double value = 0, std_error = 0;
+  bool at_bound = false;  // held at its range's end: the data asked for a value outside it
 };
 
 struct LevelFit {

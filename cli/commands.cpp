@@ -146,11 +146,13 @@ int run(int argc, char** argv) {
   gait_show->add_option("--incline", gshow.incline_deg, "library: incline (deg)");
   gait_show->add_flag("--extrapolate", gshow.extrapolate, "library: clamp outside the data with a warning");
   gait_show->add_option("--out", gshow.out_file, "write the CSV to this file");
+  gait_show->add_option("--cycle", gshow.cycle_s, "a gait-percent file: its stride time (s)")->check(CLI::PositiveNumber);
   auto* gait_sines = gait->add_subcommand("sines", "refit the seed's six-sine form (eq. 1-2) to a gait, as Table 2");
   gait_sines->add_option("name", gshow.name, "a built-in name, library, or a gait file")->required();
   gait_sines->add_option("--speed", gshow.speed_mps, "library: walking speed (m/s)");
   gait_sines->add_option("--incline", gshow.incline_deg, "library: incline (deg)");
   gait_sines->add_option("--out", gshow.out_file, "write the table to this file");
+  gait_sines->add_option("--cycle", gshow.cycle_s, "a gait-percent file: its stride time (s)")->check(CLI::PositiveNumber);
 
   auto* scenario = app.add_subcommand("scenario", "the scenario format");
   scenario->require_subcommand(1);

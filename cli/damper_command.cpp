@@ -122,6 +122,27 @@ std::string damperSection(const DamperIdentifyOptions& o, const actuators::Ident
   return y;
 }
 
+// Values not to take at face value: held at a range's end (the data asked for
+// more), or with a standard error as large as the value (the data do not fix it).
+void warnUntrusted(const std::string& file, const actuators::IdentifyResult& r) {
+  auto check = [&file](const std::vector<actuators::FittedValue>& vs, const std::string& where) {
+    std::string held, loose;
+    for (const auto& v : vs) {
+      if (v.at_bound) held += fmt::format("{}{} = {:.6g}", held.empty() ? "" : ", ", v.key, v.value);
+      else if (!std::isfinite(v.std_error) || v.std_error >= std::abs(v.value))
+        loose += fmt::format("{}{} = {:.6g} +/- {:.3g}", loose.empty() ? "" : ", ", v.key, v.value, v.std_error);
+    }
+    if (!held.empty())
+      std::cerr << fmt::format("mrknee: warning: {}: {}held at the end of its range (the data ask for more): {}\n", file,
+                               where, held);
+    if (!loose.empty())
+      std::cerr << fmt::format("mrknee: warning: {}: {}not determined by the data (standard error >= value): {}\n", file,
+                               where, loose);
+  };
+  for (const auto& l : r.levels) check(l.values, fmt::format("level {:.3f} A: ", l.current_a));
+  check(r.values, "joint fit: ");
+}
+
 std::string report(const actuators::IdentifyResult& r, const DamperRecord& rec) {
   std::string t = r.levels.empty() ? "" : fmt::format("Per current level ({} levels):\n", r.levels.size());
   for (const auto& l : r.levels) {
@@ -194,6 +215,13 @@ int damperIdentifyCommand(const DamperIdentifyOptions& o) {
     opt.current_tolerance_a = o.current_tolerance_a;
     opt.fit_shape = o.fit_shape;
     opt.joint_only = o.joint_only;
+    // The fit stays inside the ranges simulate accepts (biomech/scenario_keys.cpp).
+    opt.bounds = [](const std::string& key, double& lo, double& hi) {
+      const biomech::KeyDef* def = biomech::findKey("damper." + key);
+      if (!def || def->kind != biomech::KeyKind::Real) return false;
+      lo = def->min, hi = def->max;
+      return true;
+    };
     if (opt.model == actuators::DamperModel::BoucWen && !rec.has_time)
       throw InputError(o.data_file + ": column time_s: missing; the Bouc-Wen law has memory and needs the time");
   } catch (const InputError& e) {
@@ -212,6 +240,7 @@ int damperIdentifyCommand(const DamperIdentifyOptions& o) {
       std::cerr << "mrknee: " << o.data_file << ": the fit diverged (" << v.key << " is not finite)\n";
       return 3;
     }
+  warnUntrusted(o.data_file, r);
   const std::string section = damperSection(o, r, rec.motion, rec.line, r.levels.size());
   if (!o.quiet) std::cout << report(r, rec);
   if (o.out_file.empty()) {

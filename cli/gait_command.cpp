@@ -25,12 +25,18 @@ bool resolveNamed(const GaitShowOptions& o, biomech::ResolvedGait& g) {
   // at the incline asked for rather than the terrain's.
   s.mode = "walk";
   s.gait.follow_terrain = false;
-  s.gait.cycle_s = 0;
+  s.gait.cycle_s = o.cycle_s;
   std::string warning;
   try {
     g = biomech::resolveGait(s, &warning);
   } catch (const InputError& e) {
-    std::cerr << "mrknee: " << e.what() << "\n";
+    // A gait-percent file (such as `gait show --out` writes) has no stride time;
+    // here it is an option of this command, not the scenario key.
+    if (std::string(e.what()).rfind("key gait.cycle_s", 0) == 0)
+      std::cerr << "mrknee: " << o.name << ": a gait-percent file has no stride time of its own: give it with --cycle "
+                << "SECONDS (e.g. the stride time `gait show` printed when it wrote the file)\n";
+    else
+      std::cerr << "mrknee: " << e.what() << "\n";
     return false;
   }
   if (!warning.empty()) std::cerr << "mrknee: warning: " << warning << "\n";
@@ -74,14 +80,21 @@ int gaitSinesCommand(const GaitShowOptions& o) {
   if (!resolveNamed(o, g)) return 2;
   // The seed's eq. 1-2: theta = sum a1 sin(a2 w t + a3), read with w t = 2 pi t / T
   // (one cycle of 1 s at 1 Hz), fitted to theta1 and theta2 over 101 samples.
+  // The seed's own gait is already of this form: its samples are the sums
+  // themselves (not their Fourier projection, which does not close at 0/100 %),
+  // and the fit starts from its Table 2 (read with w = 2 pi rad/s, x = 2 pi t as
+  // here), not from a Fourier fit whose free frequencies run away on it.
+  const bool seed = o.name == gaits::kSeedGaitName;
+  const gaits::SumOfSinesGait table2 = gaits::zuo2021Table2(gaits::SeedTimeReading::kOmegaTwoPi);
   std::vector<double> x, thigh, shank;
   for (int i = 0; i <= 100; ++i) {
     const double p = i / 100.0;
     x.push_back(2 * M_PI * p);
-    thigh.push_back(g.curves.thigh_deg.value(p));
-    shank.push_back(g.curves.thigh_deg.value(p) - g.curves.knee_deg.value(p));
+    thigh.push_back(seed ? table2.thigh(p).value : g.curves.thigh_deg.value(p));
+    shank.push_back(seed ? table2.shank(p).value : g.curves.thigh_deg.value(p) - g.curves.knee_deg.value(p));
   }
-  const auto a = gaits::fitSumOfSines(x, thigh, 6, 2 * M_PI), b = gaits::fitSumOfSines(x, shank, 6, 2 * M_PI);
+  const auto a = gaits::fitSumOfSines(x, thigh, 6, 2 * M_PI, seed ? &table2.theta1_deg : nullptr);
+  const auto b = gaits::fitSumOfSines(x, shank, 6, 2 * M_PI, seed ? &table2.theta2_deg : nullptr);
   std::string t = fmt::format("# {}: the seed's six-sine form (Zuo et al. 2021, eq. 1-2, Table 2 layout), w t = 2 pi t / T\n",
                               g.curves.name);
   t += "i,a1i,a2i,a3i,b1i,b2i,b3i\n";

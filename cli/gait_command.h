@@ -10,6 +10,7 @@ struct GaitShowOptions {
   double speed_mps = 1.16, incline_deg = 0.0;
   bool extrapolate = false;
   std::string out_file;  // "" = stdout
+  double cycle_s = 0;    // a gait-percent file's stride time (0 = the gait's own)
 };
 
 int gaitListCommand();

@@ -67,7 +67,8 @@ FourierSeries::Eval SumOfSines::eval(double x) const {
     return e;
 }
 
-SumOfSinesFit fitSumOfSines(const std::vector<double>& x, const std::vector<double>& y, int terms, double period) {
+SumOfSinesFit fitSumOfSines(const std::vector<double>& x, const std::vector<double>& y, int terms, double period,
+                            const SumOfSines* start) {
     if (terms < 1) throw std::invalid_argument("fitSumOfSines: terms must be >= 1, got " + std::to_string(terms));
     if (!(period > 0.0) || !std::isfinite(period))
         throw std::invalid_argument("fitSumOfSines: period must be finite and > 0");
@@ -91,6 +92,8 @@ SumOfSinesFit fitSumOfSines(const std::vector<double>& x, const std::vector<doub
         p.segment<3>(3 * (k - 1)) << std::hypot(a, b), kTwoPi * k / period, std::atan2(a, b);
     }
     p.segment<3>(3 * (terms - 1)) << f.a0, 0.0, kHalfPi;  // a0 sin(0 x + pi/2) = a0
+    if (start && static_cast<int>(start->terms.size()) == terms)
+        for (int k = 0; k < terms; ++k) p.segment<3>(3 * k) << start->terms[k].amp, start->terms[k].freq, start->terms[k].phase;
 
     SinesResidual fn{x, y, terms};
     Eigen::LevenbergMarquardt<SinesResidual> lm(fn);

@@ -68,7 +68,10 @@ struct SumOfSinesFit {
 // low-frequency sines, e.g. b2,5 = 0.2002, for the same purpose). Levenberg-Marquardt then frees all
 // amplitudes, frequencies and phases, so the result is never worse than that Fourier fit.
 // Throws std::invalid_argument for terms < 1, size mismatch, too few (< 3 terms) or non-finite samples.
+// `start`, when given (and of `terms` terms), replaces the Fourier starting point: a
+// gait given in this form (the seed's Table 2) starts from its own terms, where the
+// Fourier start's free frequencies run away (issue 13).
 SumOfSinesFit fitSumOfSines(const std::vector<double>& x, const std::vector<double>& y, int terms = 6,
-                            double period = 1.0);
+                            double period = 1.0, const SumOfSines* start = nullptr);
 
 }  // namespace mrknee::gaits

@@ -10,6 +10,7 @@ mrknee_use_pch(mrknee_tests)
 # the checkout when it exists, and skip otherwise.
 target_compile_definitions(mrknee_tests PRIVATE
   MRKNEE_GAIT_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data/gait"
-  MRKNEE_BINARY="$<TARGET_FILE:mrknee>")
+  MRKNEE_BINARY="$<TARGET_FILE:mrknee>"
+  MRKNEE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(mrknee_tests mrknee)
 gtest_discover_tests(mrknee_tests DISCOVERY_TIMEOUT 60)

@@ -194,3 +194,38 @@ TEST(UserDefects, LastFrameAtTheCycleEndIsLabelledOneHundredPercent) {
   const auto two = mrknee::cli::sequencePoses(rec, 1.0, 3.0, 0.5);
   EXPECT_DOUBLE_EQ(two[2].gait_percent, 0.0);
 }
+
+// 7. A gait-percent file written by `gait show --out` shows again, given its stride time.
+TEST(UserDefects, GaitShowOfAPercentFileTakesTheCycleAsAnOption) {
+  TempDir d("gaitshow");
+  ASSERT_EQ(runProgram("gait show library --speed 1.4 --out " + (d / "g.csv")).status, 0);
+  const auto bare = runProgram("gait show " + (d / "g.csv"));
+  EXPECT_EQ(bare.status, 2) << bare.output;
+  EXPECT_TRUE(has(bare.output, "--cycle")) << bare.output;
+  EXPECT_FALSE(has(bare.output, "set gait.cycle_s")) << bare.output;
+  const auto given = runProgram("gait show " + (d / "g.csv") + " --cycle 1.034");
+  EXPECT_EQ(given.status, 0) << given.output;
+  EXPECT_TRUE(has(given.output, "stride 1.034 s")) << given.output;
+}
+
+// 6. The six-sine refit of the seed's own six-sine gait converges (it starts from Table 2).
+TEST(UserDefects, SixSineRefitOfTheSeedsGaitConverges) {
+  const auto r = runProgram("gait sines zuo2021-table2");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_FALSE(has(r.output, "did not converge")) << r.output;
+  EXPECT_TRUE(has(r.output, "i,a1i,a2i,a3i,b1i,b2i,b3i")) << r.output;
+}
+
+// 2. An identified damper stays inside the keys' ranges (simulate runs it), and the
+// values the fit cannot trust are warned about.
+TEST(UserDefects, BoucWenIdentificationRespectsTheKeyRangesAndWarns) {
+  TempDir d("identify");
+  const auto fit = runProgram("damper identify " + std::string(MRKNEE_SOURCE_DIR) +
+                              "/examples/damper/table4_synthetic.csv --model bouc-wen --quiet --out " + (d / "id.yaml"));
+  ASSERT_EQ(fit.status, 0) << fit.output;
+  EXPECT_TRUE(has(fit.output, "warning")) << fit.output;
+  EXPECT_TRUE(has(fit.output, "x0_mm")) << fit.output;
+  EXPECT_FALSE(has(slurp(d.path / "id.yaml"), "k1_n_per_mm: -")) << slurp(d.path / "id.yaml");
+  const auto run = runProgram("simulate " + (d / "id.yaml") + " --quiet --out " + (d / "run"));
+  EXPECT_EQ(run.status, 0) << run.output;
+}
