@@ -229,3 +229,16 @@ TEST(UserDefects, BoucWenIdentificationRespectsTheKeyRangesAndWarns) {
   const auto run = runProgram("simulate " + (d / "id.yaml") + " --quiet --out " + (d / "run"));
   EXPECT_EQ(run.status, 0) << run.output;
 }
+
+// 17. The physics the program implements is documented inside the repository.
+TEST(UserDefects, ReadmePointsInsideTheRepositoryForTheModel) {
+  const fs::path src(MRKNEE_SOURCE_DIR);
+  const std::string readme = slurp(src / "README.md");
+  EXPECT_FALSE(has(readme, "../shared")) << "README.md points outside the repository";
+  EXPECT_TRUE(has(readme, "docs/MODEL.md"));
+  const std::string model = slurp(src / "docs/MODEL.md");
+  EXPECT_TRUE(has(model, "Zuo et al., Appl. Sci.")) << "docs/MODEL.md cites the seed";
+  EXPECT_TRUE(has(model, "Spencer et al. (1997)"));
+  EXPECT_FALSE(has(model, "../")) << "docs/MODEL.md points outside the repository";
+  if (has(readme, "docs/GAIT_RIG.md")) EXPECT_TRUE(fs::exists(src / "docs/GAIT_RIG.md"));
+}
