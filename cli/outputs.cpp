@@ -114,9 +114,45 @@ void walkJson(nlohmann::ordered_json& j, const biomech::WalkSummary& g) {
   j["stride_mean"] = strideJson(g.mean, false);
   j["stride_sd"] = strideJson(g.sd, false);
 }
+
+// Each evaluated cycle's errors: the aggregate's own computation over a window of
+// one cycle (a scenario that ends with cycle k and evaluates 1), so that with one
+// evaluated cycle the entry equals the top-level figures.
+nlohmann::ordered_json cycleJson(const biomech::Scenario& s, const biomech::RunResult& r) {
+  auto list = nlohmann::ordered_json::array();
+  for (int k = s.sim.cycles - s.sim.eval_cycles; k < s.sim.cycles; ++k) {
+    biomech::Scenario one = s;
+    one.sim.cycles = k + 1, one.sim.eval_cycles = 1;
+    const biomech::Metrics m = biomech::computeMetrics(one, r.rows);
+    list.push_back({{"cycle", k + 1},
+                    {"start_s", m.eval_start_s},
+                    {"end_s", m.eval_end_s},
+                    {"rms_error_deg", m.rms_error_deg},
+                    {"max_pos_error_deg", m.max_pos_error_deg},
+                    {"max_neg_error_deg", m.max_neg_error_deg},
+                    {"swing_rms_error_deg", m.swing_rms_error_deg},
+                    {"swing_max_pos_error_deg", m.swing_max_pos_error_deg},
+                    {"swing_max_neg_error_deg", m.swing_max_neg_error_deg}});
+  }
+  return list;
+}
 }  // namespace
 
 std::string motionMot(const biomech::RunResult& r) {
+  // Whole-cycle walking: the pelvis moves with the recorded hip, so OpenSim
+  // replays the hip path (pelvis_tx, pelvis_ty in m).
+  if (!r.walk_rows.empty() && r.walk_rows.size() == r.rows.size()) {
+    std::string s = fmt::format("mrknee {}\nversion=1\nnRows={}\nnColumns=5\ninDegrees=yes\nendheader\n", kVersion,
+                                r.rows.size());
+    s += "time\tpelvis_tx\tpelvis_ty\thip_flexion_r\tknee_angle_r\n";
+    auto back = std::back_inserter(s);
+    for (size_t i = 0; i < r.rows.size(); ++i) {
+      const auto &x = r.rows[i];
+      const auto &w = r.walk_rows[i];
+      fmt::format_to(back, "{:.6f}\t{:.6f}\t{:.6f}\t{:.6f}\t{:.6f}\n", x.time_s, w.hip_x_m, w.hip_y_m, x.thigh_deg, -x.knee_deg);
+    }
+    return s;
+  }
   // OpenSim storage format. The hip is fixed and the pelvis upright, so hip
   // flexion is the thigh angle; knee_angle follows gait2392's sign (flexion negative).
   std::string s = fmt::format("mrknee {}\nversion=1\nnRows={}\nnColumns=3\ninDegrees=yes\nendheader\n", kVersion,
@@ -124,6 +160,22 @@ std::string motionMot(const biomech::RunResult& r) {
   s += "time\thip_flexion_r\tknee_angle_r\n";
   auto back = std::back_inserter(s);
   for (const auto& x : r.rows) fmt::format_to(back, "{:.6f}\t{:.6f}\t{:.6f}\n", x.time_s, x.thigh_deg, -x.knee_deg);
+  return s;
+}
+
+std::string loadsSto(const biomech::RunResult& r) {
+  // OpenSim storage (.sto), the loads beside motion.mot: the knee torque, the
+  // damper's force and the ground reaction on the prosthetic foot.
+  std::string s = fmt::format("mrknee loads {}\nversion=1\nnRows={}\nnColumns=6\ninDegrees=yes\nendheader\n", kVersion,
+                              r.rows.size());
+  s += "time\tknee_torque_Nm\tdamper_force_N\tground_force_vx\tground_force_vy\tpylon_load_N\n";
+  auto back = std::back_inserter(s);
+  for (size_t i = 0; i < r.rows.size() && i < r.walk_rows.size(); ++i) {
+    const auto &x = r.rows[i];
+    const auto &w = r.walk_rows[i];
+    fmt::format_to(back, "{:.6f}\t{:.6f}\t{:.6f}\t{:.3f}\t{:.3f}\t{:.3f}\n", x.time_s, x.knee_torque_nm, x.damper_force_n,
+                   w.grf_x_n, w.grf_y_n, w.pylon_load_n);
+  }
   return s;
 }
 
@@ -188,6 +240,7 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
                  {"validation_rms_error_A", r.bpnn->validation_rms_error_a},
                  {"train_max_error_normalized", r.bpnn->train_max_error_normalized}};
   }
+  if (s.mode == "bench") j["cycles"] = cycleJson(s, r);
   auto events = nlohmann::ordered_json::array();
   for (const auto& e : r.stroke_events)
     events.push_back({{"time_s", e.time_s}, {"gait_percent", e.gait_percent}, {"length_mm", e.length_mm}, {"limit", e.limit}});
@@ -226,6 +279,7 @@ void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const
   writeFileAtomically((tmp / "scenario.yaml").string(), scenarioToYaml(s));
   writeFileAtomically((tmp / "timeseries.csv").string(), timeseriesCsv(r));
   writeFileAtomically((tmp / "motion.mot").string(), motionMot(r));
+  if (!r.walk_rows.empty()) writeFileAtomically((tmp / "loads.sto").string(), loadsSto(r));
   writeFileAtomically((tmp / "metrics.json").string(), metricsJson(s, r));
   writeFileAtomically((tmp / "run.json").string(), runJson(r, start_time_utc));
   if (fs::exists(d)) {

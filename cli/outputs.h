@@ -12,6 +12,8 @@ void writeFileAtomically(const std::string& path, const std::string& content);
 
 std::string timeseriesCsv(const biomech::RunResult& r);
 std::string motionMot(const biomech::RunResult& r);
+// Whole-cycle walking: knee torque, damper force and ground reaction (OpenSim .sto).
+std::string loadsSto(const biomech::RunResult& r);
 std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r);
 std::string runJson(const biomech::RunResult& r, const std::string& start_time_utc);
 

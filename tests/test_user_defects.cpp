@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli/render_command.h"
@@ -241,4 +243,38 @@ TEST(UserDefects, ReadmePointsInsideTheRepositoryForTheModel) {
   EXPECT_TRUE(has(model, "Spencer et al. (1997)"));
   EXPECT_FALSE(has(model, "../")) << "docs/MODEL.md points outside the repository";
   if (has(readme, "docs/GAIT_RIG.md")) EXPECT_TRUE(fs::exists(src / "docs/GAIT_RIG.md"));
+}
+
+// Asked for: a walking run's motion.mot moves the pelvis with the recorded hip, and
+// loads.sto beside it holds the knee torque, the damper force and the ground reaction.
+TEST(UserDefects, WalkingRunWritesPelvisTranslationAndLoadsSto) {
+  TempDir d("walkmot");
+  const auto r = runProgram("simulate --quiet --set mode=walk --out " + (d / "run"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string mot = slurp(d.path / "run/motion.mot");
+  EXPECT_TRUE(has(mot, "nColumns=5\ninDegrees=yes\nendheader\ntime\tpelvis_tx\tpelvis_ty\thip_flexion_r\tknee_angle_r\n"));
+  const std::string sto = slurp(d.path / "run/loads.sto");
+  EXPECT_TRUE(has(sto, "endheader\ntime\tknee_torque_Nm\tdamper_force_N\tground_force_vx\tground_force_vy\tpylon_load_N\n"))
+      << sto.substr(0, 300);
+  EXPECT_EQ(std::count(sto.begin(), sto.end(), '\n'), std::count(mot.begin(), mot.end(), '\n'));
+  for (const auto& e : fs::directory_iterator(d.path)) EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
+}
+
+// Asked for: the bench's metrics.json lists each evaluated cycle's errors; the last
+// one's are the aggregate's when one cycle is evaluated.
+TEST(UserDefects, BenchMetricsListEachEvaluatedCycle) {
+  TempDir d("cycles");
+  ASSERT_EQ(runProgram("simulate --quiet --set sim.eval_cycles=2 --out " + (d / "two")).status, 0);
+  const auto two = nlohmann::json::parse(slurp(d.path / "two/metrics.json"));
+  ASSERT_EQ(two["cycles"].size(), 2u) << two.dump(2);
+  EXPECT_EQ(two["cycles"][0]["cycle"], 2);
+  EXPECT_EQ(two["cycles"][1]["cycle"], 3);
+  for (const char* k : {"rms_error_deg", "max_pos_error_deg", "max_neg_error_deg", "swing_rms_error_deg"})
+    EXPECT_TRUE(two["cycles"][0].contains(k)) << k;
+  // The default evaluates the last cycle alone: its entry is the aggregate.
+  ASSERT_EQ(runProgram("simulate --quiet --out " + (d / "one")).status, 0);
+  const auto one = nlohmann::json::parse(slurp(d.path / "one/metrics.json"));
+  ASSERT_EQ(one["cycles"].size(), 1u);
+  for (const char* k : {"rms_error_deg", "max_pos_error_deg", "max_neg_error_deg", "swing_rms_error_deg"})
+    EXPECT_EQ(one["cycles"][0][k], one[k]) << k;
 }
