@@ -29,7 +29,10 @@ const std::vector<std::string>& sweepMetricColumns() {
       "grf_vertical_peak_bw", "grf_vertical_peak_pct", "grf_vertical_max_bw", "heel_strike_impact_bw",
       "stance_peak_flexion_deg", "stance_peak_flexion_pct", "stance_pct", "hyperextension_deg",
       "damper_work_per_stride_J", "thigh_drive_work_per_stride_J", "compensation_work_j", "stride_rms_error_sd_deg",
-      "stride_swing_rms_error_sd_deg"};
+      "stride_swing_rms_error_sd_deg",
+      // The count of metrics.json's list (walking's trips are above): what makes a
+      // condition's status stroke-limit or trips (issue 13).
+      "stroke_limit_events"};
   return columns;
 }
 
@@ -38,7 +41,8 @@ std::vector<std::optional<double>> sweepMetricValues(const biomech::Scenario& s,
   std::vector<std::optional<double>> out;
   for (const auto& name : sweepMetricColumns()) {
     const auto it = j.find(name);
-    out.push_back(it != j.end() && it->is_number() ? std::optional<double>(it->get<double>()) : std::nullopt);
+    if (it != j.end() && it->is_array()) out.push_back(static_cast<double>(it->size()));
+    else out.push_back(it != j.end() && it->is_number() ? std::optional<double>(it->get<double>()) : std::nullopt);
   }
   return out;
 }

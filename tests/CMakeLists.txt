@@ -10,7 +10,8 @@ mrknee_use_pch(mrknee_tests)
 # the checkout when it exists, and skip otherwise.
 target_compile_definitions(mrknee_tests PRIVATE
   MRKNEE_GAIT_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data/gait"
-  MRKNEE_BINARY="$<TARGET_FILE:mrknee>")
+  MRKNEE_BINARY="$<TARGET_FILE:mrknee>"
+  MRKNEE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(mrknee_tests mrknee)
 # The run plots (a gnuplot process per simulate or compare) are tested in
 # test_run_plots.cpp, which turns them back on; elsewhere they would add about a
