@@ -4,6 +4,11 @@ project(mrknee VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The Python module (python/) is a shared object that links the project's static
+# libraries, so every object is compiled -fPIC. Given to every translation unit
+# alike (not through POSITION_INDEPENDENT_CODE, which gives executables -fPIE),
+# so that the one precompiled header matches them all.
+add_compile_options(-fPIC)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -70,4 +75,9 @@ if(MRKNEE_BENCH)
 endif()
 if(MRKNEE_FUZZ)
   add_subdirectory(fuzz)
+endif()
+# The Python module `mrknee` (pybind11 and NumPy from Debian, for Debian's python3).
+option(MRKNEE_PYTHON "Build the Python module" ON)
+if(MRKNEE_PYTHON)
+  add_subdirectory(python)
 endif()

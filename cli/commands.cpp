@@ -1,5 +1,7 @@
 #include "cli/commands.h"
 
+#include "api/mrknee.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -28,22 +30,16 @@ int simulateCommand(const SimulateOptions& o) {
   try {
     s = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
     for (const auto& set : o.sets) applySet(s, set);
-    biomech::validate(s);
-    // A stroke too short for the gait: refused when the scenario makes stroke limits errors.
-    if (const std::string stroke = biomech::strokeCoverage(s); !stroke.empty()) {
-      if (s.stroke_limit == "error") throw InputError(stroke);
-      std::cerr << "mrknee: warning: " << locateKeyError(o.scenario_file, stroke) << "\n";
-    }
-    std::string warning;
-    s = biomech::resolveDefaults(s, &warning);
-    if (!warning.empty()) std::cerr << "mrknee: warning: " << warning << "\n";
+    const api::PreparedScenario prepared = api::prepareScenario(s, o.scenario_file);
+    for (const auto& w : prepared.warnings) std::cerr << "mrknee: warning: " << w << "\n";
+    s = prepared.scenario;
     dir = o.out_dir.empty() ? freshRunDirectory("runs/" + s.name) : o.out_dir;
     // Refused before the run, so nobody waits for a result that cannot be written.
     if (!o.out_dir.empty() && !o.force && std::filesystem::exists(dir))
       throw InputError("--out " + dir + ": exists; nothing was overwritten (use --force to replace it)");
-    const std::string start = utcNow();
-    r = biomech::run(s);
-    writeRunDirectory(dir, s, r, start, o.force);
+    const api::Simulation sim = api::simulate(prepared);
+    r = sim.result;
+    api::saveRun(sim, dir, o.force);
   } catch (const InputError& e) {
     std::cerr << "mrknee: " << locateKeyError(o.scenario_file, e.what()) << "\n";
     return 2;
