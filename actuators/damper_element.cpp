@@ -1,6 +1,7 @@
 #include "actuators/damper_element.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mrknee::actuators {
 
@@ -8,9 +9,9 @@ using namespace SimTK;
 
 MrDamperElement::MrDamperElement(const GeneralForceSubsystem& forces, const MobilizedBody& body_b,
                                  const Vec3& station_b, const MobilizedBody& body_d, const Vec3& station_d,
-                                 const DamperParams& params)
+                                 const DamperParams& params, CoilModel coil)
     : forces_(forces), body_b_(body_b), body_d_(body_d), station_b_(station_b), station_d_(station_d),
-      params_(params) {}
+      params_(params), coil_(coil) {}
 
 void MrDamperElement::realizeTopology(State& s) const {
   const double i0 = std::clamp(params_.initial_current_a, 0.0, params_.i_max_a);
@@ -19,15 +20,19 @@ void MrDamperElement::realizeTopology(State& s) const {
   Vector z0(1 + internalStateCount(params_.model), 0.0);
   z0[0] = i0;
   current_z_ = forces_.allocateZ(s, z0);
-  // The command only changes the current's derivative, so holding a new one
-  // invalidates the acceleration stage and nothing earlier.
-  command_dv_ = forces_.allocateDiscreteVariable(s, Stage::Acceleration, new Value<Real>(i0));
+  // As a state, the command only changes the current's derivative, so holding a
+  // new one invalidates the acceleration stage and nothing earlier. In closed
+  // form the hold sets the current, hence the force: the dynamics stage (the
+  // lowest it affects; Position and Velocity stay valid across a sample).
+  if (coil_ == CoilModel::ClosedForm)
+    command_dv_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<CoilHold>(CoilHold{i0, i0, 0.0}));
+  else
+    command_dv_ = forces_.allocateDiscreteVariable(s, Stage::Acceleration, new Value<Real>(i0));
 }
 
 void MrDamperElement::realizeAcceleration(const State& s) const {
-  const Real i = forces_.getZ(s)[current_z_];
-  const Real cmd = Value<Real>::downcast(forces_.getDiscreteVariable(s, command_dv_));
-  forces_.updZDot(s)[current_z_] = (cmd - i) / params_.tau_s;
+  const Real i = current(s);
+  forces_.updZDot(s)[current_z_] = coil_ == CoilModel::ClosedForm ? 0.0 : (command(s) - i) / params_.tau_s;
   if (params_.model == DamperModel::BoucWen) {
     const Kinematics k = kinematics(s);
     const BoucWenRates r = boucWenRates(params_.bouc_wen, i, 1e3 * (k.length - params_.ref_length_m), 1e3 * k.rate,
@@ -50,15 +55,28 @@ void MrDamperElement::startInternalState(State& s) const {
   forces_.updZ(s)[current_z_ + 2] = 0.0;
 }
 
-double MrDamperElement::current(const State& s) const { return forces_.getZ(s)[current_z_]; }
+double MrDamperElement::current(const State& s) const {
+  if (coil_ == CoilModel::State) return forces_.getZ(s)[current_z_];
+  const CoilHold& h = Value<CoilHold>::downcast(forces_.getDiscreteVariable(s, command_dv_)).get();
+  if (params_.tau_s <= 0) return h.command_a;  // no lag
+  return h.command_a + (h.start_current_a - h.command_a) * std::exp(-(s.getTime() - h.start_s) / params_.tau_s);
+}
 
 double MrDamperElement::command(const State& s) const {
+  if (coil_ == CoilModel::ClosedForm)
+    return Value<CoilHold>::downcast(forces_.getDiscreteVariable(s, command_dv_)).get().command_a;
   return Value<Real>::downcast(forces_.getDiscreteVariable(s, command_dv_));
 }
 
 void MrDamperElement::setCommand(State& s, double current_a) const {
-  Value<Real>::updDowncast(forces_.updDiscreteVariable(s, command_dv_)) =
-      std::clamp(current_a, 0.0, params_.i_max_a);
+  const double c = std::clamp(current_a, 0.0, params_.i_max_a);
+  if (coil_ == CoilModel::State) {
+    Value<Real>::updDowncast(forces_.updDiscreteVariable(s, command_dv_)) = c;
+    return;
+  }
+  // The new hold starts from the current the old one reached now.
+  const CoilHold h{c, current(s), s.getTime()};
+  Value<CoilHold>::updDowncast(forces_.updDiscreteVariable(s, command_dv_)).upd() = h;
 }
 
 MrDamperElement::Kinematics MrDamperElement::kinematics(const State& s) const {

@@ -3,24 +3,38 @@
 // Run: build/bench/mrknee_bench  (one core; reports realtime_factor).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <map>
+
 #include "biomech/knee_model.h"
 #include "biomech/run.h"
 
 using namespace mrknee;
 
 namespace {
-void runScenario(benchmark::State& st, const biomech::Scenario& s) {
-  double simulated = 0, wall = 0, realizations = 0;
+// Process CPU time: on the 2 shared cores another job's load stretches wall
+// time but not this. run() is single-threaded.
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+biomech::RunResult runScenario(benchmark::State& st, const biomech::Scenario& s) {
+  double simulated = 0, wall = 0, cpu = 0, realizations = 0;
+  biomech::RunResult last;
   for (auto _ : st) {
-    const auto r = biomech::run(s);
-    if (!r.complete) st.SkipWithError(r.failure.c_str());
-    simulated += r.simulated_s;
-    wall += r.wall_s;
-    realizations += static_cast<double>(r.realizations);
+    const double c0 = cpuSeconds();
+    last = biomech::run(s);
+    cpu += cpuSeconds() - c0;
+    if (!last.complete) st.SkipWithError(last.failure.c_str());
+    simulated += last.simulated_s;
+    wall += last.wall_s;
+    realizations += static_cast<double>(last.realizations);
   }
   st.counters["realtime_factor"] = simulated / wall;
+  st.counters["realtime_factor_cpu"] = simulated / cpu;
   st.counters["realizations_per_sim_ms"] = realizations / (simulated * 1e3);
   st.counters["us_per_realization"] = 1e6 * wall / realizations;
+  return last;
 }
 
 biomech::Scenario base() {
@@ -61,6 +75,44 @@ static void Integrator(benchmark::State& st, const char* name, double accuracy) 
   runScenario(st, s);
 }
 BENCHMARK_CAPTURE(Integrator, rk3_1e-6, "rk3", 1e-6)->Unit(benchmark::kMillisecond);
+
+// Each integrator side by side against RK-Merson at 1e-8 on the same scenario:
+// speed, realizations per simulated ms, and the largest knee deviation over the
+// run (knee_dev_deg) with the default 12-bit knee sensor and with an ideal one
+// (knee_dev_ideal_deg: without the ADC's steps the closed loop is continuous, so
+// this is the integration error alone; see tests/test_fast_integrator.cpp).
+namespace {
+double maxKneeDeviation(const biomech::RunResult& a, const biomech::RunResult& b) {
+  double d = 0;
+  for (size_t i = 0; i < std::min(a.rows.size(), b.rows.size()); ++i)
+    d = std::max(d, std::abs(a.rows[i].knee_deg - b.rows[i].knee_deg));
+  return a.rows.size() == b.rows.size() ? d : INFINITY;
+}
+const biomech::RunResult& reference(const biomech::Scenario& s) {
+  static std::map<int, biomech::RunResult> cache;  // by ADC bits
+  auto it = cache.find(s.sensor.adc_bits);
+  if (it != cache.end()) return it->second;
+  biomech::Scenario r = s;
+  r.sim.integrator = "rk-merson";
+  r.sim.accuracy = 1e-8;
+  return cache.emplace(s.sensor.adc_bits, biomech::run(r)).first->second;
+}
+}  // namespace
+static void VsReference(benchmark::State& st, const char* name, double accuracy) {
+  auto s = base();
+  s.sim.integrator = name;
+  s.sim.accuracy = accuracy;
+  const biomech::RunResult r = runScenario(st, s);
+  st.counters["knee_dev_deg"] = maxKneeDeviation(reference(s), r);
+  s.sensor.adc_bits = 0;
+  st.counters["knee_dev_ideal_deg"] = maxKneeDeviation(reference(s), biomech::run(s));
+}
+BENCHMARK_CAPTURE(VsReference, rk_merson_1e-6, "rk-merson", 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, rk3_1e-6, "rk3", 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, fixed_euler, "fixed-euler", 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, fixed_rk2, "fixed-rk2", 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, fixed_rk3, "fixed-rk3", 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, fixed_rk4, "fixed-rk4", 1e-6)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Integrator, verlet_1e-3, "verlet", 1e-3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Integrator, rk_merson_1e-3, "rk-merson", 1e-3)->Unit(benchmark::kMillisecond);
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "biomech/errors.h"
+#include "biomech/fixed_step.h"
 #include "biomech/grf_data.h"
 
 namespace mrknee::biomech {
@@ -158,7 +159,10 @@ KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observe
   actuators::DamperParams damper_params = scenario.damper;
   if (scenario.damper_force_scale != 1.0) actuators::scaleDamperForces(damper_params, scenario.damper_force_scale);
   if (scenario.controller.actuator == "ideal-torque") damper_params.enabled = false;
-  auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, damper_params);
+  // The fixed-step path takes the coil current in closed form (fixed_step.h).
+  const actuators::CoilModel coil =
+      fixedSchemeOf(scenario.sim.integrator) ? actuators::CoilModel::ClosedForm : actuators::CoilModel::State;
+  auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, damper_params, coil);
   Force::Custom(forces_, damper);
   damper_ = damper;
   if (scenario.mode != "bench") setUpWalking();
@@ -226,7 +230,9 @@ void KneeModel::setUpRig() {
   auto* sound = new SoundLegElement(forces_, body_, rig_, *path_, *terrain_);
   Force::Custom(forces_, sound);
   sound_leg_ = sound;
-  system_.addEventHandler(new SoundLegStepper(*sound));
+  auto* stepper = new SoundLegStepper(*sound);
+  system_.addEventHandler(stepper);
+  sound_leg_stepper_ = stepper;
   auto* regulator = new HipRegulatorElement(body_, rig_, *path_);
   Force::Custom(forces_, regulator);
   regulator_ = regulator;

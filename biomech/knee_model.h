@@ -44,6 +44,8 @@ class KneeModel {
   const SoundLegElement* soundLeg() const { return sound_leg_; }
   const HipRegulatorElement* regulator() const { return regulator_; }
   const WorkLedger* ledger() const { return ledger_; }
+  // The sound leg's heel strikes (a scheduled event; null unless walking whole cycles).
+  const SoundLegStepper* soundLegStepper() const { return sound_leg_stepper_; }
   const SimTK::MobilizedBody& body() const { return body_; }
   const SimTK::MobilizedBody& carrier() const { return carrier_; }
   const SimTK::Force& kneeStop() const { return knee_stop_; }
@@ -101,6 +103,7 @@ class KneeModel {
   const SoundLegElement* sound_leg_ = nullptr;    // owned by forces_
   const HipRegulatorElement* regulator_ = nullptr;  // owned by forces_
   const WorkLedger* ledger_ = nullptr;            // owned by forces_
+  const SoundLegStepper* sound_leg_stepper_ = nullptr;  // owned by system_
   const HipDriveElement* hip_drive_ = nullptr;    // owned by forces_
   SimTK::Force knee_stop_;
   SimTK::MobilizedBody thigh_;  // a pin on the bench, planar when walking

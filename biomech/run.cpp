@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "biomech/errors.h"
+#include "biomech/fixed_step.h"
 #include "biomech/knee_model.h"
 
 namespace mrknee::biomech {
@@ -245,11 +246,29 @@ RunResult run(const Scenario& input) {
   } else {
     intervals.push_back({0.0, duration});
   }
+  const std::optional<FixedScheme> fixed = fixedSchemeOf(scenario.sim.integrator);
   auto integ = makeIntegrator(scenario.sim.integrator, model.system());
   integ->setAccuracy(scenario.sim.accuracy);
   integ->setMaximumStepSize(1.0 / scenario.controller.rate_hz);
   State carried;
   for (size_t i = 0; i < intervals.size() && out.complete; ++i) {
+    if (fixed) {
+      State s = model.initialState(intervals[i].first, i ? &carried : nullptr);
+      FixedStepStats stats;
+      try {
+        integrateFixed(model, *fixed, scenario.sim.fixed_step_s, intervals[i].second, s, stats);
+      } catch (const std::exception& e) {
+        out.complete = false;
+        std::ostringstream o;
+        o << "at t = " << s.getTime() << " s: the fixed-step integration failed: " << e.what();
+        out.failure = o.str();
+      }
+      out.simulated_s += s.getTime() - intervals[i].first;
+      out.integrator_steps += stats.steps;
+      out.realizations += stats.realizations;
+      carried = s;
+      continue;
+    }
     // The PeriodicEventHandler takes its first sample, at the start, when the
     // stepper is initialised; an interval ends before the sample at its end.
     const State start = model.initialState(intervals[i].first, i ? &carried : nullptr);

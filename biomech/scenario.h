@@ -32,6 +32,9 @@ struct SimParams {
   int eval_cycles = 0;
   double accuracy = 1e-6;   // STACK.md: RK-Merson at 1e-6 met 1e-10 rad knee error
   std::string integrator = "rk-merson";
+  // The fixed-step schemes (fixed-*, biomech/fixed_step.h) split each controller
+  // period into equal sub-steps of at most this.
+  double fixed_step_s = 1e-3;
 };
 
 struct GaitParams {

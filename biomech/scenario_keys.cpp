@@ -153,8 +153,15 @@ std::vector<KeyDef> makeKeys() {
                       [](Scenario& s) -> int& { return s.sim.eval_cycles; }));
   k.push_back(real("sim.accuracy", "integrator relative accuracy", 1e-14, 1e-1, 1,
                    [](Scenario& s) -> double& { return s.sim.accuracy; }));
-  k.push_back(text("sim.integrator", "Simbody integrator", {"rk-merson", "rk3", "rk-feldberg", "verlet", "cpodes"},
+  k.push_back(text("sim.integrator",
+                   "Simbody's error-controlled integrators, or a fixed-step scheme with steps on the controller's "
+                   "samples and the coil current in closed form (fixed-euler: semi-explicit Euler; fixed-rk2/3/4)",
+                   {"rk-merson", "rk3", "rk-feldberg", "verlet", "cpodes", "fixed-euler", "fixed-rk2", "fixed-rk3",
+                    "fixed-rk4"},
                    [](Scenario& s) -> std::string& { return s.sim.integrator; }));
+  k.push_back(real("sim.fixed_step_s", "largest sub-step of the fixed-step schemes (s; each controller period is "
+                   "split into equal sub-steps of at most this)", 1e-6, 0.1, 1,
+                   [](Scenario& s) -> double& { return s.sim.fixed_step_s; }));
   k.push_back(real("sim.initial_knee_offset_deg", "the knee starts this far from its reference (deg)", -90, 90, kDeg,
                    [](Scenario& s) -> double& { return s.initial_knee_offset_rad; }));
   // gait
