@@ -75,6 +75,7 @@ static void Integrator(benchmark::State& st, const char* name, double accuracy) 
   runScenario(st, s);
 }
 BENCHMARK_CAPTURE(Integrator, rk3_1e-6, "rk3", 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Integrator, fixed_rk2, "fixed-rk2", 1e-6)->Unit(benchmark::kMillisecond);
 
 // Each integrator side by side against RK-Merson at 1e-8 on the same scenario:
 // speed, realizations per simulated ms, and the largest knee deviation over the

@@ -82,23 +82,31 @@ class Stepper {
     s.updZ() = z_;
   }
 
+  // In place on raw arrays: SimTK's Vector expressions allocate a temporary per
+  // term, a measurable share of a step this small.
   void rk(State& s, const Tableau& tb, double h) {
     const double t0 = s.getTime();
+    const int n = s.getNY();
     y0_ = s.getY();
     for (int i = 0; i < tb.stages; ++i) {
       if (i > 0) {
-        y_ = y0_;
-        for (int j = 0; j < i; ++j)
-          if (tb.a[i][j] != 0) y_ += (h * tb.a[i][j]) * k_[j];
+        Vector& y = s.updY();
+        for (int e = 0; e < n; ++e) {
+          double v = y0_[e];
+          for (int j = 0; j < i; ++j) v += h * tb.a[i][j] * k_[j][e];
+          y[e] = v;
+        }
         s.setTime(t0 + tb.c[i] * h);
-        s.updY() = y_;
       }
       evaluate(s);
       k_[i] = s.getYDot();
     }
-    y_ = y0_;
-    for (int i = 0; i < tb.stages; ++i) y_ += (h * tb.b[i]) * k_[i];
-    s.updY() = y_;
+    Vector& y = s.updY();
+    for (int e = 0; e < n; ++e) {
+      double v = y0_[e];
+      for (int i = 0; i < tb.stages; ++i) v += h * tb.b[i] * k_[i][e];
+      y[e] = v;
+    }
   }
 
   const MultibodySystem& sys_;
@@ -133,6 +141,7 @@ bool integrateFixed(const KneeModel& model, FixedScheme scheme, double max_step_
       next = ++count * period;
     }
     if (t == next_leg) {
+      stepper.prepare(s);  // the foot goes under the body's position
       bool terminate = false;
       leg->handleEvent(s, 0.0, terminate);
       next_leg = leg->getNextEventTime(s, false);
