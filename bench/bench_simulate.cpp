@@ -1,5 +1,6 @@
 // Speed of the default scenario and of its variants, to find where the time
 // goes (STACK.md baseline: about 23x real time with a 1 kHz controller).
+// VsReference/* puts every integrator side by side with RK-Merson at 1e-8.
 // Run: build/bench/mrknee_bench  (one core; reports realtime_factor).
 #include <benchmark/benchmark.h>
 
@@ -140,6 +141,34 @@ static void OneRealization(benchmark::State& st) {
   }
 }
 BENCHMARK(OneRealization)->Unit(benchmark::kMicrosecond);
+
+// One stage of the fixed-step path: new time and state, the prescribed hip,
+// the realization and the rates read back. Measured 7.2-7.6 us against
+// OneRealization's 5.5: a new q (the step's, or the prescribed hip's) costs
+// Simbody about 1.9 us more than a new time alone, so two stages a millisecond
+// cost about 15 us, a ceiling near 67x real time before any controller work.
+static void OneFixedStepStage(benchmark::State& st) {
+  const biomech::KneeModel model(base());
+  SimTK::State s = model.initialState();
+  const auto& sys = model.system();
+  sys.realize(s, SimTK::Stage::Acceleration);
+  const SimTK::Vector y0 = s.getY();
+  SimTK::Vector k;
+  double t = 0;
+  for (auto _ : st) {
+    t += 1e-6;
+    s.setTime(t);
+    s.updY() = y0;
+    sys.realize(s, SimTK::Stage::Time);
+    sys.prescribeQ(s);
+    sys.realize(s, SimTK::Stage::Position);
+    sys.prescribeU(s);
+    sys.realize(s, SimTK::Stage::Acceleration);
+    k = s.getYDot();
+    benchmark::DoNotOptimize(k[0]);
+  }
+}
+BENCHMARK(OneFixedStepStage)->Unit(benchmark::kMicrosecond);
 
 // The same for the walking model (body, socket, sound leg, contact, work ledger).
 static void OneWalkingRealization(benchmark::State& st) {
