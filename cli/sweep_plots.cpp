@@ -1,3 +1,4 @@
+#include <cmath>
 #include "cli/sweep_plots.h"
 
 #include <fmt/format.h>
@@ -83,19 +84,29 @@ std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std:
         const size_t m = std::find(columns.begin(), columns.end(), h.metric) - columns.begin();
         // Lines keyed by the other key's value, numbers in numeric order (500 before 1000).
         std::map<std::pair<double, std::string>, std::vector<std::pair<double, double>>> lines;
-        for (const auto* c : ok)
-          if (m < c->metrics.size() && c->metrics[m]) {
+        // A condition without the metric (a run that failed: a fall, a divergence)
+        // is a gap in its line, NaN to gnuplot, so no line joins across it.
+        size_t gaps = 0;
+        for (const auto& [id, row] : rows) {
+          const ConditionRecord* c = &row;
+          if (c->values.size() != keys.size()) continue;
+          const bool has = m < c->metrics.size() && c->metrics[m];
+          if (!has && (scatter || !numeric(c->values[k]))) continue;
+          gaps += has ? 0 : 1;
+          {
             const auto& v = other ? c->values[*other] : c->values[k];
             const auto label = names   ? std::make_pair(static_cast<double>(c->id), biomech::formatValue(v))
                                : other ? std::make_pair(numeric(v) ? asDouble(v) : 0.0,
                                                         keyInWords(keys[*other]) + " = " + biomech::formatValue(v))
                                      : std::make_pair(0.0, std::string(scatter ? (mode == "random" ? "each draw" : "each variant")
                                                                                 : "each condition"));
-            lines[label].emplace_back(asDouble(c->values[k]), *c->metrics[m]);
+            lines[label].emplace_back(asDouble(c->values[k]), has ? *c->metrics[m] : NAN);
           }
+        }
         PlotSpec spec;
-        spec.title = fmt::format("{} against {}\n{} sweep, {} conditions ok", metricInWords(h.metric), keyInWords(keys[k]),
-                                 mode == "random" ? "Monte Carlo" : mode, ok.size());
+        spec.title = fmt::format("{} against {}\n{} sweep, {} conditions ok{}", metricInWords(h.metric), keyInWords(keys[k]),
+                                 mode == "random" ? "Monte Carlo" : mode, ok.size(),
+                                 gaps ? fmt::format(", {} without it (failed: gaps in the lines)", gaps) : "");
         spec.xlabel = keyInWords(keys[k]);
         spec.ylabel = metricInWords(h.metric);
         spec.style = scatter ? PlotStyle::Points : PlotStyle::LinesPoints;

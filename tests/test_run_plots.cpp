@@ -234,6 +234,31 @@ TEST(PlotPalette, DistinctAndDarkEnoughOnWhite) {
   }
 }
 
+TEST(SweepPlots, AFailedConditionIsAGapInItsLineNotJoinedAcross) {
+  // Walking sweeps fall at some speeds (README): a line must not join the
+  // neighbours of a condition that has no value, as if it had one between them.
+  REQUIRE_GNUPLOT();
+  const auto& columns = cli::sweepMetricColumns();
+  const std::vector<std::string> keys{"gait.speed_mps"};
+  std::map<size_t, cli::ConditionRecord> rows;
+  for (size_t id = 0; id < 3; ++id) {
+    cli::ConditionRecord c;
+    c.id = id, c.keys = keys;
+    c.status = id == 1 ? "failed" : "ok";
+    c.values = {biomech::KeyValue(1.0 + 0.2 * static_cast<double>(id))};
+    if (id != 1) c.metrics.assign(columns.size(), std::optional<double>(5.0 + static_cast<double>(id)));
+    rows[id] = c;
+  }
+  const fs::path d = tempDir("sweepgap");
+  EXPECT_EQ(cli::writeSweepPlots(d.string(), keys, rows, "grid"), "");
+  const std::string dat = slurp(d / "swing_rms_error_deg_vs_gait.speed_mps.dat");
+  const size_t a = dat.find("1 5"), gap = dat.find("nan"), b = dat.find("1.4 7");
+  ASSERT_NE(gap, std::string::npos) << dat;
+  EXPECT_TRUE(a < gap && gap < b) << dat;
+  EXPECT_NE(slurp(d / "swing_rms_error_deg_vs_gait.speed_mps.gp").find("1 without it"), std::string::npos);
+  fs::remove_all(d);
+}
+
 TEST(SweepPlots, WordsPointsAndOnlyKeysThatVary) {
   REQUIRE_GNUPLOT();
   EXPECT_EQ(cli::keyInWords("controller.rate_hz"), "sample rate (Hz)");
