@@ -243,7 +243,9 @@ TEST(UserDefects, ReadmePointsInsideTheRepositoryForTheModel) {
   EXPECT_TRUE(has(model, "Zuo et al., Appl. Sci.")) << "docs/MODEL.md cites the seed";
   EXPECT_TRUE(has(model, "Spencer et al. (1997)"));
   EXPECT_FALSE(has(model, "../")) << "docs/MODEL.md points outside the repository";
-  if (has(readme, "docs/GAIT_RIG.md")) EXPECT_TRUE(fs::exists(src / "docs/GAIT_RIG.md"));
+  if (has(readme, "docs/GAIT_RIG.md")) {
+    EXPECT_TRUE(fs::exists(src / "docs/GAIT_RIG.md"));
+  }
 }
 
 // Asked for: a walking run's motion.mot moves the pelvis with the recorded hip, and
