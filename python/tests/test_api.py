@@ -108,3 +108,13 @@ def test_simulate_releases_the_gil():
     [t.start() for t in ts]
     [t.join() for t in ts]
     assert out[0] == one and out[1] == one
+
+
+def test_the_gain_tuning_example_runs_and_does_not_worsen_the_defaults():
+    # examples/python/tune_sosmc.py exits 1 if the tuned gains are worse than the defaults.
+    here = os.path.dirname(os.path.abspath(__file__))
+    example = os.path.join(here, "..", "..", "examples", "python", "tune_sosmc.py")
+    p = subprocess.run(["/usr/bin/python3", example, "--evals", "8"], capture_output=True, text=True,
+                       env=dict(os.environ))
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "swing RMS at the bench gait" in p.stdout and "swing RMS at 1.4 m/s" in p.stdout
