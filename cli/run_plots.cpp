@@ -151,6 +151,18 @@ std::string cyclesLabel(size_t n, const biomech::RunResult& r, const biomech::Sc
   return fmt::format("{} evaluated cycle{} of {}, t = {:.3g} to {:.3g} s", n, n == 1 ? "" : "s", s.sim.cycles, a, b);
 }
 
+// One column against gait percent: each evaluated cycle thin (blocks 2...), their
+// mean thick (block 1), as the start of a plot command's list.
+std::string cycleCurves(const std::string& dat, size_t n, int column, const std::string& what) {
+  std::string b;
+  if (n > 1)
+    for (size_t k = 0; k < n; ++k)
+      b += fmt::format("{} index {} using 1:{} with lines lt {} lw 1 {}, \\\n  ", q(dat), 2 + k, column, kSky,
+                       k ? "notitle" : "title " + q(fmt::format("{}, each evaluated cycle ({})", what, n)));
+  return b + fmt::format("{} index 1 using 1:{} with lines lt {} lw 3 title {}, \\\n  ", q(dat), column, kBlue,
+                         q(n > 1 ? fmt::format("{}, mean of the {} cycles", what, n) : what));
+}
+
 std::string knee_body(const std::string& dat, const std::vector<Cycle>& cycles, const biomech::Scenario& s,
                       const biomech::RunResult& r) {
   const size_t n = cycles.size();
@@ -158,13 +170,7 @@ std::string knee_body(const std::string& dat, const std::vector<Cycle>& cycles, 
                                                     "; " + cyclesLabel(n, r, s)));
   b += "set xlabel \"gait cycle (%, 0 = heel strike of the reference)\"\nset ylabel \"knee flexion (deg)\"\n";
   b += "set xrange [0:100]\nset xtics 10\nset key top left\nset offsets 0, 0, graph 0.22, 0\n";
-  b += "plot ";
-  if (n > 1)
-    for (size_t k = 0; k < n; ++k)
-      b += fmt::format("{} index {} using 1:2 with lines lt {} lw 1 {}, \\\n  ", q(dat), 2 + k, kSky,
-                       k ? "notitle" : "title " + q(fmt::format("knee angle, each evaluated cycle ({})", n)));
-  b += fmt::format("{} index 1 using 1:2 with lines lt {} lw 3 title {}, \\\n  ", q(dat), kBlue,
-                   q(n > 1 ? fmt::format("knee angle, mean of the {} cycles", n) : std::string("knee angle")));
+  b += "plot " + cycleCurves(dat, n, 2, "knee angle");
   b += fmt::format("{} index 1 using 1:3 with lines lt {} dt 2 lw 2 title {}\n", q(dat), kBlack,
                    q("reference (" + gaitLabel(s) + ")"));
   return b;
@@ -184,13 +190,7 @@ std::string error_body(const std::string& dat, const std::vector<Cycle>& cycles,
     b += fmt::format("$run << EOD\n14 {}\n62 {}\n77 {}\nEOD\n", m.error_at_14pct_deg, m.error_at_62pct_deg,
                      m.error_at_77pct_deg);
   }
-  b += "plot ";
-  if (n > 1)
-    for (size_t k = 0; k < n; ++k)
-      b += fmt::format("{} index {} using 1:4 with lines lt {} lw 1 {}, \\\n  ", q(dat), 2 + k, kSky,
-                       k ? "notitle" : "title " + q(fmt::format("error, each evaluated cycle ({})", n)));
-  b += fmt::format("{} index 1 using 1:4 with lines lt {} lw 3 title {}, \\\n  ", q(dat), kBlue,
-                   q(n > 1 ? fmt::format("error, mean of the {} cycles", n) : std::string("error")));
+  b += "plot " + cycleCurves(dat, n, 4, "error");
   if (r.complete)
     b += fmt::format("$run using 1:2 with points lt {} pt 5 ps 1.4 title \"this run at 14, 62 and 77 % "
                      "(metrics.json error_at_*)\", \\\n  ",
