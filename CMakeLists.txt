@@ -63,6 +63,7 @@ add_subdirectory(gaits)
 add_subdirectory(actuators)
 add_subdirectory(controllers)
 add_subdirectory(biomech)
+add_subdirectory(bound)
 add_subdirectory(viz)
 add_subdirectory(cli)
 

@@ -11,7 +11,7 @@ cd "$(dirname "$0")"
 PACKAGES=(cmake g++ make ccache pkg-config libsimbody-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
           libfmt-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev gnuplot-nox
           libosmesa6-dev libassimp-dev libpng-dev libfreetype-dev fonts-dejavu-core ffmpeg
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-scipy python3-matplotlib)
+          coinor-libipopt-dev pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-scipy python3-matplotlib)
 
 install_missing() {
   local missing=()

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "actuators/inverse.h"
+#include "actuators/law_templates.h"
 
 namespace mrknee::actuators {
 
@@ -18,9 +19,7 @@ BinghamParams seedBinghamParams() {
 }
 
 double binghamForce(const BinghamParams& p, double current_a, double v_mm_s) {
-  const double s = std::tanh(v_mm_s / p.v_smooth_mm_s);
-  return (p.fc_a_n + p.fc_b_n_per_a * current_a) * s + (p.c0_a_ns_per_mm + p.c0_b_ns_per_mm_a * current_a) * v_mm_s +
-         p.f0_n;
+  return binghamForceT(p, current_a, v_mm_s);
 }
 
 InverseResult binghamInverse(const BinghamParams& p, double force_n, double v_mm_s, double i_max_a) {

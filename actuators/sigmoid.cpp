@@ -1,4 +1,5 @@
 #include "actuators/sigmoid.h"
+#include "actuators/law_templates.h"
 
 #include <algorithm>
 #include <cmath>
@@ -82,10 +83,7 @@ SigmoidParams seedSaturatingSigmoidParams() {
   return p;
 }
 
-double sigmoidFm(const SigmoidParams& p, double current_a) {
-  if (p.fm_dependence == CurrentDependence::Linear) return p.b1_n_per_a * current_a + p.c1_n;
-  return p.sat_c1_n + p.sat_b1_n_per_a * p.i_sat_a * std::tanh(current_a / p.i_sat_a);
-}
+double sigmoidFm(const SigmoidParams& p, double current_a) { return sigmoidFmT(p, current_a); }
 
 namespace {
 double law(double fm, double a, double k, double c0, double f0, double x, double v) {
@@ -96,8 +94,7 @@ double law(double fm, double a, double k, double c0, double f0, double x, double
 }  // namespace
 
 double sigmoidForce(const SigmoidParams& p, double current_a, double x_mm, double v_mm_s) {
-  return law(sigmoidFm(p, current_a), p.a_s_per_mm, p.k_per_s, p.c0_ns_per_mm,
-             p.b2_n_per_a * current_a + p.c2_n, x_mm, v_mm_s);
+  return sigmoidForceT(p, current_a, x_mm, v_mm_s);
 }
 
 double sigmoidForceRow(const Table4Row& r, double x_mm, double v_mm_s) {

@@ -108,7 +108,7 @@ std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const
   throw InputError("key controller.type: unknown controller " + c.type);
 }
 
-KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observer)
+KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observer, const controllers::ControlLaw* law)
     : scenario_(resolveDefaults(input)),  // idempotent on a resolved scenario
       reference_(std::make_unique<gaits::GaitReference>(resolveGait(scenario_).curves, scenario_.gait.cycle_s)),
       bpnn_(scenario_.controller.inverse == "bpnn" ? makeBpnn(scenario_) : nullptr),
@@ -178,7 +178,7 @@ KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observe
     port_ = std::make_unique<DamperPort>(*damper_);
 
   controllers::SampledControllerParts parts{1.0 / scenario.controller.rate_hz,
-                                            law_.get(),
+                                            law ? law : law_.get(),
                                             scenario.sensor,
                                             reference_.get(),
                                             [this](State& s) { return thighTruth(s); },

@@ -25,7 +25,9 @@ namespace mrknee::biomech {
 class KneeModel {
  public:
   // observer (may be null) is told of every controller sample.
-  explicit KneeModel(const Scenario& scenario, controllers::SampleObserver* observer = nullptr);
+  // law: when given, replaces the scenario's control law (kept by the caller; the bound's replay).
+  explicit KneeModel(const Scenario& scenario, controllers::SampleObserver* observer = nullptr,
+                     const controllers::ControlLaw* law = nullptr);
   KneeModel(const KneeModel&) = delete;
   KneeModel& operator=(const KneeModel&) = delete;
 

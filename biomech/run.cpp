@@ -220,7 +220,9 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Multib
 
 }  // namespace
 
-RunResult run(const Scenario& input) {
+RunResult run(const Scenario& input) { return run(input, nullptr); }
+
+RunResult run(const Scenario& input, const controllers::ControlLaw* law) {
   validate(input);
   const Scenario scenario = resolveDefaults(input);
   RunResult out;
@@ -228,7 +230,7 @@ RunResult run(const Scenario& input) {
   out.rows.reserve(static_cast<size_t>(duration * scenario.controller.rate_hz) + 2);
   if (scenario.mode == "walk") out.walk_rows.reserve(out.rows.capacity());
   Recorder recorder(scenario, out);
-  KneeModel model(scenario, &recorder);
+  KneeModel model(scenario, &recorder, law);
   recorder.attach(&model);
   if (model.bpnn()) out.bpnn = model.bpnn()->report();
 

@@ -137,6 +137,8 @@ struct RunResult {
 // Runs the scenario (validated first). A failing simulation comes back with
 // complete = false and the rows up to the failure; bad input throws InputError.
 RunResult run(const Scenario& scenario);
+// The same with `law` in place of the scenario's control law (an open-loop schedule).
+RunResult run(const Scenario& scenario, const controllers::ControlLaw* law);
 
 Metrics computeMetrics(const Scenario& scenario, const std::vector<SampleRow>& rows);
 // The strides of a whole-cycle walking run (scenario resolved).

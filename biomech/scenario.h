@@ -180,6 +180,24 @@ struct RenderPart {
 inline constexpr std::array<const char*, 8> kRenderParts{"thigh", "knee_link", "shell", "damper_body",
                                                          "rod",   "pylon",     "foot",  "terrain"};
 
+// `mrknee bound` (bound/bound.h): the best tracking any command schedule could
+// reach on this plant. The cost is sum_k w_k e_k^2 dt (deg^2 s) over the
+// evaluated cycles, w = 1 in swing and stance_weight in stance, plus
+// current_change_weight sum_k (c_{k+1} - c_k)^2 over the whole horizon.
+struct BoundParams {
+  double stance_weight = 1.0;   // 0: swing alone
+  // Small: a 2 A step costs 4e-4 deg^2 s, against about 10 deg^2 s of tracking
+  // cost; it only settles commands the tracking does not care about.
+  double current_change_weight = 1e-4;  // deg^2 s / A^2 (ideal torque: per (N m)^2)
+  double segment_s = 0.1;       // multiple-shooting segment; >= the horizon is single shooting
+  int substeps = 4;             // RK4 steps per controller sample in the optimiser's plant
+  int starts = 4;               // the best controller's schedule, 0 A, Imax/2, then random schedules
+  int max_iterations = 200;     // per start
+  double tolerance = 1e-6;      // IPOPT's tol
+  long long seed = 1;           // of the random starts
+  double torque_limit_nm = 1000;  // controller.actuator ideal-torque: |torque| bound (unconstrained in effect)
+};
+
 struct Scenario {
   std::string name = "seed-bench";
   // bench: hip fixed in space (the seed's test); walk: whole strides over the
@@ -211,6 +229,7 @@ struct Scenario {
   TerrainParams terrain;
   ContactParams contact;
   double initial_knee_offset_rad = 0.0;  // the knee starts this far from its reference
+  BoundParams bound;
   std::array<RenderPart, kRenderParts.size()> render;
 };
 

@@ -541,6 +541,26 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.disturbance.duration_s; }));
   k.push_back(real("disturbance.frequency_hz", "sine frequency (Hz)", 0, 1e4, 1,
                    [](Scenario& s) -> double& { return s.disturbance.frequency_hz; }));
+  // the passivity bound (mrknee bound)
+  k.push_back(real("bound.stance_weight", "weight of stance samples in the bound's cost (swing: 1; 0 = swing alone)", 0, 1e6, 1,
+                   [](Scenario& s) -> double& { return s.bound.stance_weight; }));
+  k.push_back(real("bound.current_change_weight",
+                   "weight of the squared command changes in the bound's cost (deg^2 s per A^2; ideal torque: per N^2 m^2)",
+                   0, 1e6, 1, [](Scenario& s) -> double& { return s.bound.current_change_weight; }));
+  k.push_back(real("bound.segment_s", "multiple-shooting segment (s); the horizon or more: single shooting", 1e-3, 1e4, 1,
+                   [](Scenario& s) -> double& { return s.bound.segment_s; }));
+  k.push_back(integer("bound.substeps", "RK4 steps per controller sample in the bound's plant", 1, 64,
+                      [](Scenario& s) -> int& { return s.bound.substeps; }));
+  k.push_back(integer("bound.starts", "optimiser starts: the best controller's schedule, 0 A, Imax/2, then random", 1, 50,
+                      [](Scenario& s) -> int& { return s.bound.starts; }));
+  k.push_back(integer("bound.max_iterations", "IPOPT iterations per start", 1, 100000,
+                      [](Scenario& s) -> int& { return s.bound.max_iterations; }));
+  k.push_back(real("bound.tolerance", "IPOPT's convergence tolerance", 1e-12, 1, 1,
+                   [](Scenario& s) -> double& { return s.bound.tolerance; }));
+  k.push_back(integer64("bound.seed", "seed of the random starts", 0, 1e15,
+                        [](Scenario& s) -> long long& { return s.bound.seed; }));
+  k.push_back(real("bound.torque_limit_nm", "controller.actuator ideal-torque: bound on |torque| (N m)", 1e-6, 1e6, 1,
+                   [](Scenario& s) -> double& { return s.bound.torque_limit_nm; }));
   addRenderKeys(k);
   return k;
 }

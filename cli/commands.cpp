@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "biomech/biomech.h"
+#include "cli/bound_command.h"
 #include "cli/compare.h"
 #include "cli/damper_command.h"
 #include "cli/gait_command.h"
@@ -113,6 +114,8 @@ int run(int argc, char** argv) {
   addDamperCommand(app, damper_action);
   std::function<int()> render_action;
   addRenderCommand(app, render_action);
+  std::function<int()> bound_action;
+  addBoundCommand(app, bound_action);
 
   auto* sweep = app.add_subcommand("sweep", "run a grid, list or Monte Carlo of scenario variations (README: Sweeps)");
   sweep->add_option("sweep", swp.sweep_file, "sweep YAML file")->required()->check(CLI::ExistingFile);
@@ -167,6 +170,7 @@ int run(int argc, char** argv) {
   if (geometry_action) return geometry_action();
   if (damper_action) return damper_action();
   if (render_action) return render_action();
+  if (bound_action) return bound_action();
   if (merge->parsed()) return mergeCommand(mrg);
   if (gait_list->parsed()) return gaitListCommand();
   if (gait_show->parsed()) return gaitShowCommand(gshow);

@@ -268,7 +268,8 @@ std::string runJson(const biomech::RunResult& r, const std::string& start_time_u
 }
 
 void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const biomech::RunResult& r,
-                       const std::string& start_time_utc, bool overwrite, bool plots) {
+                       const std::string& start_time_utc, bool overwrite, bool plots,
+                       const std::vector<std::pair<std::string, std::string>>& extra_files) {
   // The files go to a hidden sibling first and the directory is renamed into
   // place: a killed run leaves the old directory or the new one, never a mix.
   const fs::path d = fs::path(dir).lexically_normal();
@@ -284,6 +285,7 @@ void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const
   if (!r.walk_rows.empty()) writeFileAtomically((tmp / "loads.sto").string(), loadsSto(r));
   writeFileAtomically((tmp / "metrics.json").string(), metricsJson(s, r));
   writeFileAtomically((tmp / "run.json").string(), runJson(r, start_time_utc));
+  for (const auto& [name, content] : extra_files) writeFileAtomically((tmp / name).string(), content);
   if (plots && runPlotsEnabled())
     if (std::string w = writeRunPlots((tmp / "plots").string(), s, r); !w.empty()) {
       // Name the files where they will be, not in the hidden sibling.

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "biomech/run.h"
 
@@ -22,8 +24,10 @@ std::string runJson(const biomech::RunResult& r, const std::string& start_time_u
 // is set; otherwise std::runtime_error and nothing changes. With plots (and
 // runPlotsEnabled()), dir/plots/ holds the run's pictures (cli/run_plots.h); a
 // plot that cannot be made is a warning on stderr, never an error.
+// extra_files: further files of the directory (name, content), written with the rest.
 void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const biomech::RunResult& r,
-                       const std::string& start_time_utc, bool overwrite = false, bool plots = true);
+                       const std::string& start_time_utc, bool overwrite = false, bool plots = true,
+                       const std::vector<std::pair<std::string, std::string>>& extra_files = {});
 // The time now, ISO 8601 UTC (run.json's start time).
 std::string utcNow();
 // base, or base-2, base-3, ...: the first that does not exist (default run directories).

@@ -1,5 +1,6 @@
 #include "controllers/laws.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "actuators/bpnn.h"
@@ -19,6 +20,17 @@ ShankDynamicsTerms shankTerms(const NominalModel& m, double theta1, double theta
 ControlOutput ConstantCurrentLaw::compute(const Measurement&, LawMemory&) const {
   ControlOutput out;
   out.current_cmd_a = current_a_;
+  return out;
+}
+
+ControlOutput ScheduleLaw::compute(const Measurement& m, LawMemory&) const {
+  ControlOutput out;
+  if (commands_.empty()) return out;
+  const long k = std::clamp(std::lround(m.t_s / period_s_), 0L, static_cast<long>(commands_.size()) - 1);
+  if (torque_)
+    out.desired_torque_nm = commands_[k];
+  else
+    out.current_cmd_a = commands_[k];
   return out;
 }
 

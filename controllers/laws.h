@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "actuators/damper_element.h"
 #include "geometry/geometry.h"
@@ -100,6 +101,21 @@ class ConstantCurrentLaw : public ControlLaw {
 
  private:
   double current_a_;
+};
+
+// An open-loop schedule: the command held at sample k is commands[k] (sample k
+// at t = k period; past the end, the last). A current, or with `torque` the
+// ideal actuator's torque. The passivity bound replays its optimum with it.
+class ScheduleLaw : public ControlLaw {
+ public:
+  ScheduleLaw(std::vector<double> commands, double period_s, bool torque)
+      : commands_(std::move(commands)), period_s_(period_s), torque_(torque) {}
+  ControlOutput compute(const Measurement& m, LawMemory&) const override;
+
+ private:
+  std::vector<double> commands_;
+  double period_s_;
+  bool torque_;
 };
 
 // A law that wants a knee torque; the current follows from the inverse.

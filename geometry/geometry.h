@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 
 namespace mrknee::geometry {
 
@@ -40,6 +41,22 @@ struct DamperKinematics {
 };
 
 DamperKinematics damperKinematics(const Stations& s, double phi_rad);
+
+// The same as a template of the scalar type (the bound differentiates it): D in
+// the thigh frame, where the shank frame is the thigh frame rotated by -phi;
+// l = |BD| and dl/dphi = BD . dD/dphi / l. No check of l > 0 (damperKinematics does it).
+template <class T>
+void damperLengthAndArm(const Stations& s, const T& phi_rad, T& length_m, T& moment_arm_m) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T c = cos(phi_rad), sn = sin(phi_rad);
+  const T dx = c * s.d_shank.x() + sn * s.d_shank.y(), dy = -sn * s.d_shank.x() + c * s.d_shank.y();
+  const T ddx = -sn * s.d_shank.x() + c * s.d_shank.y(), ddy = -c * s.d_shank.x() - sn * s.d_shank.y();
+  const T bx = dx - s.b_thigh.x(), by = dy - s.b_thigh.y();
+  length_m = sqrt(bx * bx + by * by);
+  moment_arm_m = (bx * ddx + by * ddy) / length_m;
+}
 
 // The law of cosines (seed eq. 3 with psi = phi + psi0) and d = lCD lCB sin(psi)/l
 // (seed eq. 11 with lCD lCB in place of its l1 l2), for checking the general form.
