@@ -1,0 +1,169 @@
+#include "cli/bound_command.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "api/mrknee.h"
+#include "biomech/errors.h"
+#include "cli/outputs.h"
+#include "cli/scenario_yaml.h"
+
+namespace mrknee::cli {
+
+namespace {
+
+struct BoundOptions {
+  std::string scenario_file;
+  std::vector<std::string> sets;
+  std::string out_dir;
+  bool force = false, quiet = false;
+};
+
+const char* kStatement =
+    "A local optimum of the command schedule, with a perfect model and perfect preview, on the bench: no "
+    "controller on this damper and geometry can beat it under this cost unless a better local optimum exists "
+    "(the best of the starts listed; the spread of their results shows how local it is).";
+
+nlohmann::json metricsOf(const biomech::Metrics& m) {
+  return {{"rms_error_deg", m.rms_error_deg},
+          {"max_pos_error_deg", m.max_pos_error_deg},
+          {"max_neg_error_deg", m.max_neg_error_deg},
+          {"swing_rms_error_deg", m.swing_rms_error_deg},
+          {"swing_max_pos_error_deg", m.swing_max_pos_error_deg},
+          {"swing_max_neg_error_deg", m.swing_max_neg_error_deg}};
+}
+
+int boundCommand(const BoundOptions& o) {
+  bound::BoundResult b;
+  std::string dir;
+  try {
+    biomech::Scenario s = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
+    for (const auto& set : o.sets) applySet(s, set);
+    const api::PreparedScenario prepared = api::prepareScenario(s, o.scenario_file);
+    for (const auto& w : prepared.warnings) std::cerr << "mrknee: warning: " << w << "\n";
+    dir = o.out_dir.empty() ? freshRunDirectory("runs/bound-" + prepared.scenario.name) : o.out_dir;
+    if (!o.out_dir.empty() && !o.force && std::filesystem::exists(dir))
+      throw InputError("--out " + dir + ": exists; nothing was overwritten (use --force to replace it)");
+    const std::string start = utcNow();
+    b = bound::computeBound(prepared.scenario, [&](const std::string& line) {
+      if (!o.quiet) std::cerr << "mrknee bound: " << line << "\n";
+    });
+    writeRunDirectory(dir, b.scenario, b.replay, start, o.force, true, {{"bound.json", boundJson(b)}});
+  } catch (const InputError& e) {
+    std::cerr << "mrknee: " << locateKeyError(o.scenario_file, e.what()) << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "mrknee: " << (o.scenario_file.empty() ? "scenario" : o.scenario_file) << ": " << e.what() << "\n";
+    return 2;
+  }
+  if (!b.replay.complete) {
+    std::cerr << "mrknee: the bound's schedule failed in the Simbody replay " << b.replay.failure << "\n";
+    return 3;
+  }
+  if (!o.quiet) std::cout << boundTable(b) << "  files in " << dir << "\n";
+  return 0;
+}
+
+}  // namespace
+
+double efficiency(double bound_cost, double controller_cost) {
+  if (!std::isfinite(controller_cost) || controller_cost <= 0) return 0;
+  return bound_cost / controller_cost;
+}
+
+std::string boundJson(const bound::BoundResult& b) {
+  nlohmann::json starts = nlohmann::json::array();
+  for (const auto& st : b.starts)
+    starts.push_back({{"start", st.name},
+                      {"start_cost_deg2_s", st.start_cost},
+                      {"cost_deg2_s", st.solve.cost},
+                      {"nlp_cost_deg2_s", st.solve.nlp_cost},
+                      {"iterations", st.solve.iterations},
+                      {"constraint_violation", st.solve.constraint_violation},
+                      {"status", st.solve.status},
+                      {"seconds", st.solve.seconds}});
+  nlohmann::json controllers = nlohmann::json::array();
+  for (const auto& c : b.controllers) {
+    nlohmann::json j{{"controller", c.type}, {"complete", c.run.complete}};
+    j["cost_deg2_s"] = std::isfinite(c.cost) ? nlohmann::json(c.cost) : nlohmann::json(nullptr);
+    j["efficiency"] = efficiency(b.replay_cost, c.cost);
+    if (c.run.complete) j["metrics"] = metricsOf(c.run.metrics);
+    controllers.push_back(j);
+  }
+  double spread = 0;
+  for (const auto& st : b.starts) spread = std::max(spread, st.solve.cost - b.cost);
+  const nlohmann::json j{
+      {"statement", kStatement},
+      {"cost", "sum over the evaluated samples of w e^2 dt (deg^2 s; w = 1 in swing, bound.stance_weight in stance) "
+               "+ bound.current_change_weight * sum (c[k+1] - c[k])^2"},
+      {"bound",
+       {{"cost_deg2_s", b.replay_cost},
+        {"optimiser_cost_deg2_s", b.cost},
+        {"metrics", metricsOf(b.replay.metrics)},
+        {"replay_max_deviation_deg", b.replay_max_deviation_deg}}},
+      {"optimiser",
+       {{"solver", "IPOPT (interior point), limited-memory quasi-Newton Hessian"},
+        {"method", b.segments > 1 ? "multiple shooting" : "single shooting"},
+        {"segments", b.segments},
+        {"variables", b.variables},
+        {"constraints", b.constraints},
+        {"rk4_substeps_per_sample", b.scenario.bound.substeps},
+        {"starts", starts},
+        {"worst_start_above_best_deg2_s", spread},
+        {"gradient_check",
+         {{"components", b.gradient.components},
+          {"max_abs_error", b.gradient.max_abs_error},
+          {"max_rel_error", b.gradient.max_rel_error}}},
+        {"seconds", b.seconds}}},
+      {"controllers", controllers}};
+  return j.dump(2) + "\n";
+}
+
+std::string boundTable(const bound::BoundResult& b) {
+  const biomech::Scenario& s = b.scenario;
+  std::string out = fmt::format("{} | passivity bound over the last {} of {} cycles | {} at {:g} Hz, Imax {:g} A\n",
+                                s.name, s.sim.eval_cycles, s.sim.cycles,
+                                s.controller.actuator == "ideal-torque" ? "ideal torque" : "MR damper",
+                                s.controller.rate_hz, s.damper.i_max_a);
+  out += fmt::format("  {:<10} {:>12} {:>10} {:>9} {:>9} {:>15} {:>15}\n", "", "cost deg^2 s", "efficiency", "RMS deg",
+                     "swing RMS", "max +/- deg", "swing max +/-");
+  auto row = [&](const std::string& name, double cost, double eff, const biomech::Metrics& m) {
+    out += fmt::format("  {:<10} {:>12.4f} {:>10.3f} {:>9.2f} {:>9.2f} {:>15} {:>15}\n", name, cost, eff,
+                       m.rms_error_deg, m.swing_rms_error_deg,
+                       fmt::format("{:+.2f}/{:+.2f}", m.max_pos_error_deg, m.max_neg_error_deg),
+                       fmt::format("{:+.2f}/{:+.2f}", m.swing_max_pos_error_deg, m.swing_max_neg_error_deg));
+  };
+  row("bound", b.replay_cost, 1.0, b.replay.metrics);
+  for (const auto& c : b.controllers) {
+    if (c.run.complete)
+      row(c.type, c.cost, efficiency(b.replay_cost, c.cost), c.run.metrics);
+    else
+      out += fmt::format("  {:<10} failed: {}\n", c.type, c.run.failure);
+  }
+  out += fmt::format("  optimiser: IPOPT, {} ({} segments), {} starts:", b.segments > 1 ? "multiple shooting" : "single shooting",
+                     b.segments, b.starts.size());
+  for (const auto& st : b.starts) out += fmt::format(" {} {:.4f};", st.name, st.solve.cost);
+  out += fmt::format("\n  a local optimum (best of the starts); replay through Simbody within {:.4f} deg; gradient check "
+                     "max rel. error {:.1e}; {:.1f} s\n",
+                     b.replay_max_deviation_deg, b.gradient.max_rel_error, b.seconds);
+  return out;
+}
+
+void addBoundCommand(CLI::App& app, std::function<int()>& action) {
+  auto o = std::make_shared<BoundOptions>();
+  auto* c = app.add_subcommand("bound", "the passivity bound: the best tracking any command schedule reaches on this "
+                                        "damper and geometry (README: The passivity bound)");
+  c->add_option("scenario", o->scenario_file, "scenario YAML file (bench mode)")->check(CLI::ExistingFile);
+  c->add_option("--set", o->sets, "override a key: --set damper.i_max_a=1 (repeatable)");
+  c->add_option("--out", o->out_dir, "run directory (default runs/bound-<scenario name>, numbered if it exists)");
+  c->add_flag("--force", o->force, "replace an existing --out directory");
+  c->add_flag("--quiet", o->quiet, "print nothing on success");
+  c->callback([o, &action] { action = [o] { return boundCommand(*o); }; });
+}
+
+}  // namespace mrknee::cli

@@ -1,0 +1,29 @@
+// `mrknee bound [SCENARIO.yaml] [--set ...] [--out DIR]`: the passivity bound of
+// a bench scenario (bound/bound.h), written as a run directory (the optimal
+// schedule replayed through the Simbody plant: timeseries.csv, metrics.json,
+// plots/) plus bound.json, the optimiser's report and every controller's cost
+// and efficiency against the bound.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bound/bound.h"
+
+namespace CLI {
+class App;
+}
+
+namespace mrknee::cli {
+
+void addBoundCommand(CLI::App& app, std::function<int()>& action);
+
+// bound.json: the bound, the optimiser's report, each controller's cost and efficiency.
+std::string boundJson(const bound::BoundResult& b);
+// The table `mrknee bound` prints.
+std::string boundTable(const bound::BoundResult& b);
+// A controller's efficiency: the bound's cost over its own (1 = as good as any schedule can be).
+double efficiency(double bound_cost, double controller_cost);
+
+}  // namespace mrknee::cli
