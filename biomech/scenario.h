@@ -189,10 +189,16 @@ struct BoundParams {
   // Small: a 2 A step costs 4e-4 deg^2 s, against about 10 deg^2 s of tracking
   // cost; it only settles commands the tracking does not care about.
   double current_change_weight = 1e-4;  // deg^2 s / A^2 (ideal torque: per (N m)^2)
-  double segment_s = 0.1;       // multiple-shooting segment; >= the horizon is single shooting
-  int substeps = 4;             // RK4 steps per controller sample in the optimiser's plant
+  // Multiple-shooting segment; >= the horizon is single shooting. On the default
+  // bench, 50 ms segments reached a better optimum (20.4 deg^2 s) from more
+  // starts than 0.1 s or single shooting did (25.2).
+  double segment_s = 0.05;
+  // RK4 steps per controller sample in the optimiser's plant: at 2 the Simbody
+  // replay of the default bound stays within 1e-4 deg of the optimiser's trajectory.
+  int substeps = 2;
   int starts = 4;               // the best controller's schedule, 0 A, Imax/2, then random schedules
-  int max_iterations = 200;     // per start
+  // Per start. The cost changes by 0.2 % from 200 to 400 iterations on the default bench.
+  int max_iterations = 150;
   double tolerance = 1e-6;      // IPOPT's tol
   long long seed = 1;           // of the random starts
   double torque_limit_nm = 1000;  // controller.actuator ideal-torque: |torque| bound (unconstrained in effect)

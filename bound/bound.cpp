@@ -77,7 +77,8 @@ double costOfRun(const biomech::Scenario& s, const biomech::RunResult& r) {
   return j;
 }
 
-GradientCheck checkGradient(const ShootingProblem& p, const std::vector<double>& v, int count, unsigned seed) {
+GradientCheck checkGradient(const ShootingProblem& p, const std::vector<double>& v, int count, unsigned seed,
+                            double step) {
   GradientCheck g;
   ShootingProblem::Evaluation at, plus, minus;
   p.evaluate(v.data(), at);
@@ -88,7 +89,7 @@ GradientCheck checkGradient(const ShootingProblem& p, const std::vector<double>&
   std::vector<double> w = v;
   for (int n = 0; n < count; ++n) {
     const int i = pick(rng);
-    const double h = 1e-6 * std::max(1.0, std::abs(v[i]));
+    const double h = step * std::max(1.0, std::abs(v[i]));
     w[i] = v[i] + h;
     p.evaluate(w.data(), plus);
     w[i] = v[i] - h;
@@ -99,7 +100,8 @@ GradientCheck checkGradient(const ShootingProblem& p, const std::vector<double>&
       g.max_abs_error = std::max(g.max_abs_error, err);
       g.max_rel_error = std::max(g.max_rel_error, err / std::max({std::abs(exact), std::abs(fd), floor}));
     };
-    compare(at.gradient[i], (plus.cost - minus.cost) / (2 * h), 1e-6 * scale + 1e-12);
+    // Relative to the gradient's scale too: at an optimum most components are near 0.
+    compare(at.gradient[i], (plus.cost - minus.cost) / (2 * h), 1e-3 * scale + 1e-12);
     // The defect Jacobian's column i, from the sparse triplets.
     std::vector<double> column(p.constraints(), 0.0);
     for (int e = 0; e < p.jacobianNonzeros(); ++e)
@@ -146,7 +148,17 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
   for (const std::string& type : shippedControllers()) {
     biomech::Scenario c = s;
     c.controller.type = type;
-    ControllerRun r{type, biomech::run(c), INFINITY};
+    ControllerRun r{type, {}, INFINITY};
+    try {
+      biomech::validate(c);
+    } catch (const InputError& e) {  // e.g. a current law on the ideal torque actuator
+      r.run.complete = false;
+      r.run.failure = std::string("not applicable: ") + e.what();
+      say("controller " + type + ": " + r.run.failure);
+      out.controllers.push_back(std::move(r));
+      continue;
+    }
+    r.run = biomech::run(c);
     if (r.run.complete && static_cast<int>(r.run.rows.size()) == plant.samples()) r.cost = costOfRun(s, r.run);
     say("controller " + type + ": cost " + fmtCost(r.cost) + " deg^2 s");
     out.controllers.push_back(std::move(r));

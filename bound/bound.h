@@ -74,7 +74,8 @@ BoundResult computeBound(const biomech::Scenario& resolved, const BoundProgress&
 // Central differences of the objective and the defects at v, for `count`
 // random components (seeded); exact against difference, the worst of them.
 class ShootingProblem;
-GradientCheck checkGradient(const ShootingProblem& problem, const std::vector<double>& v, int count, unsigned seed);
+GradientCheck checkGradient(const ShootingProblem& problem, const std::vector<double>& v, int count, unsigned seed,
+                            double step = 1e-4);
 
 // The controllers `compare` and the bound rank (the shipped laws).
 const std::vector<std::string>& shippedControllers();

@@ -118,9 +118,15 @@ SolveReport solveWithIpopt(const ShootingProblem& problem, const std::vector<dou
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetIntegerValue("max_iter", o.max_iterations);
   app->Options()->SetNumericValue("tol", o.tolerance);
+  // Stop when progress stalls at 100 x the tolerance rather than spending the iteration limit.
+  app->Options()->SetNumericValue("acceptable_tol", 100 * o.tolerance);
+  app->Options()->SetIntegerValue("acceptable_iter", 10);
   app->Options()->SetIntegerValue("print_level", o.print_level);
   app->Options()->SetStringValue("sb", "yes");  // no banner
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  // A longer quasi-Newton memory than IPOPT's 6 pairs: the schedule's thousands of
+  // variables are coupled along the whole cycle (fewer iterations measured at 30).
+  app->Options()->SetIntegerValue("limited_memory_max_history", 30);
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("IPOPT failed to initialise");
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
   SolveReport r;

@@ -106,6 +106,7 @@ int run(int argc, char** argv) {
   compare->add_option("--jobs", cmp.jobs, "parallel runs (default 1)")->check(CLI::PositiveNumber);
   compare->add_flag("--quiet", cmp.quiet, "print nothing on success");
   compare->add_flag("--force", cmp.force, "replace an existing --out directory");
+  compare->add_flag("--bound", cmp.bound, "add the passivity bound's row and an efficiency column (mrknee bound)");
 
   SweepOptions swp;
   std::function<int()> geometry_action;

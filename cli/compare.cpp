@@ -8,6 +8,8 @@
 #include <thread>
 
 #include "biomech/errors.h"
+#include "bound/bound.h"
+#include "cli/bound_command.h"
 #include "cli/outputs.h"
 #include "cli/run_plots.h"
 #include "cli/scenario_yaml.h"
@@ -40,11 +42,12 @@ const Column kColumns[] = {
 std::string compareCsv(const std::vector<CompareRow>& rows) {
   std::string s = "controller,status";
   for (const auto& c : kColumns) s += std::string(",") + c.name;
-  s += "\n";
+  s += ",bound_cost_deg2_s,efficiency\n";
+  auto number = [](double v) { return std::isfinite(v) ? fmt::format(",{:.6g}", v) : std::string(","); };
   for (const auto& r : rows) {
     s += r.controller + (r.result.complete ? ",ok" : ",failed");
     for (const auto& c : kColumns) s += r.result.complete ? fmt::format(",{:.6g}", c.get(r.result.metrics)) : ",";
-    s += "\n";
+    s += number(r.cost_deg2_s) + number(r.efficiency) + "\n";
   }
   return s;
 }
@@ -53,8 +56,11 @@ std::string compareTable(const std::vector<CompareRow>& rows) {
   std::string s = fmt::format("{:<9} {:>7} {:>7} {:>6} | {:>7} {:>7} {:>6} | {:>6} {:>6} {:>6} | {:>5} {:>6} {:>7} {:>7}\n",
                               "", "max+", "max-", "rms", "sw.max+", "sw.max-", "sw.rms", "@14%", "@62%", "@77%", "sat",
                               "E/cyc", "TV(I)", "TV(tau)");
-  s += fmt::format("{:<9} {:>22} | {:>22} | {:>20} | {:>5} {:>6} {:>7} {:>7}\n", "", "whole cycle (deg)", "swing (deg)",
+  const bool bound = !rows.empty() && std::isfinite(rows.front().efficiency);
+  if (bound) s.insert(s.size() - 1, fmt::format(" | {:>8} {:>5}", "cost", "eff."));
+  s += fmt::format("{:<9} {:>22} | {:>22} | {:>20} | {:>5} {:>6} {:>7} {:>7}", "", "whole cycle (deg)", "swing (deg)",
                    "checkpoints (deg)", "frac", "J", "A/cyc", "Nm/cyc");
+  s += bound ? fmt::format(" | {:>8} {:>5}\n", "deg^2 s", "") : "\n";
   for (const auto& r : rows) {
     if (!r.result.complete) {
       s += fmt::format("{:<9} failed: {}\n", r.controller, r.result.failure);
@@ -67,7 +73,11 @@ std::string compareTable(const std::vector<CompareRow>& rows) {
                      m.swing_max_neg_error_deg, m.swing_rms_error_deg, m.error_at_14pct_deg, m.error_at_62pct_deg,
                      m.error_at_77pct_deg, m.saturated_fraction, m.electrical_energy_per_cycle_j,
                      m.current_cmd_tv_per_cycle_a, m.desired_torque_tv_per_cycle_nm);
+    if (bound) s.insert(s.size() - 1, fmt::format(" | {:>8.3f} {:>5.3f}", r.cost_deg2_s, r.efficiency));
   }
+  if (bound)
+    s += "efficiency: the bound's cost over the controller's (1 = the best any schedule reaches; bound.json has "
+         "the optimiser's report)\n";
   s += fmt::format("{:<9} {:>+7.2f} {:>+7.2f} {:>6} | (Zuo et al. 2021, Fig. 21: +9.4 at 62 %, -4.7 at 14 %, -3.8 at 77 %)\n",
                    "seed", 9.4, -4.7, "-");
   return s;
@@ -103,7 +113,30 @@ int compareCommand(const CompareOptions& o) {
   worker();
   for (auto& t : pool) t.join();
 
+  // The bound: its row first, and every controller's cost and efficiency against it.
+  std::vector<std::string> names = o.controllers;
+  std::string bound_json;
+  if (o.bound) {
+    try {
+      biomech::Scenario b = scenarios.empty() ? biomech::Scenario{} : scenarios.front();
+      const bound::BoundResult res = bound::computeBound(b, [&](const std::string& line) {
+        if (!o.quiet) std::cerr << "mrknee bound: " << line << "\n";
+      });
+      for (CompareRow& r : rows) {
+        r.cost_deg2_s = r.result.complete ? bound::costOfRun(res.scenario, r.result) : NAN;
+        r.efficiency = efficiency(res.replay_cost, r.cost_deg2_s);
+      }
+      rows.insert(rows.begin(), CompareRow{"bound", res.replay, res.replay_cost, 1.0});
+      scenarios.insert(scenarios.begin(), res.scenario);
+      names.insert(names.begin(), "bound");
+      bound_json = boundJson(res);
+    } catch (const InputError& e) {
+      std::cerr << "mrknee: --bound: " << e.what() << "\n";
+      return 2;
+    }
+  }
   std::filesystem::create_directories(dir);
+  if (!bound_json.empty()) writeFileAtomically((std::filesystem::path(dir) / "bound.json").string(), bound_json);
   for (size_t i = 0; i < rows.size(); ++i)
     writeRunDirectory((std::filesystem::path(dir) / rows[i].controller).string(), scenarios[i], rows[i].result, "",
                       o.force);
@@ -111,7 +144,7 @@ int compareCommand(const CompareOptions& o) {
   if (runPlotsEnabled()) {
     std::vector<const biomech::RunResult*> results;
     for (const auto& r : rows) results.push_back(&r.result);
-    if (const std::string w = writeComparePlots((std::filesystem::path(dir) / "plots").string(), o.controllers,
+    if (const std::string w = writeComparePlots((std::filesystem::path(dir) / "plots").string(), names,
                                                 scenarios, results);
         !w.empty())
       std::cerr << "mrknee: warning: " << dir << "/plots: " << w << "\n";

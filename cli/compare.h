@@ -2,6 +2,7 @@
 // (same plant, sensors and damper), as one table.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -17,11 +18,15 @@ struct CompareOptions {
   int jobs = 1;
   bool force = false;  // replace an existing --out directory
   bool quiet = false;
+  bool bound = false;  // add the passivity bound's row and each controller's efficiency (bench mode)
 };
 
 struct CompareRow {
   std::string controller;
   biomech::RunResult result;
+  // With --bound: the bound's cost (bound/bound.h) of this run, and the bound's
+  // cost over it (1: as good as any schedule on this plant). NaN without.
+  double cost_deg2_s = NAN, efficiency = NAN;
 };
 
 std::string compareCsv(const std::vector<CompareRow>& rows);
