@@ -201,7 +201,7 @@ struct BoundParams {
   int max_iterations = 150;
   double tolerance = 1e-6;      // IPOPT's tol
   long long seed = 1;           // of the random starts
-  double torque_limit_nm = 1000;  // controller.actuator ideal-torque: |torque| bound (unconstrained in effect)
+  double torque_limit_nm = 0;  // controller.actuator ideal-torque: |torque| bound; 0 = unconstrained
 };
 
 struct Scenario {

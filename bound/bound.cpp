@@ -125,8 +125,10 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
   out.scenario = s;
   const bool torque = s.controller.actuator == "ideal-torque";
   SolveOptions opt;
-  opt.lower = torque ? -s.bound.torque_limit_nm : 0.0;
-  opt.upper = torque ? s.bound.torque_limit_nm : s.damper.i_max_a;
+  // IPOPT takes |bounds| >= 1e19 as none: an unconstrained torque has no barrier terms.
+  const double torque_limit = s.bound.torque_limit_nm > 0 ? s.bound.torque_limit_nm : 1e19;
+  opt.lower = torque ? -torque_limit : 0.0;
+  opt.upper = torque ? torque_limit : s.damper.i_max_a;
   opt.max_iterations = s.bound.max_iterations;
   opt.tolerance = s.bound.tolerance;
 
@@ -168,11 +170,12 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
   if (best) starts.push_back({"best controller (" + best->type + ")", scheduleOfRun(s, best->run)});
   const int n = plant.samples();
   starts.push_back({torque ? "0 N m" : "0 A", std::vector<double>(n, 0.0)});
-  starts.push_back({torque ? "0.01 x limit" : "Imax / 2", std::vector<double>(n, torque ? 0.01 * opt.upper : 0.5 * opt.upper)});
+  // The ideal actuator's second start: the gravity torque of the shank held level, about 4 N m.
+  starts.push_back({torque ? "4 N m" : "Imax / 2", std::vector<double>(n, torque ? 4.0 : 0.5 * opt.upper)});
   std::mt19937_64 rng(static_cast<unsigned long long>(s.bound.seed));
   for (int r = 0; static_cast<int>(starts.size()) < s.bound.starts; ++r) {
     // A random schedule held for 50 ms pieces: smooth enough to be a sensible start.
-    std::uniform_real_distribution<double> u(torque ? -0.01 * opt.upper : 0.0, torque ? 0.01 * opt.upper : opt.upper);
+    std::uniform_real_distribution<double> u(torque ? -4.0 : 0.0, torque ? 4.0 : opt.upper);
     std::vector<double> c(n);
     const int piece = std::max(1, static_cast<int>(0.05 * s.controller.rate_hz));
     for (int k = 0; k < n; ++k) c[k] = k % piece == 0 ? u(rng) : c[k - 1];
