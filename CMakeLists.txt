@@ -64,6 +64,7 @@ add_subdirectory(actuators)
 add_subdirectory(controllers)
 add_subdirectory(biomech)
 add_subdirectory(viz)
+add_subdirectory(sweeps)
 add_subdirectory(cli)
 
 if(MRKNEE_TESTS)

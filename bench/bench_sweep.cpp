@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <map>
 
-#include "cli/sweep_engine.h"
+#include "sweeps/engine.h"
 
-using namespace mrknee::cli;
+using namespace mrknee::sweeps;
 
 namespace {
 std::map<int, double> g_rate;  // jobs -> conditions per second
@@ -27,7 +27,7 @@ void SweepThroughput(benchmark::State& st) {
   const SweepSpec spec = parseSweep(kSweep, "bench", "");
   SweepRunOptions o;
   o.out_dir = (std::filesystem::temp_directory_path() / ("mrknee_bench_sweep_" + std::to_string(::getpid()))).string();
-  o.jobs = jobs, o.quiet = true, o.plots = false;
+  o.jobs = jobs, o.plots = false;
   double conditions = 0, seconds = 0;
   for (auto _ : st) {
     const SweepSummary s = runSweep(spec, o);

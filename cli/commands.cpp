@@ -18,7 +18,7 @@
 #include "cli/scenario_yaml.h"
 #include "cli/summary.h"
 #include "cli/geometry_command.h"
-#include "cli/sweep_engine.h"
+#include "cli/sweep_command.h"
 #include "cli/version.h"
 
 namespace mrknee::cli {

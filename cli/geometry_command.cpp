@@ -1,4 +1,4 @@
-// `mrknee geometry`: the variants over their gait, as a table, CSV files and plots.
+// `mrknee geometry`: the variants over their gait (geometry/study.h), as a table.
 #include "cli/geometry_command.h"
 
 #include <CLI/CLI.hpp>
@@ -8,74 +8,16 @@
 #include <iostream>
 #include <memory>
 
-#include "actuators/sigmoid.h"
 #include "biomech/errors.h"
-#include "cli/outputs.h"
-#include "cli/plot.h"
-#include "geometry/variants.h"
+#include "geometry/study.h"
 
 namespace fs = std::filesystem;
 
 namespace mrknee::cli {
 
 namespace {
-geometry::VariantReport analyze(const GeometryVariant& v) {
-  const biomech::Scenario& s = v.scenario;
-  std::string warning;
-  const biomech::ResolvedGait gait = biomech::resolveGait(s, &warning);
-  if (!warning.empty()) std::cerr << "mrknee: warning: variant " << v.name << ": " << warning << "\n";
-  const gaits::FourierSeries& knee = gait.curves.knee_deg;
-  const actuators::SigmoidParams law = s.damper.law;
-  geometry::GaitContext g{[&knee](double p) {
-                            const auto e = knee.eval(p);
-                            return geometry::KneeAtPhase{e.value, e.d1};
-                          },
-                          gait.cycle_s,
-                          [law](double i, double x, double vel) { return actuators::sigmoidForce(law, i, x, vel); }};
-  const geometry::VariantSpec spec{v.name, s.linkage, s.damper.length_min_m, s.damper.length_max_m,
-                                   s.damper.ref_length_m, s.damper.i_max_a};
-  return geometry::analyzeVariant(spec, g);
-}
-
 std::string toggleText(const geometry::VariantReport& r) {
   return r.toggle_deg ? fmt::format("{:.1f}", *r.toggle_deg) : "";
-}
-
-std::string summaryCsv(const std::vector<geometry::VariantReport>& rs) {
-  std::string out =
-      "name,length_min_mm,length_max_mm,stroke_needed_mm,stroke_available_mm,fits,moment_arm_10deg_mm,"
-      "moment_arm_30deg_mm,moment_arm_60deg_mm,max_braking_torque_0A_Nm,max_braking_torque_imax_Nm,toggle_deg\n";
-  for (const auto& r : rs)
-    out += fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{}\n", r.name,
-                       r.length_min_m * 1e3, r.length_max_m * 1e3, r.stroke_needed_m * 1e3,
-                       r.stroke_available_m * 1e3, r.fits ? "yes" : "no", r.arm_10_m * 1e3, r.arm_30_m * 1e3,
-                       r.arm_60_m * 1e3, r.max_braking0_nm, r.max_braking_imax_nm, toggleText(r));
-  return out;
-}
-
-// Long format: one row per point of one curve of one variant.
-std::string curvesCsv(const std::vector<geometry::VariantReport>& rs) {
-  std::string out = "variant,x_name,x,y_name,y\n";
-  auto row = [&out](const std::string& v, const char* xn, double x, const char* yn, double y) {
-    out += fmt::format("{},{},{:.9g},{},{:.9g}\n", v, xn, x, yn, y);
-  };
-  for (const auto& r : rs) {
-    for (const auto& c : r.cycle) {
-      row(r.name, "gait_pct", c.gait_pct, "knee_deg", c.knee_deg);
-      row(r.name, "gait_pct", c.gait_pct, "damper_length_mm", c.length_m * 1e3);
-      row(r.name, "gait_pct", c.gait_pct, "moment_arm_mm", c.moment_arm_m * 1e3);
-      row(r.name, "gait_pct", c.gait_pct, "damper_rate_mm_s", c.rate_m_s * 1e3);
-      row(r.name, "gait_pct", c.gait_pct, "braking_torque_0A_Nm", c.braking0_nm);
-      row(r.name, "gait_pct", c.gait_pct, "braking_torque_imax_Nm", c.braking_imax_nm);
-      row(r.name, "knee_deg", c.knee_deg, "braking_torque_0A_Nm", c.braking0_nm);
-      row(r.name, "knee_deg", c.knee_deg, "braking_torque_imax_Nm", c.braking_imax_nm);
-    }
-    for (const auto& a : r.arm) {
-      row(r.name, "knee_deg", a.knee_deg, "moment_arm_mm", a.moment_arm_m * 1e3);
-      row(r.name, "knee_deg", a.knee_deg, "damper_length_mm", a.length_m * 1e3);
-    }
-  }
-  return out;
 }
 
 std::string table(const std::vector<geometry::VariantReport>& rs) {
@@ -92,68 +34,18 @@ std::string table(const std::vector<geometry::VariantReport>& rs) {
   return out;
 }
 
-void plots(const std::vector<geometry::VariantReport>& rs, const fs::path& dir) {
-  PlotSpec arm{"Moment arm of the damper about the knee", "knee flexion (deg)", "moment arm (mm)", {}};
-  PlotSpec len{"Damper length over the gait cycle", "gait cycle (%)", "damper length (mm)", {}};
-  PlotSpec brk{"Braking torque at the gait's damper velocities (solid: at the current limit, dashed: at 0 A)",
-               "gait cycle (%)", "braking torque (N m, + opposes the knee's motion)", {}};
-  // The same against knee angle (the view): each curve loops, flexing then extending.
-  PlotSpec brk_knee{"Braking torque against knee angle, at the gait's damper velocities (solid: current limit, dashed: 0 A)",
-                    "knee flexion (deg)", "braking torque (N m, + opposes the knee's motion)", {}};
-  // Why the torque dips below zero (geometry/variants.cpp, actuators/sigmoid.cpp): the law's
-  // force changes sign where v + k x = 0 and carries the offset f0, not where the velocity does.
-  const std::string why_negative =
-      "Negative dips at the knee's velocity reversals are the damper law, not a fault: its force changes sign where\n"
-      "v + k x = 0 (the hysteresis shift k x) and carries the offset f0, so just after a reversal the damper still\n"
-      "pushes the old way and briefly assists the motion instead of braking it.";
-  brk.caption = brk_knee.caption = why_negative;
-  brk.height = brk_knee.height = 680;
-  brk.style = brk_knee.style = PlotStyle::Lines;
-  arm.style = len.style = PlotStyle::Lines;
-  for (size_t v = 0; v < rs.size(); ++v) {
-    const auto& r = rs[v];
-    // One colour per variant (past the palette, another dash pattern), the current by solid or dashed.
-    const size_t n = plotPalette().size();
-    const int color = static_cast<int>(v % n), base_dash = static_cast<int>(v / n) * 2;
-    PlotSeries a{r.name, {}, {}, color, base_dash + 1}, l{r.name, {}, {}, color, base_dash + 1};
-    PlotSeries b0{r.name + " 0 A", {}, {}, color, base_dash + 2}, bi{r.name + " Imax", {}, {}, color, base_dash + 1};
-    PlotSeries k0 = b0, ki = bi;
-    for (const auto& p : r.arm) {
-      a.x.push_back(p.knee_deg);
-      a.y.push_back(p.moment_arm_m * 1e3);
-    }
-    for (const auto& c : r.cycle) {
-      l.x.push_back(c.gait_pct);
-      l.y.push_back(c.length_m * 1e3);
-      b0.x.push_back(c.gait_pct);
-      b0.y.push_back(c.braking0_nm);
-      bi.x.push_back(c.gait_pct);
-      bi.y.push_back(c.braking_imax_nm);
-      k0.x.push_back(c.knee_deg);
-      k0.y.push_back(c.braking0_nm);
-      ki.x.push_back(c.knee_deg);
-      ki.y.push_back(c.braking_imax_nm);
-    }
-    brk_knee.series.push_back(ki);
-    brk_knee.series.push_back(k0);
-    arm.series.push_back(a);
-    len.series.push_back(l);
-    brk.series.push_back(bi);
-    brk.series.push_back(b0);
-  }
-  plotLines(arm, (dir / "moment_arm").string());
-  plotLines(len, (dir / "damper_length").string());
-  plotLines(brk, (dir / "braking_torque").string());
-  plotLines(brk_knee, (dir / "braking_torque_vs_knee").string());
-}
 }  // namespace
 
 int geometryCommand(const GeometryOptions& o) {
-  VariantsFile f;
+  geometry::VariantsFile f;
   std::vector<geometry::VariantReport> reports;
   try {
-    f = o.variants_file.empty() ? seedVariants() : loadVariantsFile(o.variants_file);
-    for (const auto& v : f.variants) reports.push_back(analyze(v));
+    f = o.variants_file.empty() ? geometry::seedVariants() : geometry::loadVariantsFile(o.variants_file);
+    for (const auto& v : f.variants) {
+      std::string warning;
+      reports.push_back(geometry::analyzeScenarioVariant(v, &warning));
+      if (!warning.empty()) std::cerr << "mrknee: warning: " << warning << "\n";
+    }
   } catch (const InputError& e) {
     std::cerr << "mrknee: " << e.what() << "\n";
     return 2;
@@ -164,22 +56,10 @@ int geometryCommand(const GeometryOptions& o) {
   const fs::path dir = !o.out_dir.empty() ? fs::path(o.out_dir)
                        : o.variants_file.empty() ? fs::path("runs/geometry-seed")
                                                  : fs::path("runs/geometry-" + fs::path(o.variants_file).stem().string());
-  fs::create_directories(dir);
-  writeFileAtomically((dir / "geometry.csv").string(), summaryCsv(reports));
-  writeFileAtomically((dir / "curves.csv").string(), curvesCsv(reports));
-  const fs::path sweep = dir / "variants_sweep.yaml";
-  writeFileAtomically(sweep.string(), variantsAsSweepList(f));
-  for (const auto& r : reports) {
-    for (const std::string& w : {geometry::toggleWarning(r), geometry::strokeWarning(r)})
-      if (!w.empty()) std::cerr << "mrknee: warning: " << w << "\n";
-  }
   bool plotted = true;
-  try {
-    plots(reports, dir);
-  } catch (const PlotError& e) {
-    std::cerr << "mrknee: warning: " << e.what() << "\n";
-    plotted = false;
-  }
+  for (const auto& w : geometry::writeGeometryStudy(dir.string(), f, reports, &plotted))
+    std::cerr << "mrknee: warning: " << w << "\n";
+  const fs::path sweep = dir / "variants_sweep.yaml";
   if (!o.quiet) {
     std::cout << table(reports) << "  T: the largest braking torque over the cycle at 0 A and at Imax\n"
               << "  files in " << dir.string() << (plotted ? "" : " (no plots)") << "\n"

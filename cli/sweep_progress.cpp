@@ -7,12 +7,13 @@
 
 namespace mrknee::cli {
 
-SweepProgress::SweepProgress(size_t total, bool quiet)
-    : total_(total), quiet_(quiet || total == 0), tty_(::isatty(STDERR_FILENO) == 1),
+SweepProgress::SweepProgress(bool quiet)
+    : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()), last_(start_) {}
 
-void SweepProgress::conditionDone(bool ok) {
+void SweepProgress::conditionDone(size_t total, bool ok) {
   std::lock_guard<std::mutex> lock(mutex_);
+  total_ = total;
   ++done_;
   if (!ok) ++failed_;
   if (quiet_) return;
@@ -28,7 +29,7 @@ void SweepProgress::conditionDone(bool ok) {
 
 void SweepProgress::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (quiet_) return;
+  if (quiet_ || done_ == 0) return;
   if (tty_) std::fputs("\n", stderr);
   else if (done_ < total_) print();  // an interrupted (limited) run: say where it stopped
 }

@@ -10,14 +10,15 @@ namespace mrknee::cli {
 
 class SweepProgress {
  public:
-  SweepProgress(size_t total, bool quiet);
-  void conditionDone(bool ok);  // thread-safe
+  explicit SweepProgress(bool quiet);
+  // One more condition done of `total` (sweeps::SweepRunOptions::progress); thread-safe.
+  void conditionDone(size_t total, bool ok);
   void finish();
 
  private:
   void print();
   std::mutex mutex_;
-  size_t total_, done_ = 0, failed_ = 0, next_pct_ = 10;
+  size_t total_ = 0, done_ = 0, failed_ = 0, next_pct_ = 10;
   bool quiet_, tty_;
   std::chrono::steady_clock::time_point start_, last_;
 };

@@ -14,7 +14,7 @@
 
 #include "cli/plot.h"
 #include "cli/run_plots.h"
-#include "cli/sweep_plots.h"
+#include "sweeps/plots.h"
 #include "program_run.h"
 
 namespace fs = std::filesystem;
@@ -238,11 +238,11 @@ TEST(SweepPlots, AFailedConditionIsAGapInItsLineNotJoinedAcross) {
   // Walking sweeps fall at some speeds (README): a line must not join the
   // neighbours of a condition that has no value, as if it had one between them.
   REQUIRE_GNUPLOT();
-  const auto& columns = cli::sweepMetricColumns();
+  const auto& columns = sweeps::sweepMetricColumns();
   const std::vector<std::string> keys{"gait.speed_mps"};
-  std::map<size_t, cli::ConditionRecord> rows;
+  std::map<size_t, sweeps::ConditionRecord> rows;
   for (size_t id = 0; id < 3; ++id) {
-    cli::ConditionRecord c;
+    sweeps::ConditionRecord c;
     c.id = id, c.keys = keys;
     c.status = id == 1 ? "failed" : "ok";
     c.values = {biomech::KeyValue(1.0 + 0.2 * static_cast<double>(id))};
@@ -250,7 +250,7 @@ TEST(SweepPlots, AFailedConditionIsAGapInItsLineNotJoinedAcross) {
     rows[id] = c;
   }
   const fs::path d = tempDir("sweepgap");
-  EXPECT_EQ(cli::writeSweepPlots(d.string(), keys, rows, "grid"), "");
+  EXPECT_EQ(sweeps::writeSweepPlots(d.string(), keys, rows, "grid"), "");
   const std::string dat = slurp(d / "swing_rms_error_deg_vs_gait.speed_mps.dat");
   const size_t a = dat.find("1 5"), gap = dat.find("nan"), b = dat.find("1.4 7");
   ASSERT_NE(gap, std::string::npos) << dat;
@@ -261,20 +261,20 @@ TEST(SweepPlots, AFailedConditionIsAGapInItsLineNotJoinedAcross) {
 
 TEST(SweepPlots, WordsPointsAndOnlyKeysThatVary) {
   REQUIRE_GNUPLOT();
-  EXPECT_EQ(cli::keyInWords("controller.rate_hz"), "sample rate (Hz)");
-  EXPECT_EQ(cli::metricInWords("rms_error_deg"), "RMS knee error over the cycle (deg)");
-  const auto& columns = cli::sweepMetricColumns();
+  EXPECT_EQ(sweeps::keyInWords("controller.rate_hz"), "sample rate (Hz)");
+  EXPECT_EQ(sweeps::metricInWords("rms_error_deg"), "RMS knee error over the cycle (deg)");
+  const auto& columns = sweeps::sweepMetricColumns();
   const std::vector<std::string> keys{"nominal.shank_mass_factor", "controller.rate_hz"};
-  std::map<size_t, cli::ConditionRecord> rows;
+  std::map<size_t, sweeps::ConditionRecord> rows;
   for (size_t id = 0; id < 5; ++id) {
-    cli::ConditionRecord c;
+    sweeps::ConditionRecord c;
     c.id = id, c.status = "ok", c.keys = keys;
     c.values = {biomech::KeyValue(0.9 + 0.05 * static_cast<double>(id)), biomech::KeyValue(1000.0)};  // the rate does not vary
     c.metrics.assign(columns.size(), std::optional<double>(1.0 + static_cast<double>(id * id % 3)));
     rows[id] = c;
   }
   const fs::path d = tempDir("sweep");
-  EXPECT_EQ(cli::writeSweepPlots(d.string(), keys, rows, "random"), "");
+  EXPECT_EQ(sweeps::writeSweepPlots(d.string(), keys, rows, "random"), "");
   const fs::path png = d / "rms_error_deg_vs_nominal.shank_mass_factor.png";
   const PngSize s = pngSize(png);
   EXPECT_TRUE(s.ok);
@@ -289,7 +289,7 @@ TEST(SweepPlots, WordsPointsAndOnlyKeysThatVary) {
   EXPECT_NE(gp.find("\"nominal m2 / plant m2\""), std::string::npos);
   // A failing gnuplot is the sweep's warning, not an exception.
   ::setenv("MRKNEE_GNUPLOT", "false", 1);
-  const std::string warning = cli::writeSweepPlots((d / "failing").string(), keys, rows, "random");
+  const std::string warning = sweeps::writeSweepPlots((d / "failing").string(), keys, rows, "random");
   ::unsetenv("MRKNEE_GNUPLOT");
   EXPECT_NE(warning.find("gnuplot failed"), std::string::npos) << warning;
   fs::remove_all(d);

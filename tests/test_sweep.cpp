@@ -17,12 +17,14 @@
 #include "biomech/run.h"
 #include "cli/outputs.h"
 #include "program_run.h"
-#include "cli/sweep_engine.h"
-#include "cli/sweep_random.h"
+#include "cli/sweep_command.h"
+#include "sweeps/engine.h"
+#include "sweeps/random.h"
 
 namespace fs = std::filesystem;
 using namespace mrknee;
 using namespace mrknee::cli;
+using namespace mrknee::sweeps;
 
 namespace {
 // Six one-cycle conditions: a second or so on one thread.
@@ -46,7 +48,7 @@ std::string runTo(const SweepSpec& s, const fs::path& dir, int jobs, Shard shard
                   size_t max_conditions = SIZE_MAX) {
   SweepRunOptions o;
   o.out_dir = dir.string();
-  o.jobs = jobs, o.shard = shard, o.resume = resume, o.quiet = true, o.plots = false;
+  o.jobs = jobs, o.shard = shard, o.resume = resume, o.plots = false;
   o.max_conditions = max_conditions;
   runSweep(s, o);
   return slurp(dir / "results.csv");
@@ -206,7 +208,7 @@ TEST(SweepEngine, FailingConditionsAreRecordedAndTheRestComplete) {
       "  - {controller.rate_hz: 500}\n");
   const fs::path dir = tempDir("failing");
   SweepRunOptions o;
-  o.out_dir = dir.string(), o.jobs = 2, o.quiet = true, o.plots = false;
+  o.out_dir = dir.string(), o.jobs = 2, o.plots = false;
   const SweepSummary sum = runSweep(s, o);
   EXPECT_EQ(sum.ok, 2u);
   EXPECT_EQ(sum.invalid, 1u);

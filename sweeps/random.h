@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <random>
 
-namespace mrknee::cli {
+namespace mrknee::sweeps {
 
 // A generator for condition `index` of a sweep seeded with `seed`: a function
 // of the two alone, so condition i's draws do not depend on how many conditions
@@ -21,4 +21,4 @@ double drawNormal(std::mt19937_64& g, double mean, double sd);
 // An index in [0, n), n > 0.
 std::size_t drawChoice(std::mt19937_64& g, std::size_t n);
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::sweeps

@@ -9,7 +9,7 @@
 #include "biomech/scenario.h"
 #include "biomech/scenario_keys.h"
 
-namespace mrknee::cli {
+namespace mrknee::sweeps {
 
 struct SweepSpec {
   std::string file;               // the sweep file, as given ("" for text)
@@ -35,4 +35,4 @@ biomech::Scenario conditionScenario(const SweepSpec& spec, size_t id);
 // DIR/sweep.yaml: the hash, the count, the keys and the resolved base scenario.
 std::string resolvedSweepYaml(const SweepSpec& spec);
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::sweeps

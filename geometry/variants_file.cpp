@@ -9,13 +9,17 @@
 
 #include "biomech/errors.h"
 #include "biomech/scenario_keys.h"
-#include "cli/geometry_command.h"
+#include "geometry/study.h"
 #include "cli/input_file.h"
 #include "cli/scenario_yaml.h"
 
 namespace fs = std::filesystem;
 
-namespace mrknee::cli {
+namespace mrknee::geometry {
+
+using cli::applySet;
+using cli::loadScenario;
+using cli::readInputFile;
 
 namespace {
 std::string at(const std::string& path, const YAML::Node& n) { return path + ":" + std::to_string(n.Mark().line + 1); }
@@ -48,7 +52,7 @@ GeometryVariant makeVariant(const biomech::Scenario& base, std::string name,
   }
   // The station keys switch to free stations together; one alone would leave
   // the other at C, where no moment arm is possible.
-  const geometry::LinkageParams& l = v.scenario.linkage;
+  const LinkageParams& l = v.scenario.linkage;
   if (l.use_stations && (l.b_thigh_m.isZero() || l.d_shank_m.isZero()))
     throw InputError(where + ": variant " + v.name + ": key linkage.b_mm: free stations need both linkage.b_mm and linkage.d_mm");
   try {
@@ -65,6 +69,12 @@ VariantsFile seedVariants() {
   f.variants.push_back(makeVariant(biomech::Scenario{}, "seed",
                                    {{"linkage.l_cb_mm", "45"}, {"linkage.l_cd_mm", "240"}, {"linkage.psi0_deg", "0"}},
                                    0, "built-in seed variant"));
+  return f;
+}
+
+VariantsFile scenarioVariant(const biomech::Scenario& s) {
+  VariantsFile f;
+  f.variants.push_back(makeVariant(s, s.name, {}, 0, "scenario"));
   return f;
 }
 
@@ -153,4 +163,4 @@ std::string variantsAsSweepList(const VariantsFile& f) {
          "# their tracking metrics come from `mrknee sweep` on this file.\n" + e.c_str() + "\n";
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::geometry

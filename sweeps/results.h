@@ -12,7 +12,7 @@
 #include "biomech/run.h"
 #include "biomech/scenario_keys.h"
 
-namespace mrknee::cli {
+namespace mrknee::sweeps {
 
 // The metric columns of results.csv: every flat number metrics.json can hold,
 // under its name there, in a fixed order (walk metrics empty when not walking).
@@ -41,4 +41,4 @@ std::map<size_t, ConditionRecord> readConditions(const std::string& dir, const s
 // condition, the swept keys, the metrics, status, error; rows in id order.
 std::string resultsCsv(const std::vector<std::string>& keys, const std::map<size_t, ConditionRecord>& rows);
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::sweeps

@@ -1,10 +1,10 @@
-#include "cli/sweep_random.h"
+#include "sweeps/random.h"
 
 #include <cmath>
 
 #include "controllers/sensor.h"
 
-namespace mrknee::cli {
+namespace mrknee::sweeps {
 
 namespace {
 // SplitMix64 spreads nearby (seed, index) pairs over the whole 64-bit state, so
@@ -31,4 +31,4 @@ std::size_t drawChoice(std::mt19937_64& g, std::size_t n) {
   return i < n ? i : n - 1;
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::sweeps

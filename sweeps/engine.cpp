@@ -1,4 +1,4 @@
-#include "cli/sweep_engine.h"
+#include "sweeps/engine.h"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -8,19 +8,19 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
-#include <iostream>
 #include <mutex>
 #include <thread>
 
 #include "biomech/errors.h"
 #include "biomech/run.h"
 #include "cli/outputs.h"
-#include "cli/sweep_plots.h"
-#include "cli/sweep_progress.h"
+#include "sweeps/plots.h"
 
-namespace mrknee::cli {
+namespace mrknee::sweeps {
 
 namespace fs = std::filesystem;
+using cli::writeFileAtomically;
+using cli::writeRunDirectory;
 
 Shard parseShard(const std::string& text) {
   const auto slash = text.find('/');
@@ -108,9 +108,9 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
     else todo.push_back(id);
   }
   const size_t limit = std::min(todo.size(), o.max_conditions);
-  SweepProgress progress(limit, o.quiet);
   std::atomic<size_t> next{0};
-  std::mutex error_mutex;
+  size_t finished = 0;
+  std::mutex error_mutex, progress_mutex;
   std::exception_ptr error;  // a failure to write a file stops the sweep (a failing condition does not)
   auto worker = [&] {
     try {
@@ -121,7 +121,10 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
         if (o.keep_runs && c.status != "invalid")
           writeRunDirectory((dir / "runs" / std::to_string(c.id)).string(), s, r, "", false, false);
         writeFileAtomically(conditionPath(o.out_dir, c.id), conditionJson(c, spec.hash).dump(2) + "\n");
-        progress.conditionDone(c.status != "failed" && c.status != "invalid");
+        if (o.progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          o.progress(++finished, limit, c.status != "failed" && c.status != "invalid");
+        }
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(error_mutex);
@@ -134,7 +137,6 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
   for (int j = 1; j < std::min<int>(jobs, static_cast<int>(std::max<size_t>(limit, 1))); ++j) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
-  progress.finish();
   if (error) std::rethrow_exception(error);
   sum.ran = limit;
 
@@ -147,36 +149,10 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
     (c.status == "ok" ? sum.ok : c.status == "failed" ? sum.failed : c.status == "invalid" ? sum.invalid : sum.warned)++;
   if (o.plots) {
     const std::string warning = writeSweepPlots((dir / "plots").string(), spec.keys, rows, spec.mode);
-    if (!warning.empty() && !o.quiet) std::cerr << "mrknee: warning: " << warning << "\n";
+    if (!warning.empty()) sum.warnings.push_back(warning);
   }
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;
 }
 
-int sweepCommand(const SweepOptions& o) {
-  try {
-    const SweepSpec spec = loadSweep(o.sweep_file);
-    SweepRunOptions r;
-    r.out_dir = o.out_dir.empty() ? "runs/sweep-" + fs::path(o.sweep_file).stem().string() : o.out_dir;
-    // As simulate and compare: a finished sweep is not rerun over silently.
-    if (!o.resume && !o.force && fs::exists(fs::path(r.out_dir) / "sweep.yaml"))
-      throw InputError(r.out_dir + ": holds a sweep already; nothing was overwritten (--resume to run what is missing, "
-                       "--force to run it all again)");
-    r.jobs = o.jobs;
-    r.shard = !o.shard.empty() ? parseShard(o.shard) : shardFromSlurm().value_or(Shard{});
-    r.resume = o.resume, r.keep_runs = o.keep_runs, r.quiet = o.quiet, r.plots = !o.no_plots;
-    const SweepSummary s = runSweep(spec, r);
-    if (!o.quiet)
-      std::cout << fmt::format("{} conditions (shard {}/{}): {} ok, {} stroke-limit or trips, {} failed, {} invalid; "
-                               "{} run, {} resumed, {:.1f} s\n"
-                               "  files in {}\n",
-                               s.in_shard, r.shard.index + 1, r.shard.count, s.ok, s.warned, s.failed, s.invalid, s.ran,
-                               s.skipped, s.wall_s, r.out_dir);
-    return s.failed + s.invalid > 0 ? 3 : 0;
-  } catch (const InputError& e) {
-    std::cerr << "mrknee: " << e.what() << "\n";
-    return 2;
-  }
-}
-
-}  // namespace mrknee::cli
+}  // namespace mrknee::sweeps

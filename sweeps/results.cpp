@@ -1,4 +1,4 @@
-#include "cli/sweep_results.h"
+#include "sweeps/results.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,9 @@
 
 #include "cli/outputs.h"
 
-namespace mrknee::cli {
+namespace mrknee::sweeps {
+
+using cli::metricsJson;
 
 namespace fs = std::filesystem;
 using biomech::KeyValue;
@@ -138,4 +140,4 @@ std::string resultsCsv(const std::vector<std::string>& keys, const std::map<size
   return s;
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::sweeps

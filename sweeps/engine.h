@@ -4,14 +4,15 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "cli/sweep_results.h"
-#include "cli/sweep_spec.h"
+#include "sweeps/results.h"
+#include "sweeps/spec.h"
 
-namespace mrknee::cli {
+namespace mrknee::sweeps {
 
 // Shard K of N (1-based on the command line) runs the conditions with id % N == K - 1.
 struct Shard {
@@ -28,9 +29,15 @@ struct SweepRunOptions {
   std::string out_dir;
   int jobs = 0;  // 0: std::thread::hardware_concurrency()
   Shard shard;
-  bool resume = false, keep_runs = false, quiet = false, plots = true;
+  bool resume = false, keep_runs = false, plots = true;
   // Run at most this many conditions, then stop as a killed sweep would (tests).
   size_t max_conditions = SIZE_MAX;
+  // Called after each condition that ran, from the worker thread that ran it,
+  // one call at a time (serialised): conditions done so far, how many this
+  // call runs (after --resume's skips), and whether this one was ok. An
+  // exception thrown by it stops the sweep as a failure to write would
+  // (the conditions already written stay, so --resume continues).
+  std::function<void(size_t done, size_t total, bool ok)> progress;
 };
 
 struct SweepSummary {
@@ -38,6 +45,7 @@ struct SweepSummary {
   size_t ok = 0, failed = 0, invalid = 0;     // over every finished condition of the shard
   size_t warned = 0;  // complete, but status stroke-limit or trips
   double wall_s = 0;
+  std::vector<std::string> warnings;  // e.g. no gnuplot for the plots: not a failure
 };
 
 // Runs one condition; a bad combination or a failing simulation is recorded in
@@ -48,20 +56,16 @@ ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario
 // DIR/runs/, DIR/plots/). Throws InputError when DIR holds a different sweep.
 SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o);
 
-struct SweepOptions {
-  std::string sweep_file, shard, out_dir;  // out_dir "" = runs/sweep-<file stem>
-  int jobs = 0;
-  bool resume = false, force = false, keep_runs = false, quiet = false, no_plots = false;
+// The shard directories of one sweep (each an --out of runSweep) merged into the
+// results.csv one unsharded run would have written, byte for byte, at out_file
+// ("" = results.csv beside the first directory, in its parent). Paths that are
+// not sweep directories are skipped, each told to `warn` at once. Throws InputError for
+// shards of different sweeps or when conditions are missing (naming the first ids).
+struct MergeSummary {
+  size_t conditions = 0;
+  std::string out_file;
 };
-// Exit status: 0 every condition ok, 2 bad input, 3 some condition failed or was invalid.
-int sweepCommand(const SweepOptions& o);
+MergeSummary mergeShards(const std::vector<std::string>& dirs, const std::string& out_file = "",
+                         const std::function<void(const std::string&)>& warn = {});
 
-struct MergeOptions {
-  std::vector<std::string> dirs;
-  std::string out_file;  // "" = results.csv beside the first directory (its parent's)
-  bool quiet = false;
-};
-// Exit status: 0, or 2 for shards of different sweeps or missing conditions.
-int mergeCommand(const MergeOptions& o);
-
-}  // namespace mrknee::cli
+}  // namespace mrknee::sweeps

@@ -1,4 +1,4 @@
-#include "cli/sweep_spec.h"
+#include "sweeps/spec.h"
 #include "cli/input_file.h"
 
 #include <fmt/format.h>
@@ -12,10 +12,15 @@
 
 #include "biomech/errors.h"
 #include "cli/scenario_yaml.h"
-#include "cli/sweep_random.h"
+#include "sweeps/random.h"
 #include "cli/version.h"
 
-namespace mrknee::cli {
+namespace mrknee::sweeps {
+
+using cli::kVersion;
+using cli::loadScenario;
+using cli::readInputFile;
+using cli::scenarioToYaml;
 
 using biomech::KeyDef;
 using biomech::KeyKind;
@@ -328,4 +333,4 @@ std::string resolvedSweepYaml(const SweepSpec& spec) {
   return std::string(out.c_str()) + "\n";
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::sweeps

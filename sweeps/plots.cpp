@@ -1,5 +1,5 @@
 #include <cmath>
-#include "cli/sweep_plots.h"
+#include "sweeps/plots.h"
 
 #include <fmt/format.h>
 
@@ -10,7 +10,10 @@
 #include "biomech/scenario_keys.h"
 #include "cli/plot.h"
 
-namespace mrknee::cli {
+namespace mrknee::sweeps {
+
+// The figures are drawn by the command line's gnuplot writer (cli/plot.h).
+using namespace cli;
 
 namespace {
 struct Headline {
@@ -126,4 +129,4 @@ std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std:
   return "";
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::sweeps

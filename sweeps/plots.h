@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/sweep_results.h"
+#include "sweeps/results.h"
 
-namespace mrknee::cli {
+namespace mrknee::sweeps {
 
 // Returns a warning ("" when all went well): a missing gnuplot is not a failure.
 // mode: the sweep's grid | list | random.
@@ -23,4 +23,4 @@ std::string keyInWords(const std::string& key);
 // A headline metric in words with its unit.
 std::string metricInWords(const std::string& metric);
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::sweeps
