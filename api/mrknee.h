@@ -10,15 +10,24 @@
 // - A simulation that fails (a fall, a stroke limit as an error, divergence)
 //   does not throw: the Simulation comes back with result.complete false and
 //   the time series up to the failure.
+// - Every call is safe to make from several threads at once: runs share no
+//   mutable state (ARCHITECTURE.md, "Style to follow").
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "biomech/run.h"
 #include "biomech/scenario.h"
+#include "geometry/study.h"
+#include "sweeps/engine.h"
+#include "viz/viz.h"
 
 namespace mrknee::api {
+
+// ---- Scenarios and runs ---------------------------------------------------------
 
 struct PreparedScenario {
   biomech::Scenario scenario;         // resolved: what the run uses and scenario.yaml records
@@ -39,5 +48,105 @@ Simulation simulate(const PreparedScenario& p);
 // The run directory the command line writes (timeseries.csv, metrics.json,
 // run.json, scenario.yaml, motion.mot, plots/), all at once.
 void saveRun(const Simulation& sim, const std::string& dir, bool overwrite, bool plots = true);
+
+// ---- Sweeps (sweeps/) -----------------------------------------------------------
+
+struct SweepRequest {
+  // The sweep file, or (when path is "") its YAML text, whose `base:` is then
+  // relative to base_dir. origin names the text in messages.
+  std::string path, text, origin = "sweep", base_dir = ".";
+  // "" = runs/sweep-<file stem> (runs/sweep-<origin> for text), as `mrknee sweep`.
+  std::string out_dir;
+  int jobs = 0;       // 0: the hardware threads
+  std::string shard;  // "K/N"; "" = from SLURM_ARRAY_TASK_* when set, else the whole sweep
+  // resume: run only the conditions DIR/conditions/ lacks. Without resume or
+  // force, a DIR that holds a sweep already is refused (InputError), as the
+  // command line refuses it; force runs every condition again.
+  bool resume = false, force = false, keep_runs = false, plots = true;
+  // Called after each condition (sweeps::SweepRunOptions::progress).
+  std::function<void(size_t done, size_t total, bool ok)> progress;
+};
+
+struct SweepOutcome {
+  sweeps::SweepSummary summary;
+  sweeps::Shard shard;
+  std::string out_dir;      // where sweep.yaml, conditions/ and results.csv are
+  std::string results_csv;  // results.csv's text: the shard's conditions in id order
+};
+
+// Runs the sweep as `mrknee sweep` does (the same files, byte for byte). A
+// failing or invalid condition is a row of the table (status failed/invalid),
+// not an exception; bad input (the file, a key, --shard, DIR) throws InputError.
+SweepOutcome sweep(const SweepRequest& r);
+
+// ---- Gaits (gaits/) -------------------------------------------------------------
+
+struct GaitRequest {
+  std::string name;  // a built-in, zuo2021-table2, library, or a gait file (a name with '/' or '.')
+  double speed_mps = 1.16, incline_deg = 0.0;  // library only
+  bool extrapolate = false;                    // library: clamp outside the data with a warning
+  double cycle_s = 0;  // a gait-percent file's stride time (0 = the gait's own)
+};
+
+// The gait as a walking scenario resolves it (its own stride time, at the
+// incline asked for), as `mrknee gait show` prints it. Throws InputError (or
+// std::invalid_argument from the gait library) naming what is wrong.
+biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning = nullptr);
+
+// ---- Damper laws (actuators/) ---------------------------------------------------
+
+// The force (N, + resisting lengthening) of the scenario's damper law
+// (damper.model and its parameters) at each (current A, displacement mm from
+// the reference length, velocity mm/s); the three vectors have one length.
+// Bouc-Wen has memory: a force at a point is not defined, so InputError (use
+// `mrknee damper curve` for it along a motion).
+std::vector<double> damperForces(const biomech::Scenario& s, const std::vector<double>& current_a,
+                                 const std::vector<double>& x_mm, const std::vector<double>& v_mm_s);
+
+// The controller's inverse at each point: the current in [0, damper.i_max_a]
+// giving the force, and whether any current does (actuators::damperInverse).
+struct DamperCurrents {
+  std::vector<double> current_a;
+  std::vector<bool> reachable;
+};
+DamperCurrents damperCurrents(const biomech::Scenario& s, const std::vector<double>& force_n,
+                              const std::vector<double>& x_mm, const std::vector<double>& v_mm_s);
+
+// ---- Geometry (geometry/) -------------------------------------------------------
+
+// The scenario's linkage at each knee flexion (deg): damper length |BD| and the
+// moment arm dl/dphi (m), from geometry::damperKinematics (MODEL.md "Hinge linkage").
+struct LinkageCurve {
+  std::vector<double> knee_deg, length_m, moment_arm_m;
+};
+LinkageCurve linkageCurve(const biomech::Scenario& s, const std::vector<double>& knee_deg);
+
+// The geometry comparison of `mrknee geometry`: the variants of a variants file
+// ("" = the seed's linkage alone) over their gaits. Warnings: the gaits'.
+struct GeometryComparison {
+  geometry::VariantsFile file;
+  std::vector<geometry::VariantReport> reports;
+  std::vector<std::string> warnings;
+};
+GeometryComparison compareGeometry(const std::string& variants_file);
+// The same for one scenario (one variant, named as the scenario).
+GeometryComparison compareGeometry(const biomech::Scenario& s);
+
+// ---- Rendering (viz/) -----------------------------------------------------------
+
+struct RenderRequest {
+  double at_percent = -1;   // a frame at this gait percent of `cycle`; < 0: the peak knee flexion
+  int strobe = 0;           // > 0: one picture of this many instants (the swing by default)
+  double from_percent = -1, to_percent = -1;  // the strobe's span (default toe-off to 100 %)
+  int cycle = 0;            // 1-based; 0 = the last
+  int width = 1280, height = 720, samples = 4;
+  std::string view = "side", background = "#ffffff";
+  bool overlay = true, ghost = true, markers = true;
+};
+
+// A picture of a recorded run, as `mrknee render` draws it (OSMesa, headless):
+// rows from the top, RGBA. Throws InputError for instants the run does not
+// have and bad render.* keys, std::runtime_error without OpenGL.
+viz::Image render(const Simulation& sim, const RenderRequest& r);
 
 }  // namespace mrknee::api

@@ -11,7 +11,7 @@ mrknee_use_pch(mrknee_io)
 add_library(mrknee_cli_lib STATIC summary.cpp compare.cpp gait_command.cpp commands.cpp sweep_progress.cpp sweep_command.cpp
             geometry_command.cpp damper_data.cpp damper_command.cpp render_command.cpp render_scene.cpp
             # the library API (api/mrknee.h) the command line and the Python module call
-            ${PROJECT_SOURCE_DIR}/api/mrknee.cpp)
+            ${PROJECT_SOURCE_DIR}/api/mrknee.cpp ${PROJECT_SOURCE_DIR}/api/tools.cpp ${PROJECT_SOURCE_DIR}/api/render.cpp)
 target_include_directories(mrknee_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(mrknee_cli_lib PUBLIC mrknee_io mrknee_sweeps mrknee_geometry_study mrknee_biomech mrknee_viz Threads::Threads

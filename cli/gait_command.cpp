@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "api/mrknee.h"
 #include "biomech/errors.h"
 #include "biomech/scenario.h"
 #include "cli/outputs.h"
@@ -12,23 +13,12 @@
 namespace mrknee::cli {
 
 namespace {
-// A gait by name (built-in, zuo2021-table2, library) or file path, as a scenario
-// would resolve it. Prints the error and returns false on bad input.
+// A gait by name (built-in, zuo2021-table2, library) or file path, as a walking
+// scenario would resolve it (api::resolveGait). Prints the error and returns false on bad input.
 bool resolveNamed(const GaitShowOptions& o, biomech::ResolvedGait& g) {
-  biomech::Scenario s;
-  const bool is_file = o.name.find('/') != std::string::npos || o.name.find('.') != std::string::npos;
-  (is_file ? s.gait.file : s.gait.source) = o.name;
-  s.gait.speed_mps = o.speed_mps;
-  s.gait.incline_deg = o.incline_deg;
-  s.gait.extrapolate = o.extrapolate;
-  // As walking resolves it: the gait's own stride time (the bench plays 1 s),
-  // at the incline asked for rather than the terrain's.
-  s.mode = "walk";
-  s.gait.follow_terrain = false;
-  s.gait.cycle_s = o.cycle_s;
   std::string warning;
   try {
-    g = biomech::resolveGait(s, &warning);
+    g = api::resolveGait({o.name, o.speed_mps, o.incline_deg, o.extrapolate, o.cycle_s}, &warning);
   } catch (const InputError& e) {
     // A gait-percent file (such as `gait show --out` writes) has no stride time;
     // here it is an option of this command, not the scenario key.

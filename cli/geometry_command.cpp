@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "api/mrknee.h"
 #include "biomech/errors.h"
 #include "geometry/study.h"
 
@@ -37,15 +38,10 @@ std::string table(const std::vector<geometry::VariantReport>& rs) {
 }  // namespace
 
 int geometryCommand(const GeometryOptions& o) {
-  geometry::VariantsFile f;
-  std::vector<geometry::VariantReport> reports;
+  api::GeometryComparison g;
   try {
-    f = o.variants_file.empty() ? geometry::seedVariants() : geometry::loadVariantsFile(o.variants_file);
-    for (const auto& v : f.variants) {
-      std::string warning;
-      reports.push_back(geometry::analyzeScenarioVariant(v, &warning));
-      if (!warning.empty()) std::cerr << "mrknee: warning: " << warning << "\n";
-    }
+    g = api::compareGeometry(o.variants_file);
+    for (const auto& w : g.warnings) std::cerr << "mrknee: warning: " << w << "\n";
   } catch (const InputError& e) {
     std::cerr << "mrknee: " << e.what() << "\n";
     return 2;
@@ -57,11 +53,11 @@ int geometryCommand(const GeometryOptions& o) {
                        : o.variants_file.empty() ? fs::path("runs/geometry-seed")
                                                  : fs::path("runs/geometry-" + fs::path(o.variants_file).stem().string());
   bool plotted = true;
-  for (const auto& w : geometry::writeGeometryStudy(dir.string(), f, reports, &plotted))
+  for (const auto& w : geometry::writeGeometryStudy(dir.string(), g.file, g.reports, &plotted))
     std::cerr << "mrknee: warning: " << w << "\n";
   const fs::path sweep = dir / "variants_sweep.yaml";
   if (!o.quiet) {
-    std::cout << table(reports) << "  T: the largest braking torque over the cycle at 0 A and at Imax\n"
+    std::cout << table(g.reports) << "  T: the largest braking torque over the cycle at 0 A and at Imax\n"
               << "  files in " << dir.string() << (plotted ? "" : " (no plots)") << "\n"
               << "  tracking metrics of the variants: mrknee sweep " << sweep.string() << "\n";
   }

@@ -204,32 +204,89 @@ void writePng(const std::string& path, const viz::Image& image) {
   writeFileAtomically(path, viz::encodePng(image));
 }
 
-int draw(const RenderOptions& o, Recording& rec) {
-  const viz::SceneDesc scene = sceneOf(rec.scenario);
+// What every picture of a recording needs: the renderer of its scene and how to draw it.
+struct Drawing {
+  std::unique_ptr<viz::Renderer> renderer;
   viz::DrawOptions draw;
-  draw.background = viz::parseColor(o.background);
+  bool walking = false, markers = false;
+};
+
+Drawing drawingOf(const RenderOptions& o, const Recording& rec) {
+  const viz::SceneDesc scene = sceneOf(rec.scenario);
+  Drawing d;
+  d.draw.background = viz::parseColor(o.background);
   // Translate a bad mesh into its key, so that the message names the file's line.
-  auto renderer = [&]() {
-    try {
-      return std::make_unique<viz::Renderer>(scene, o.width, o.height, o.samples);
-    } catch (const viz::BadInput& e) {
-      const std::string what = e.what();
-      for (viz::Part p : viz::kAllParts) {
-        const std::string& file = scene.meshes[static_cast<int>(p)].file;
-        if (!file.empty() && what.rfind(file + ":", 0) == 0)
-          throw InputError("key render." + std::string(viz::partName(p)) + ".file: " + what);
-      }
-      throw;
+  try {
+    d.renderer = std::make_unique<viz::Renderer>(scene, o.width, o.height, o.samples);
+  } catch (const viz::BadInput& e) {
+    const std::string what = e.what();
+    for (viz::Part p : viz::kAllParts) {
+      const std::string& file = scene.meshes[static_cast<int>(p)].file;
+      if (!file.empty() && what.rfind(file + ":", 0) == 0)
+        throw InputError("key render." + std::string(viz::partName(p)) + ".file: " + what);
     }
-  }();
+    throw;
+  }
+  d.walking = rec.scenario.mode == "walk", d.markers = d.walking && !o.no_markers;
+  if (d.markers) {
+    d.draw.grf_m_per_n = kArrowMPerBodyWeight / biomech::bodyWeight(rec.scenario);
+    d.draw.grf_min_n = rec.scenario.walk.contact_threshold_n;
+    d.draw.hip_marker_m = kHipDotM;
+  }
+  return d;
+}
+
+// The strobe image: o.strobe instants of the span, older ones fading.
+viz::Image strobeImage(const RenderOptions& o, const Recording& rec, Drawing& d) {
+  viz::Image image;
+  const bool walking = d.walking;
+  const Span span = spanOf(rec, o, strobeStartPercent(rec.scenario));
+  std::vector<viz::Pose> shown;
+  for (int k = 0; k < o.strobe; ++k)
+    shown.push_back(viz::poseAt(rec.poses, o.strobe == 1 ? span.t1 : span.t0 + (span.t1 - span.t0) * k / (o.strobe - 1)));
+  // Gait percent of the cycle drawn (the recorded column wraps to 0 at 100 %).
+  const double T = rec.scenario.gait.cycle_s;
+  const int first = firstCycle(rec, o), last = cycleNumber(rec, o);
+  auto percentOf = [&](double t, int cycle) { return 100 * (t - (cycle - 1) * T) / T; };
+  std::vector<viz::LegInstance> legs;
+  for (int k = 0; k < o.strobe; ++k) {
+    // Older instants fade and sit further back (2 mm each), the last one opaque in front.
+    // Walking spreads them along the path, where they overlap less: they fade less.
+    const double age = o.strobe == 1 ? 0.0 : double(o.strobe - 1 - k) / (o.strobe - 1);
+    legs.push_back({shown[k], static_cast<float>(1.0 - (walking ? 0.6 : 0.8) * age), 0.002 * (o.strobe - 1 - k), false});
+  }
+  d.renderer->render(cameraFor(o, rec, shown), legs, d.draw, image);
+  double peak = 0;
+  for (const auto& p : shown) peak = std::max(peak, p.knee_rad * 180 / M_PI);
+  std::vector<std::string> lines{
+      first == last ? fmt::format("{} instants, {:.2f} to {:.2f} s ({:.0f} to {:.0f} % of cycle {})", o.strobe, span.t0,
+                                  span.t1, percentOf(span.t0, last), percentOf(span.t1, last), last)
+                    : fmt::format("{} instants, {:.2f} to {:.2f} s ({:.0f} % of cycle {} to {:.0f} % of cycle {})",
+                                  o.strobe, span.t0, span.t1, percentOf(span.t0, first), first,
+                                  percentOf(span.t1, last), last),
+      fmt::format(walking ? "peak knee {:.1f} deg of the instants shown" : "peak knee {:.1f} deg in the swing", peak)};
+  if (walking)
+    lines.push_back(fmt::format("hip from {:.2f} to {:.2f} m", shown.front().hip_m.x(), shown.back().hip_m.x()));
+  if (d.markers) lines.push_back(arrowLegend(rec.scenario));
+  if (!o.no_overlay) viz::drawOverlay(image, lines);
+  return image;
+}
+
+// One frame: at --at-time, --at-percent, or the cycle's peak knee flexion.
+viz::Image frameImage(const RenderOptions& o, const Recording& rec, Drawing& d, viz::Pose* drawn = nullptr) {
+  viz::Image image;
+  const viz::Pose pose = viz::poseAt(rec.poses, singleFrameTime(rec, o));
+  d.renderer->render(cameraFor(o, rec, {pose}), legAndGhost(pose, !o.no_ghost), d.draw, image);
+  if (!o.no_overlay) viz::drawOverlay(image, frameOverlay(rec, pose, d.markers));
+  if (drawn) *drawn = pose;
+  return image;
+}
+
+int draw(const RenderOptions& o, Recording& rec) {
+  Drawing d = drawingOf(o, rec);
   if (rec.poses.empty()) simulate(rec, o.quiet);
   placeHip(rec.scenario, rec.poses);
-  const bool walking = rec.scenario.mode == "walk", markers = walking && !o.no_markers;
-  if (markers) {
-    draw.grf_m_per_n = kArrowMPerBodyWeight / biomech::bodyWeight(rec.scenario);
-    draw.grf_min_n = rec.scenario.walk.contact_threshold_n;
-    draw.hip_marker_m = kHipDotM;
-  }
+  const bool markers = d.markers;
   viz::Image image;
   auto say = [&](const std::string& what) {
     if (!o.quiet) std::cout << what << "\n";
@@ -237,37 +294,8 @@ int draw(const RenderOptions& o, Recording& rec) {
 
   const bool sequence = !o.frames_dir.empty() || !o.video_file.empty();
   if (o.strobe > 0) {
-    const Span span = spanOf(rec, o, strobeStartPercent(rec.scenario));
-    std::vector<viz::Pose> shown;
-    for (int k = 0; k < o.strobe; ++k)
-      shown.push_back(viz::poseAt(rec.poses, o.strobe == 1 ? span.t1 : span.t0 + (span.t1 - span.t0) * k / (o.strobe - 1)));
-    // Gait percent of the cycle drawn (the recorded column wraps to 0 at 100 %).
-    const double T = rec.scenario.gait.cycle_s;
-    const int first = firstCycle(rec, o), last = cycleNumber(rec, o);
-    auto percentOf = [&](double t, int cycle) { return 100 * (t - (cycle - 1) * T) / T; };
-    std::vector<viz::LegInstance> legs;
-    for (int k = 0; k < o.strobe; ++k) {
-      // Older instants fade and sit further back (2 mm each), the last one opaque in front.
-      // Walking spreads them along the path, where they overlap less: they fade less.
-      const double age = o.strobe == 1 ? 0.0 : double(o.strobe - 1 - k) / (o.strobe - 1);
-      legs.push_back({shown[k], static_cast<float>(1.0 - (walking ? 0.6 : 0.8) * age), 0.002 * (o.strobe - 1 - k), false});
-    }
-    renderer->render(cameraFor(o, rec, shown), legs, draw, image);
-    double peak = 0;
-    for (const auto& p : shown) peak = std::max(peak, p.knee_rad * 180 / M_PI);
-    std::vector<std::string> lines{
-        first == last ? fmt::format("{} instants, {:.2f} to {:.2f} s ({:.0f} to {:.0f} % of cycle {})", o.strobe, span.t0,
-                                    span.t1, percentOf(span.t0, last), percentOf(span.t1, last), last)
-                      : fmt::format("{} instants, {:.2f} to {:.2f} s ({:.0f} % of cycle {} to {:.0f} % of cycle {})",
-                                    o.strobe, span.t0, span.t1, percentOf(span.t0, first), first,
-                                    percentOf(span.t1, last), last),
-        fmt::format(walking ? "peak knee {:.1f} deg of the instants shown" : "peak knee {:.1f} deg in the swing", peak)};
-    if (walking)
-      lines.push_back(fmt::format("hip from {:.2f} to {:.2f} m", shown.front().hip_m.x(), shown.back().hip_m.x()));
-    if (markers) lines.push_back(arrowLegend(rec.scenario));
-    if (!o.no_overlay) viz::drawOverlay(image, lines);
     const std::string out = o.out_file.empty() ? rec.default_out : o.out_file;
-    writePng(out, image);
+    writePng(out, strobeImage(o, rec, d));
     say("wrote " + out);
   }
   if (sequence) {
@@ -283,7 +311,7 @@ int draw(const RenderOptions& o, Recording& rec) {
     for (int k = 0; k < n; ++k) {
       viz::Camera at = camera;
       if (o.track) at.target_m.x() += shown[k].hip_m.x();
-      renderer->render(at, legAndGhost(shown[k], !o.no_ghost), draw, image);
+      d.renderer->render(at, legAndGhost(shown[k], !o.no_ghost), d.draw, image);
       if (!o.no_overlay) viz::drawOverlay(image, frameOverlay(rec, shown[k], markers));
       if (video) video->add(image);
       if (!o.frames_dir.empty()) writePng((fs::path(o.frames_dir) / fmt::format("frame_{:05d}.png", k)).string(), image);
@@ -295,11 +323,9 @@ int draw(const RenderOptions& o, Recording& rec) {
     if (!o.frames_dir.empty()) say(fmt::format("wrote {} frames to {}", n, o.frames_dir));
   }
   if (o.strobe == 0 && (!sequence || o.at_percent >= 0 || o.at_time_s >= 0)) {
-    const viz::Pose pose = viz::poseAt(rec.poses, singleFrameTime(rec, o));
-    renderer->render(cameraFor(o, rec, {pose}), legAndGhost(pose, !o.no_ghost), draw, image);
-    if (!o.no_overlay) viz::drawOverlay(image, frameOverlay(rec, pose, markers));
+    viz::Pose pose;
     const std::string out = o.out_file.empty() ? rec.default_out : o.out_file;
-    writePng(out, image);
+    writePng(out, frameImage(o, rec, d, &pose));
     say(fmt::format("wrote {} (t = {:.3f} s, {:.1f} % of the cycle)", out, pose.time_s, pose.gait_percent));
   }
   return 0;
@@ -315,6 +341,14 @@ std::vector<viz::Pose> sequencePoses(const std::vector<viz::Pose>& recording, do
   // frame it ends this one. A wrap inside the span is a new cycle and stays.
   if (n > 1 && shown[n - 1].gait_percent < shown[n - 2].gait_percent) shown[n - 1].gait_percent = 100.0;
   return shown;
+}
+
+viz::Image renderStill(const RenderOptions& o, const biomech::Scenario& s, std::vector<viz::Pose> poses) {
+  if (poses.empty()) throw InputError("render: the run recorded no samples");
+  Recording rec{s, "", std::move(poses), ""};
+  Drawing d = drawingOf(o, rec);
+  placeHip(rec.scenario, rec.poses);
+  return o.strobe > 0 ? strobeImage(o, rec, d) : frameImage(o, rec, d);
 }
 
 int renderCommand(const RenderOptions& o) {

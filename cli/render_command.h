@@ -40,6 +40,10 @@ struct RenderOptions {
 };
 
 int renderCommand(const RenderOptions& o);
+// One still picture of a recording (the library API's render): a strobe when
+// o.strobe > 0, else the frame at o.at_time_s, o.at_percent or the cycle's peak
+// knee flexion, exactly as renderCommand draws it; nothing is written.
+viz::Image renderStill(const RenderOptions& o, const biomech::Scenario& s, std::vector<viz::Pose> poses);
 // The frames of a sequence: the recording at t0, t0 + step, ... up to t1. A last
 // frame at the end of a cycle is labelled 100 %, not the next cycle's 0 %.
 std::vector<viz::Pose> sequencePoses(const std::vector<viz::Pose>& recording, double t0, double t1, double step);

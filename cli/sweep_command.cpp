@@ -2,47 +2,39 @@
 
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <iostream>
 
+#include "api/mrknee.h"
 #include "biomech/errors.h"
 #include "cli/sweep_progress.h"
 #include "sweeps/engine.h"
 
 namespace mrknee::cli {
 
-namespace fs = std::filesystem;
-
 int sweepCommand(const SweepOptions& o) {
   try {
-    const sweeps::SweepSpec spec = sweeps::loadSweep(o.sweep_file);
-    sweeps::SweepRunOptions r;
-    r.out_dir = o.out_dir.empty() ? "runs/sweep-" + fs::path(o.sweep_file).stem().string() : o.out_dir;
-    // As simulate and compare: a finished sweep is not rerun over silently.
-    if (!o.resume && !o.force && fs::exists(fs::path(r.out_dir) / "sweep.yaml"))
-      throw InputError(r.out_dir + ": holds a sweep already; nothing was overwritten (--resume to run what is missing, "
-                       "--force to run it all again)");
-    r.jobs = o.jobs;
-    r.shard = !o.shard.empty() ? sweeps::parseShard(o.shard) : sweeps::shardFromSlurm().value_or(sweeps::Shard{});
-    r.resume = o.resume, r.keep_runs = o.keep_runs, r.plots = !o.no_plots;
+    api::SweepRequest r;
+    r.path = o.sweep_file, r.out_dir = o.out_dir, r.jobs = o.jobs, r.shard = o.shard;
+    r.resume = o.resume, r.force = o.force, r.keep_runs = o.keep_runs, r.plots = !o.no_plots;
     SweepProgress progress(o.quiet);
     r.progress = [&progress](size_t, size_t total, bool ok) { progress.conditionDone(total, ok); };
-    sweeps::SweepSummary s;
+    api::SweepOutcome out;
     try {
-      s = sweeps::runSweep(spec, r);
+      out = api::sweep(r);
     } catch (...) {
       progress.finish();
       throw;
     }
     progress.finish();
-    if (!o.quiet)
+    const sweeps::SweepSummary& s = out.summary;
+    if (!o.quiet) {
       for (const auto& w : s.warnings) std::cerr << "mrknee: warning: " << w << "\n";
-    if (!o.quiet)
       std::cout << fmt::format("{} conditions (shard {}/{}): {} ok, {} stroke-limit or trips, {} failed, {} invalid; "
                                "{} run, {} resumed, {:.1f} s\n"
                                "  files in {}\n",
-                               s.in_shard, r.shard.index + 1, r.shard.count, s.ok, s.warned, s.failed, s.invalid, s.ran,
-                               s.skipped, s.wall_s, r.out_dir);
+                               s.in_shard, out.shard.index + 1, out.shard.count, s.ok, s.warned, s.failed, s.invalid,
+                               s.ran, s.skipped, s.wall_s, out.out_dir);
+    }
     return s.failed + s.invalid > 0 ? 3 : 0;
   } catch (const InputError& e) {
     std::cerr << "mrknee: " << e.what() << "\n";

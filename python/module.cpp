@@ -5,6 +5,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "api/mrknee.h"
@@ -81,6 +83,44 @@ py::dict timeseriesColumns(const biomech::RunResult& r) {
   return out;
 }
 
+using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+std::vector<double> asVector(const Doubles& a) { return std::vector<double>(a.data(), a.data() + a.size()); }
+
+py::array_t<double> asArray(const std::vector<double>& v) {
+  return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
+}
+
+// A Python progress callback called from the sweep's worker threads: each call
+// takes the GIL; a Python exception is kept and stops the sweep, then raised.
+// The callable is held borrowed (the caller's argument keeps it alive), so that
+// copying this struct, which the engine does without the GIL, touches no
+// reference count.
+struct PyProgress {
+  PyObject* fn;
+  std::shared_ptr<std::optional<py::error_already_set>> raised = std::make_shared<std::optional<py::error_already_set>>();
+  void operator()(size_t done, size_t total, bool ok) const {
+    py::gil_scoped_acquire gil;
+    try {
+      py::reinterpret_borrow<py::object>(fn)(done, total, ok);
+    } catch (py::error_already_set& e) {
+      if (!*raised) *raised = std::move(e);
+      throw std::runtime_error("the progress callback raised");
+    }
+  }
+};
+
+py::dict summaryDict(const api::SweepOutcome& o) {
+  const sweeps::SweepSummary& s = o.summary;
+  py::dict d;
+  d["in_shard"] = s.in_shard, d["skipped"] = s.skipped, d["ran"] = s.ran;
+  d["ok"] = s.ok, d["warned"] = s.warned, d["failed"] = s.failed, d["invalid"] = s.invalid;
+  d["wall_s"] = s.wall_s;
+  d["shard"] = py::make_tuple(o.shard.index + 1, o.shard.count);
+  d["out"] = o.out_dir;
+  return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_mrknee, m) {
@@ -143,4 +183,154 @@ PYBIND11_MODULE(_mrknee, m) {
         return std::make_pair(api::simulate(p), p.warnings);
       },
       py::arg("scenario"), py::call_guard<py::gil_scoped_release>());
+
+  m.def(
+      "_sweep",
+      [](api::SweepRequest r, const py::object& progress) {
+        std::optional<PyProgress> p;
+        if (!progress.is_none()) r.progress = *(p = PyProgress{progress.ptr()});
+        api::SweepOutcome out;
+        try {
+          py::gil_scoped_release release;
+          out = api::sweep(r);
+        } catch (const std::runtime_error&) {
+          if (p && *p->raised) throw std::move(**p->raised);  // the callback's own exception
+          throw;
+        }
+        return py::make_tuple(out.results_csv, summaryDict(out), out.summary.warnings);
+      },
+      py::arg("request"), py::arg("progress"));
+  py::class_<api::SweepRequest>(m, "_SweepRequest")
+      .def(py::init<>())
+      .def_readwrite("path", &api::SweepRequest::path)
+      .def_readwrite("text", &api::SweepRequest::text)
+      .def_readwrite("origin", &api::SweepRequest::origin)
+      .def_readwrite("base_dir", &api::SweepRequest::base_dir)
+      .def_readwrite("out_dir", &api::SweepRequest::out_dir)
+      .def_readwrite("jobs", &api::SweepRequest::jobs)
+      .def_readwrite("shard", &api::SweepRequest::shard)
+      .def_readwrite("resume", &api::SweepRequest::resume)
+      .def_readwrite("force", &api::SweepRequest::force)
+      .def_readwrite("keep_runs", &api::SweepRequest::keep_runs)
+      .def_readwrite("plots", &api::SweepRequest::plots);
+  m.def(
+      "_merge",
+      [](const std::vector<std::string>& dirs, const std::string& out) {
+        std::vector<std::string> warnings;
+        const sweeps::MergeSummary s = sweeps::mergeShards(dirs, out, [&](const std::string& w) { warnings.push_back(w); });
+        return py::make_tuple(s.out_file, warnings);
+      },
+      py::arg("dirs"), py::arg("out"), py::call_guard<py::gil_scoped_release>());
+
+  m.def(
+      "_gait",
+      [](const std::string& name, double speed, double incline, bool extrapolate, double cycle, const Doubles& percent) {
+        std::string warning;
+        const biomech::ResolvedGait g = api::resolveGait({name, speed, incline, extrapolate, cycle}, &warning);
+        std::vector<double> thigh, knee, shank;
+        for (double pct : asVector(percent)) {
+          const double p = pct / 100.0, th = g.curves.thigh_deg.value(p), kn = g.curves.knee_deg.value(p);
+          thigh.push_back(th), knee.push_back(kn), shank.push_back(th - kn);
+        }
+        py::dict d;
+        d["name"] = g.curves.name, d["stride_s"] = g.cycle_s;
+        d["speed_mps"] = g.curves.speed_mps, d["incline_deg"] = g.curves.incline_deg;
+        d["thigh_sagittal_deg"] = asArray(thigh), d["knee_flexion_deg"] = asArray(knee), d["shank_deg"] = asArray(shank);
+        return py::make_tuple(d, warning);
+      },
+      py::arg("name"), py::arg("speed"), py::arg("incline"), py::arg("extrapolate"), py::arg("cycle"), py::arg("percent"));
+
+  m.def(
+      "_damper_forces",
+      [](const biomech::Scenario& s, const Doubles& i, const Doubles& x, const Doubles& v) {
+        std::vector<double> f;
+        {
+          py::gil_scoped_release release;
+          f = api::damperForces(s, asVector(i), asVector(x), asVector(v));
+        }
+        return asArray(f);
+      },
+      py::arg("scenario"), py::arg("current_a"), py::arg("x_mm"), py::arg("v_mm_s"));
+  m.def(
+      "_damper_currents",
+      [](const biomech::Scenario& s, const Doubles& f, const Doubles& x, const Doubles& v) {
+        api::DamperCurrents c;
+        {
+          py::gil_scoped_release release;
+          c = api::damperCurrents(s, asVector(f), asVector(x), asVector(v));
+        }
+        py::array_t<bool> reachable(static_cast<py::ssize_t>(c.reachable.size()));
+        for (size_t k = 0; k < c.reachable.size(); ++k) reachable.mutable_at(k) = c.reachable[k];
+        return py::make_tuple(asArray(c.current_a), reachable);
+      },
+      py::arg("scenario"), py::arg("force_n"), py::arg("x_mm"), py::arg("v_mm_s"));
+
+  m.def(
+      "_linkage",
+      [](const biomech::Scenario& s, const Doubles& knee_deg) {
+        const api::LinkageCurve c = api::linkageCurve(s, asVector(knee_deg));
+        std::vector<double> l_mm, d_mm;
+        for (size_t k = 0; k < c.knee_deg.size(); ++k) l_mm.push_back(c.length_m[k] * 1e3), d_mm.push_back(c.moment_arm_m[k] * 1e3);
+        py::dict d;
+        d["knee_deg"] = asArray(c.knee_deg), d["damper_length_mm"] = asArray(l_mm), d["moment_arm_mm"] = asArray(d_mm);
+        return d;
+      },
+      py::arg("scenario"), py::arg("knee_deg"));
+  auto comparison = [](const api::GeometryComparison& g) {
+    return py::make_tuple(geometry::geometrySummaryCsv(g.reports), geometry::geometryCurvesCsv(g.reports), g.warnings);
+  };
+  m.def(
+      "_geometry_file",
+      [comparison](const std::string& path) {
+        api::GeometryComparison g;
+        {
+          py::gil_scoped_release release;
+          g = api::compareGeometry(path);
+        }
+        return comparison(g);
+      },
+      py::arg("path"));
+  m.def(
+      "_geometry_scenario",
+      [comparison](const biomech::Scenario& s) {
+        api::GeometryComparison g;
+        {
+          py::gil_scoped_release release;
+          g = api::compareGeometry(s);
+        }
+        return comparison(g);
+      },
+      py::arg("scenario"));
+
+  py::class_<api::RenderRequest>(m, "_RenderRequest")
+      .def(py::init<>())
+      .def_readwrite("at_percent", &api::RenderRequest::at_percent)
+      .def_readwrite("strobe", &api::RenderRequest::strobe)
+      .def_readwrite("from_percent", &api::RenderRequest::from_percent)
+      .def_readwrite("to_percent", &api::RenderRequest::to_percent)
+      .def_readwrite("cycle", &api::RenderRequest::cycle)
+      .def_readwrite("width", &api::RenderRequest::width)
+      .def_readwrite("height", &api::RenderRequest::height)
+      .def_readwrite("samples", &api::RenderRequest::samples)
+      .def_readwrite("view", &api::RenderRequest::view)
+      .def_readwrite("background", &api::RenderRequest::background)
+      .def_readwrite("overlay", &api::RenderRequest::overlay)
+      .def_readwrite("ghost", &api::RenderRequest::ghost)
+      .def_readwrite("markers", &api::RenderRequest::markers);
+  m.def(
+      "_render",
+      [](const api::Simulation& sim, const api::RenderRequest& r) {
+        viz::Image img;
+        {
+          py::gil_scoped_release release;
+          img = api::render(sim, r);
+        }
+        py::array_t<uint8_t> out({img.height, img.width, 3});
+        auto a = out.mutable_unchecked<3>();
+        for (int y = 0; y < img.height; ++y)
+          for (int x = 0; x < img.width; ++x)
+            for (int c = 0; c < 3; ++c) a(y, x, c) = img.rgba[(static_cast<size_t>(y) * img.width + x) * 4 + c];
+        return out;
+      },
+      py::arg("simulation"), py::arg("request"));
 }

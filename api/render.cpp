@@ -1,0 +1,30 @@
+// The library API's pictures (api/mrknee.h): the command line's still pictures
+// (cli/render_command.h renderStill) of a run held in memory.
+#include "api/mrknee.h"
+#include "biomech/errors.h"
+#include "cli/render_command.h"
+
+namespace mrknee::api {
+
+viz::Image render(const Simulation& sim, const RenderRequest& r) {
+  if (r.strobe < 0 || r.strobe > 100) throw InputError("strobe: expected 0 (a frame) or 1 to 100 instants");
+  if (r.at_percent > 100) throw InputError("at_percent: expected 0 to 100 (or < 0 for the peak flexion)");
+  if (r.width < 16 || r.width > 8192 || r.height < 16 || r.height > 8192)
+    throw InputError("width, height: expected 16 to 8192 pixels");
+  if (r.samples < 1 || r.samples > 16) throw InputError("samples: expected 1 to 16");
+  cli::RenderOptions o;  // the command line's defaults, then the request
+  o.at_percent = r.at_percent;
+  o.strobe = r.strobe;
+  o.from_percent = r.from_percent, o.to_percent = r.to_percent;
+  o.cycle = r.cycle;
+  o.width = r.width, o.height = r.height, o.samples = r.samples;
+  o.view = r.view, o.background = r.background;
+  o.no_overlay = !r.overlay, o.no_ghost = !r.ghost, o.no_markers = !r.markers;
+  try {
+    return cli::renderStill(o, sim.scenario, cli::posesOf(sim.result));
+  } catch (const viz::BadInput& e) {  // a view, a colour, a mesh: bad input all
+    throw InputError(e.what());
+  }
+}
+
+}  // namespace mrknee::api

@@ -1,0 +1,117 @@
+// The library API's sweeps, gaits, damper laws and geometry (api/mrknee.h).
+#include <filesystem>
+
+#include "actuators/damper_law.h"
+#include "api/mrknee.h"
+#include "biomech/errors.h"
+#include "cli/input_file.h"
+
+namespace mrknee::api {
+
+namespace fs = std::filesystem;
+
+SweepOutcome sweep(const SweepRequest& r) {
+  const sweeps::SweepSpec spec =
+      !r.path.empty() ? sweeps::loadSweep(r.path) : sweeps::parseSweep(r.text, r.origin, r.base_dir);
+  SweepOutcome out;
+  out.out_dir = !r.out_dir.empty() ? r.out_dir
+                : !r.path.empty()  ? "runs/sweep-" + fs::path(r.path).stem().string()
+                                   : "runs/sweep-" + r.origin;
+  // As simulate and compare: a finished sweep is not rerun over silently.
+  if (!r.resume && !r.force && fs::exists(fs::path(out.out_dir) / "sweep.yaml"))
+    throw InputError(out.out_dir + ": holds a sweep already; nothing was overwritten (--resume to run what is missing, "
+                     "--force to run it all again)");
+  out.shard = !r.shard.empty() ? sweeps::parseShard(r.shard) : sweeps::shardFromSlurm().value_or(sweeps::Shard{});
+  sweeps::SweepRunOptions o;
+  o.out_dir = out.out_dir;
+  o.jobs = r.jobs;
+  o.shard = out.shard;
+  o.resume = r.resume, o.keep_runs = r.keep_runs, o.plots = r.plots;
+  o.progress = r.progress;
+  out.summary = sweeps::runSweep(spec, o);
+  out.results_csv = cli::readInputFile((fs::path(out.out_dir) / "results.csv").string(), "sweep results");
+  return out;
+}
+
+biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning) {
+  biomech::Scenario s;
+  const bool is_file = g.name.find('/') != std::string::npos || g.name.find('.') != std::string::npos;
+  (is_file ? s.gait.file : s.gait.source) = g.name;
+  s.gait.speed_mps = g.speed_mps;
+  s.gait.incline_deg = g.incline_deg;
+  s.gait.extrapolate = g.extrapolate;
+  // As walking resolves it: the gait's own stride time (the bench plays 1 s),
+  // at the incline asked for rather than the terrain's.
+  s.mode = "walk";
+  s.gait.follow_terrain = false;
+  s.gait.cycle_s = g.cycle_s;
+  return biomech::resolveGait(s, warning);
+}
+
+namespace {
+void sameLengths(size_t a, size_t b, size_t c, const char* names) {
+  if (a != b || b != c) throw InputError(std::string(names) + ": expected arrays of one length (broadcast them first)");
+}
+void memoryless(const actuators::DamperParams& d) {
+  if (d.model == actuators::DamperModel::BoucWen)
+    throw InputError("key damper.model: bouc-wen has memory, so its force at a point is not defined; "
+                     "use `mrknee damper curve` for its force along a motion");
+}
+}  // namespace
+
+std::vector<double> damperForces(const biomech::Scenario& s, const std::vector<double>& current_a,
+                                 const std::vector<double>& x_mm, const std::vector<double>& v_mm_s) {
+  sameLengths(current_a.size(), x_mm.size(), v_mm_s.size(), "current_a, x_mm, v_mm_s");
+  biomech::validate(s);
+  memoryless(s.damper);
+  std::vector<double> f(current_a.size());
+  for (size_t k = 0; k < f.size(); ++k) f[k] = actuators::damperForce(s.damper, current_a[k], x_mm[k], v_mm_s[k]);
+  return f;
+}
+
+DamperCurrents damperCurrents(const biomech::Scenario& s, const std::vector<double>& force_n,
+                              const std::vector<double>& x_mm, const std::vector<double>& v_mm_s) {
+  sameLengths(force_n.size(), x_mm.size(), v_mm_s.size(), "force_n, x_mm, v_mm_s");
+  biomech::validate(s);
+  memoryless(s.damper);
+  DamperCurrents out;
+  for (size_t k = 0; k < force_n.size(); ++k) {
+    const actuators::InverseResult r = actuators::damperInverse(s.damper, force_n[k], x_mm[k], v_mm_s[k]);
+    out.current_a.push_back(r.current_a);
+    out.reachable.push_back(r.reachable);
+  }
+  return out;
+}
+
+LinkageCurve linkageCurve(const biomech::Scenario& s, const std::vector<double>& knee_deg) {
+  biomech::validate(s);
+  const geometry::Stations st = geometry::stationsOf(s.linkage);
+  LinkageCurve c;
+  for (double k : knee_deg) {
+    const geometry::DamperKinematics d = geometry::damperKinematics(st, k * M_PI / 180.0);
+    c.knee_deg.push_back(k);
+    c.length_m.push_back(d.length_m);
+    c.moment_arm_m.push_back(d.moment_arm_m);
+  }
+  return c;
+}
+
+namespace {
+GeometryComparison analyzed(geometry::VariantsFile f) {
+  GeometryComparison g{std::move(f), {}, {}};
+  for (const auto& v : g.file.variants) {
+    std::string warning;
+    g.reports.push_back(geometry::analyzeScenarioVariant(v, &warning));
+    if (!warning.empty()) g.warnings.push_back(warning);
+  }
+  return g;
+}
+}  // namespace
+
+GeometryComparison compareGeometry(const std::string& variants_file) {
+  return analyzed(variants_file.empty() ? geometry::seedVariants() : geometry::loadVariantsFile(variants_file));
+}
+
+GeometryComparison compareGeometry(const biomech::Scenario& s) { return analyzed(geometry::scenarioVariant(s)); }
+
+}  // namespace mrknee::api
