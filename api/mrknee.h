@@ -122,7 +122,8 @@ struct LinkageCurve {
 LinkageCurve linkageCurve(const biomech::Scenario& s, const std::vector<double>& knee_deg);
 
 // The geometry comparison of `mrknee geometry`: the variants of a variants file
-// ("" = the seed's linkage alone) over their gaits. Warnings: the gaits'.
+// ("" = the seed's linkage alone) over their gaits. Warnings: the gaits'
+// resolution, toggles and strokes too short (geometry::toggleWarning, strokeWarning).
 struct GeometryComparison {
   geometry::VariantsFile file;
   std::vector<geometry::VariantReport> reports;

@@ -104,6 +104,9 @@ GeometryComparison analyzed(geometry::VariantsFile f) {
     g.reports.push_back(geometry::analyzeScenarioVariant(v, &warning));
     if (!warning.empty()) g.warnings.push_back(warning);
   }
+  for (const auto& r : g.reports)
+    for (const std::string& w : {geometry::toggleWarning(r), geometry::strokeWarning(r)})
+      if (!w.empty()) g.warnings.push_back(w);
   return g;
 }
 }  // namespace

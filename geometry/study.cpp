@@ -145,9 +145,6 @@ std::vector<std::string> writeGeometryStudy(const std::string& out_dir, const Va
   writeFileAtomically((dir / "curves.csv").string(), geometryCurvesCsv(reports));
   writeFileAtomically((dir / "variants_sweep.yaml").string(), variantsAsSweepList(f));
   std::vector<std::string> warnings;
-  for (const auto& r : reports)
-    for (const std::string& w : {toggleWarning(r), strokeWarning(r)})
-      if (!w.empty()) warnings.push_back(w);
   if (plotted) *plotted = true;
   try {
     plots(reports, dir);

@@ -55,7 +55,7 @@ std::string geometryCurvesCsv(const std::vector<VariantReport>& reports);
 
 // Writes DIR/geometry.csv, curves.csv, variants_sweep.yaml and the plots
 // (moment_arm, damper_length, braking_torque, braking_torque_vs_knee). Returns
-// the warnings for the user: toggles, short strokes, plots not made (no gnuplot).
+// the warnings for the user: plots not made (no gnuplot).
 std::vector<std::string> writeGeometryStudy(const std::string& dir, const VariantsFile& f,
                                             const std::vector<VariantReport>& reports, bool* plotted = nullptr);
 

@@ -217,10 +217,14 @@ PYBIND11_MODULE(_mrknee, m) {
       "_merge",
       [](const std::vector<std::string>& dirs, const std::string& out) {
         std::vector<std::string> warnings;
-        const sweeps::MergeSummary s = sweeps::mergeShards(dirs, out, [&](const std::string& w) { warnings.push_back(w); });
+        sweeps::MergeSummary s;
+        {
+          py::gil_scoped_release release;
+          s = sweeps::mergeShards(dirs, out, [&](const std::string& w) { warnings.push_back(w); });
+        }
         return py::make_tuple(s.out_file, warnings);
       },
-      py::arg("dirs"), py::arg("out"), py::call_guard<py::gil_scoped_release>());
+      py::arg("dirs"), py::arg("out"));
 
   m.def(
       "_gait",

@@ -1,6 +1,11 @@
-from typing import Any, Dict, List, Union
+import os
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy
+
+ArrayLike = Union[float, Sequence[float], numpy.ndarray]
+# A pandas DataFrame when pandas is installed (table="auto" or "pandas"), else a dict of numpy arrays.
+Table = Union[Any, Dict[str, numpy.ndarray]]
 
 class InputError(ValueError): ...
 
@@ -28,3 +33,31 @@ class SimulationError(RuntimeError):
     result: Result
 
 def simulate(scenario: Scenario) -> Result: ...
+
+def sweep(spec: Union[str, os.PathLike, Dict[str, Any]], jobs: Optional[int] = ..., out: Optional[Union[str, os.PathLike]] = ...,
+          shard: Optional[Union[str, Tuple[int, int]]] = ..., resume: bool = ..., force: bool = ..., keep_runs: bool = ...,
+          plots: bool = ..., progress: Optional[Callable[[int, int, bool], None]] = ..., table: str = ...) -> Table: ...
+def merge(dirs: Sequence[Union[str, os.PathLike]], out: Optional[Union[str, os.PathLike]] = ..., table: str = ...) -> Table: ...
+
+class Gait:
+    name: str
+    stride_s: float
+    speed_mps: float
+    incline_deg: float
+    gait_percent: numpy.ndarray
+    thigh_sagittal_deg: numpy.ndarray
+    knee_flexion_deg: numpy.ndarray
+    shank_deg: numpy.ndarray
+    def columns(self) -> Dict[str, numpy.ndarray]: ...
+    def to_pandas(self) -> Any: ...
+
+def gait(name: Union[str, os.PathLike], speed: float = ..., incline: float = ..., extrapolate: bool = ..., cycle: float = ...,
+         percent: Optional[ArrayLike] = ...) -> Gait: ...
+def damper_force(current_a: ArrayLike, x_mm: ArrayLike, v_mm_s: ArrayLike, scenario: Optional[Scenario] = ...) -> numpy.ndarray: ...
+def damper_current(force_n: ArrayLike, x_mm: ArrayLike, v_mm_s: ArrayLike,
+                   scenario: Optional[Scenario] = ...) -> Tuple[numpy.ndarray, numpy.ndarray]: ...
+def geometry(scenario: Optional[Scenario] = ..., knee_deg: Optional[ArrayLike] = ...) -> Dict[str, numpy.ndarray]: ...
+def geometry_variants(variants: Optional[Union[str, os.PathLike, Scenario]] = ..., table: str = ...) -> Tuple[Table, Table]: ...
+def render(result: Result, at_percent: Optional[float] = ..., strobe: int = ..., from_percent: Optional[float] = ...,
+           to_percent: Optional[float] = ..., cycle: int = ..., width: int = ..., height: int = ..., samples: int = ...,
+           view: str = ..., background: str = ..., overlay: bool = ..., ghost: bool = ..., markers: bool = ...) -> numpy.ndarray: ...
