@@ -10,8 +10,10 @@
 // - A simulation that fails (a fall, a stroke limit as an error, divergence)
 //   does not throw: the Simulation comes back with result.complete false and
 //   the time series up to the failure.
-// - Every call is safe to make from several threads at once: runs share no
-//   mutable state (ARCHITECTURE.md, "Style to follow").
+// - simulate(), sweep() and the pure functions (gaits, damper laws, geometry)
+//   may run on several threads at once: runs share no mutable state
+//   (ARCHITECTURE.md, "Style to follow"; tested from Python). render() makes
+//   its own OSMesa context per call; it is not tested concurrently.
 #pragma once
 
 #include <cstdint>
