@@ -65,6 +65,7 @@ add_subdirectory(controllers)
 add_subdirectory(biomech)
 add_subdirectory(bound)
 add_subdirectory(viz)
+add_subdirectory(sweeps)
 add_subdirectory(cli)
 
 if(MRKNEE_TESTS)
