@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 namespace mrknee::bound {
@@ -113,6 +114,12 @@ SolveReport solveWithIpopt(const ShootingProblem& problem, const std::vector<dou
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<double> start = start_controls;
   for (double& c : start) c = std::clamp(c, o.lower, o.upper);
+  // Debian's IPOPT factorises with the sequential MUMPS, whose Fortran state is
+  // global: two solves on two threads crash it ("PB allocation in
+  // DMUMPS_LOAD_INIT", seen with a 2-job sweep). One solve at a time in a
+  // process; parallel bounds run as separate processes (sweep shards).
+  static std::mutex mumps;
+  const std::lock_guard<std::mutex> one_at_a_time(mumps);
   Ipopt::SmartPtr<ShootingTnlp> nlp = new ShootingTnlp(problem, problem.variablesOf(start), o);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");

@@ -1,7 +1,8 @@
 // Solves a ShootingProblem with IPOPT (COIN-OR, Debian's coinor-libipopt-dev):
 // an interior-point method for the bounds on the commands and the defect
 // equalities, with exact first derivatives and a limited-memory quasi-Newton
-// Hessian (the exact Hessian would need second-order sensitivities).
+// Hessian (the exact Hessian would need second-order sensitivities). Solves are
+// serialised within a process (the sequential MUMPS under IPOPT is not thread-safe).
 #pragma once
 
 #include <string>

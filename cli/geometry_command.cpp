@@ -4,12 +4,16 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "api/mrknee.h"
 #include "biomech/errors.h"
+#include "bound/bound.h"
+#include "cli/outputs.h"
 #include "geometry/study.h"
 
 namespace fs = std::filesystem;
@@ -35,6 +39,46 @@ std::string table(const std::vector<geometry::VariantReport>& rs) {
   return out;
 }
 
+// The variants ranked by their bound: what each geometry makes possible, not
+// what one controller's tuning reaches on it (issue 16).
+struct Ranked {
+  std::string name;
+  bound::BoundResult b;
+};
+
+std::string rankingCsv(const std::vector<Ranked>& rs) {
+  std::string out = "rank,variant,bound_cost_deg2_s,bound_rms_error_deg,bound_swing_rms_error_deg,"
+                    "bound_max_pos_error_deg,bound_max_neg_error_deg,best_controller,best_controller_cost_deg2_s\n";
+  for (size_t i = 0; i < rs.size(); ++i) {
+    const auto& b = rs[i].b;
+    const bound::ControllerRun* best = nullptr;
+    for (const auto& c : b.controllers)
+      if (std::isfinite(c.cost) && (!best || c.cost < best->cost)) best = &c;
+    const auto& m = b.replay.metrics;
+    out += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{}\n", i + 1, rs[i].name, b.replay_cost,
+                       m.rms_error_deg, m.swing_rms_error_deg, m.max_pos_error_deg, m.max_neg_error_deg,
+                       best ? best->type : "", best ? fmt::format("{:.6g}", best->cost) : "");
+  }
+  return out;
+}
+
+std::string rankingTable(const std::vector<Ranked>& rs) {
+  std::string out = fmt::format("{:<4} {:<20} {:>12} {:>8} {:>9} {:>15}   best controller\n", "rank", "variant",
+                                "bound deg^2s", "RMS deg", "swing RMS", "max +/- deg");
+  for (size_t i = 0; i < rs.size(); ++i) {
+    const auto& b = rs[i].b;
+    const auto& m = b.replay.metrics;
+    const bound::ControllerRun* best = nullptr;
+    for (const auto& c : b.controllers)
+      if (std::isfinite(c.cost) && (!best || c.cost < best->cost)) best = &c;
+    out += fmt::format("{:<4} {:<20} {:>12.3f} {:>8.2f} {:>9.2f} {:>15}   {}\n", i + 1, rs[i].name, b.replay_cost,
+                       m.rms_error_deg, m.swing_rms_error_deg,
+                       fmt::format("{:+.2f}/{:+.2f}", m.max_pos_error_deg, m.max_neg_error_deg),
+                       best ? fmt::format("{} {:.3f}", best->type, best->cost) : "-");
+  }
+  return out;
+}
+
 }  // namespace
 
 int geometryCommand(const GeometryOptions& o) {
@@ -49,17 +93,37 @@ int geometryCommand(const GeometryOptions& o) {
     std::cerr << "mrknee: " << (o.variants_file.empty() ? "geometry" : o.variants_file) << ": " << e.what() << "\n";
     return 2;
   }
+  // Each variant's bound (before anything is written: a variant the bound cannot take is bad input).
+  std::vector<Ranked> ranked;
+  if (o.bound) {
+    try {
+      for (const auto& v : g.file.variants) {
+        const api::PreparedScenario p = api::prepareScenario(v.scenario, g.file.path);
+        if (!o.quiet) std::cerr << "mrknee geometry: the bound of " << v.name << "\n";
+        ranked.push_back({v.name, bound::computeBound(p.scenario)});
+      }
+    } catch (const InputError& e) {
+      std::cerr << "mrknee: --bound: " << e.what() << "\n";
+      return 2;
+    }
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const Ranked& a, const Ranked& b) { return a.b.replay_cost < b.b.replay_cost; });
+  }
   const fs::path dir = !o.out_dir.empty() ? fs::path(o.out_dir)
                        : o.variants_file.empty() ? fs::path("runs/geometry-seed")
                                                  : fs::path("runs/geometry-" + fs::path(o.variants_file).stem().string());
   bool plotted = true;
   for (const auto& w : geometry::writeGeometryStudy(dir.string(), g.file, g.reports, &plotted))
     std::cerr << "mrknee: warning: " << w << "\n";
+  if (o.bound) writeFileAtomically((dir / "bound_ranking.csv").string(), rankingCsv(ranked));
   const fs::path sweep = dir / "variants_sweep.yaml";
   if (!o.quiet) {
     std::cout << table(g.reports) << "  T: the largest braking torque over the cycle at 0 A and at Imax\n"
               << "  files in " << dir.string() << (plotted ? "" : " (no plots)") << "\n"
               << "  tracking metrics of the variants: mrknee sweep " << sweep.string() << "\n";
+    if (o.bound)
+      std::cout << "\nranked by the passivity bound (the best any schedule tracks on each; local optima):\n"
+                << rankingTable(ranked) << "  " << (dir / "bound_ranking.csv").string() << "\n";
   }
   return 0;
 }
@@ -72,6 +136,7 @@ void addGeometryCommand(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::ExistingFile);
   sub->add_option("--out", o->out_dir, "directory (default runs/geometry-<file name>)");
   sub->add_flag("--quiet", o->quiet, "print only warnings and errors");
+  sub->add_flag("--bound", o->bound, "rank the variants by their passivity bound (mrknee bound; about 30 s each)");
   sub->callback([o, &action] { action = [o] { return geometryCommand(*o); }; });
 }
 

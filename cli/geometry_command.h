@@ -15,6 +15,7 @@ struct GeometryOptions {
   std::string variants_file;  // "" = the seed's variant alone
   std::string out_dir;        // "" = runs/geometry-<file stem> (runs/geometry-seed)
   bool quiet = false;
+  bool bound = false;  // rank the variants by their passivity bound (mrknee bound; bench mode)
 };
 
 int geometryCommand(const GeometryOptions& o);

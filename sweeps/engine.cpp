@@ -1,5 +1,7 @@
 #include "sweeps/engine.h"
 
+#include "bound/bound.h"
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -49,6 +51,31 @@ std::optional<Shard> shardFromSlurm() {
   return Shard{static_cast<size_t>(index), static_cast<size_t>(n)};
 }
 
+namespace {
+// The bound's columns of a complete condition (a scenario the bound cannot take,
+// e.g. walking, leaves them empty and says why in the error column).
+void setBoundColumns(ConditionRecord& c, const biomech::Scenario& s, const biomech::RunResult& r) {
+  const auto& cols = sweepMetricColumns();
+  auto set = [&](const char* name, double v) {
+    const size_t i = std::find(cols.begin(), cols.end(), name) - cols.begin();
+    if (i < c.metrics.size() && std::isfinite(v)) c.metrics[i] = v;
+  };
+  try {
+    const bound::BoundResult b = bound::computeBound(s);
+    const double own = bound::costOfRun(s, r);
+    set("cost_deg2_s", own);
+    set("bound_cost_deg2_s", b.replay_cost);
+    set("bound_rms_error_deg", b.replay.metrics.rms_error_deg);
+    set("bound_swing_rms_error_deg", b.replay.metrics.swing_rms_error_deg);
+    set("bound_max_pos_error_deg", b.replay.metrics.max_pos_error_deg);
+    set("bound_max_neg_error_deg", b.replay.metrics.max_neg_error_deg);
+    set("efficiency", own > 0 ? b.replay_cost / own : NAN);
+  } catch (const InputError& e) {
+    c.error = std::string("bound: ") + e.what();
+  }
+}
+}  // namespace
+
 ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario* scenario, biomech::RunResult* result) {
   ConditionRecord c{id, "ok", "", spec.keys, spec.conditions.at(id), {}};
   try {
@@ -65,6 +92,7 @@ ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario
         c.status = "stroke-limit", c.error = fmt::format("{} stroke limit events", r.stroke_events.size());
       else if (trips > 0)
         c.status = "trips", c.error = fmt::format("{} trips", trips);
+      if (spec.bound) setBoundColumns(c, s, r);
     } else c = {id, "failed", "simulation failed " + r.failure, spec.keys, spec.conditions[id], {}};
     if (scenario) *scenario = s;
     if (result) *result = std::move(r);

@@ -274,8 +274,14 @@ SweepSpec parseSweep(const std::string& text, const std::string& origin, const s
     if (k == "grid" || k == "list" || k == "random") {
       s.mode = k;
       ++modes;
+    } else if (k == "bound") {
+      try {
+        s.bound = kv.second.as<bool>();
+      } catch (const YAML::Exception&) {
+        c.fail(kv.second, "bound: expected true or false");
+      }
     } else if (k != "base" && k != "set") {
-      c.fail(kv.first, "unknown entry " + k + " (base, set, grid, list, random)");
+      c.fail(kv.first, "unknown entry " + k + " (base, set, grid, list, random, bound)");
     }
   }
   if (modes != 1) c.fail(root, "a sweep has exactly one of grid, list, random");
@@ -299,6 +305,7 @@ SweepSpec parseSweep(const std::string& text, const std::string& origin, const s
     for (const auto& v : row) canon += exactText(v) + ";";
     canon += "\n";
   }
+  if (s.bound) canon += "bound\n";  // only when set: the hashes of earlier sweeps stay theirs
   s.hash = fnv1a(canon);
   return s;
 }
@@ -326,6 +333,7 @@ std::string resolvedSweepYaml(const SweepSpec& spec) {
   out << YAML::Key << "sweep_file" << YAML::Value << spec.file;
   out << YAML::Key << "sweep_hash" << YAML::Value << spec.hash;
   out << YAML::Key << "mode" << YAML::Value << spec.mode;
+  if (spec.bound) out << YAML::Key << "bound" << YAML::Value << true;
   out << YAML::Key << "conditions" << YAML::Value << spec.conditions.size();
   out << YAML::Key << "keys" << YAML::Value << YAML::Flow << spec.keys;
   out << YAML::Key << "base" << YAML::Value << YAML::Load(scenarioToYaml(spec.base));

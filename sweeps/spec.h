@@ -21,6 +21,9 @@ struct SweepSpec {
   // FNV-1a of the resolved base, the keys and every condition's values: two
   // shard directories hold parts of the same sweep exactly when these agree.
   std::string hash;
+  // `bound: true`: each condition also computes its passivity bound (bound/bound.h;
+  // bench mode), in results.csv's bound_* and efficiency columns.
+  bool bound = false;
 };
 
 // Throws InputError naming file:line and key (with a did-you-mean for unknown

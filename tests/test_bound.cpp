@@ -9,7 +9,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <random>
+#include <sstream>
 
 #include "biomech/run.h"
 #include "biomech/scenario.h"
@@ -209,7 +212,9 @@ TEST(BoundCli, WritesARunDirectoryAndTheOptimisersReport) {
   EXPECT_LT(j["optimiser"]["gradient_check"]["max_rel_error"].get<double>(), 1e-4);
   EXPECT_NE(j["statement"].get<std::string>().find("local optimum"), std::string::npos);
   for (const auto& c : j["controllers"]) {
-    if (!c["cost_deg2_s"].is_null()) EXPECT_LE(c["efficiency"].get<double>(), 1.0 + 1e-6) << c["controller"];
+    if (!c["cost_deg2_s"].is_null()) {
+      EXPECT_LE(c["efficiency"].get<double>(), 1.0 + 1e-6) << c["controller"];
+    }
   }
   // The same files and columns as a simulate run.
   const fs::path sim = fs::temp_directory_path() / "mrknee-bound-cli-sim";
@@ -261,6 +266,82 @@ TEST(BoundCli, CompareGainsTheBoundsRowAndAnEfficiencyColumn) {
   }
   EXPECT_EQ(rows, 3);
   fs::remove_all(out);
+}
+
+}  // namespace
+
+namespace {
+
+void writeText(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+// The rows of a CSV as maps from column name to text.
+std::vector<std::map<std::string, std::string>> readCsv(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::istringstream h(line); std::getline(h, line, ',');) names.push_back(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::map<std::string, std::string> row;
+    std::istringstream f(line);
+    std::string cell;
+    for (size_t i = 0; i < names.size() && std::getline(f, cell, ','); ++i) row[names[i]] = cell;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// A sweep with `bound: true`: the bound depends on the plant, not on the
+// condition's controller, so two controllers share one bound and differ in efficiency.
+TEST(BoundCli, ASweepWithBoundTrueAddsTheBoundsColumns) {
+  const fs::path dir = fs::temp_directory_path() / "mrknee-bound-sweep";
+  fs::remove_all(dir);
+  writeText(dir / "sweep.yaml", "bound: true\n"
+                                "set: {sim.cycles: 1, bound.starts: 1, bound.max_iterations: 15}\n"
+                                "list:\n  - {controller.type: sosmc}\n  - {controller.type: pd}\n");
+  const auto r = runProgram("sweep --quiet --no-plots --jobs 2 " + (dir / "sweep.yaml").string() + " --out " +
+                            (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto rows = readCsv(slurp(dir / "out" / "results.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  const double bound0 = std::stod(rows[0].at("bound_cost_deg2_s")), bound1 = std::stod(rows[1].at("bound_cost_deg2_s"));
+  EXPECT_DOUBLE_EQ(bound0, bound1);
+  for (const auto& row : rows) {
+    const double own = std::stod(row.at("cost_deg2_s")), eff = std::stod(row.at("efficiency"));
+    EXPECT_LE(bound0, own * (1 + 1e-6));
+    EXPECT_NEAR(eff, bound0 / own, 1e-5 * eff);
+    EXPECT_FALSE(row.at("bound_swing_rms_error_deg").empty());
+  }
+  EXPECT_NE(rows[0].at("efficiency"), rows[1].at("efficiency"));
+  fs::remove_all(dir);
+}
+
+// `geometry --bound` ranks the variants by their bound, best first.
+TEST(BoundCli, GeometryRanksTheVariantsByTheirBound) {
+  const fs::path dir = fs::temp_directory_path() / "mrknee-bound-geometry";
+  fs::remove_all(dir);
+  writeText(dir / "base.yaml", "sim: {cycles: 1}\nbound: {starts: 1, max_iterations: 15}\n");
+  writeText(dir / "variants.yaml",
+            "base: base.yaml\nvariants:\n"
+            "  - {name: seed, linkage.l_cb_mm: 45, linkage.l_cd_mm: 240, linkage.psi0_deg: 0}\n"
+            "  - {name: psi0-15deg, linkage.l_cb_mm: 45, linkage.l_cd_mm: 240, linkage.psi0_deg: 15,\n"
+            "     damper.length_min_mm: 195, damper.length_max_mm: 250, damper.ref_length_mm: 222.5}\n");
+  const auto r = runProgram("geometry --bound " + (dir / "variants.yaml").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("ranked by the passivity bound"), std::string::npos) << r.output;
+  const auto rows = readCsv(slurp(dir / "out" / "bound_ranking.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("rank"), "1");
+  EXPECT_LE(std::stod(rows[0].at("bound_cost_deg2_s")), std::stod(rows[1].at("bound_cost_deg2_s")));
+  // Each variant's bound is no worse than its best controller.
+  for (const auto& row : rows) {
+    EXPECT_LE(std::stod(row.at("bound_cost_deg2_s")), std::stod(row.at("best_controller_cost_deg2_s")) * (1 + 1e-6));
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
