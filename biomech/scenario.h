@@ -201,6 +201,11 @@ struct BoundParams {
   int max_iterations = 150;
   double tolerance = 1e-6;      // IPOPT's tol
   long long seed = 1;           // of the random starts
+  // The evaluated cycles as a periodic orbit: they end in the state they start
+  // in, as a controller's steady state does. Without it the optimum arrives with
+  // a knee held flexed by the cycle before (unpaid for) and lets it go at the
+  // horizon's end (the default bench: 20.4 instead of 64.6 deg^2 s).
+  bool periodic = true;
   double torque_limit_nm = 0;  // controller.actuator ideal-torque: |torque| bound; 0 = unconstrained
 };
 

@@ -559,6 +559,8 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.bound.tolerance; }));
   k.push_back(integer64("bound.seed", "seed of the random starts", 0, 1e15,
                         [](Scenario& s) -> long long& { return s.bound.seed; }));
+  k.push_back(boolean("bound.periodic", "the evaluated cycles end in the state they start in (a steady state)",
+                      [](Scenario& s) -> bool& { return s.bound.periodic; }));
   k.push_back(real("bound.torque_limit_nm", "controller.actuator ideal-torque: bound on |torque| (N m); 0 = unconstrained", 0, 1e6, 1,
                    [](Scenario& s) -> double& { return s.bound.torque_limit_nm; }));
   addRenderKeys(k);

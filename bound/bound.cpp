@@ -139,7 +139,11 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
   // The error enters in radians, the cost is in deg^2 s.
   for (double& x : w) x *= kDegPerRad * kDegPerRad;
   const int seg = std::max(1, static_cast<int>(std::lround(s.bound.segment_s * s.controller.rate_hz)));
-  const ShootingProblem problem(plant, w, s.bound.current_change_weight, seg);
+  // The orbit starts with the evaluated cycles (computeMetrics' eval_start_s).
+  const int orbit = s.bound.periodic ? static_cast<int>(std::lround((s.sim.cycles - s.sim.eval_cycles) *
+                                                                     s.gait.cycle_s * s.controller.rate_hz))
+                                     : -1;
+  const ShootingProblem problem(plant, w, s.bound.current_change_weight, seg, orbit);
   out.segments = problem.segments();
   out.variables = problem.variables();
   out.constraints = problem.constraints();
@@ -185,20 +189,29 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
   for (size_t e = 0; e < extra_starts.size(); ++e) starts.push_back({"given " + std::to_string(e + 1), extra_starts[e]});
 
   double best_cost = INFINITY;
+  bool best_feasible = false;
   for (auto& [name, c] : starts) {
     c.resize(n, c.empty() ? 0.0 : c.back());
     StartReport rep{name, problem.costOf(c), {}};
     rep.solve = solveWithIpopt(problem, c, opt);
     say("start " + name + ": cost " + fmtCost(rep.start_cost) + " -> " + fmtCost(rep.solve.cost) + " deg^2 s (" +
-        std::to_string(rep.solve.iterations) + " iterations, " + rep.solve.status + ")");
-    if (rep.solve.cost < best_cost) {
+        std::to_string(rep.solve.iterations) + " iterations, " + rep.solve.status +
+        (rep.solve.feasible ? "" : ", the orbit not closed: gap " + fmtCost(rep.solve.periodicity_gap)) + ")");
+    // Feasible (the orbit closed) before cheaper.
+    const bool better = out.controls.empty() || (rep.solve.feasible && !best_feasible) ||
+                        (rep.solve.feasible == best_feasible && rep.solve.cost < best_cost);
+    if (better) {
       best_cost = rep.solve.cost;
+      best_feasible = rep.solve.feasible;
       out.controls = rep.solve.controls;
     }
     rep.solve.controls.clear();
     out.starts.push_back(std::move(rep));
   }
   out.cost = best_cost;
+  const State3 gap = problem.periodicityGap(out.controls);
+  out.periodicity_gap_deg = kDegPerRad * std::abs(gap[0]);
+  out.periodicity_gap_deg_s = kDegPerRad * std::abs(gap[1]);
   out.gradient = checkGradient(problem, problem.variablesOf(out.controls), 12, 7);
 
   // The replay: the schedule open-loop through the Simbody plant.

@@ -59,6 +59,8 @@ struct BoundResult {
   double replay_max_deviation_deg = 0;  // |knee(replay) - knee(optimiser)|, largest over the horizon
   std::vector<double> optimiser_knee_deg;
   GradientCheck gradient;
+  // bound.periodic: how far the horizon's end is from the orbit's start (shank angle and rate).
+  double periodicity_gap_deg = 0, periodicity_gap_deg_s = 0;
   int segments = 0, variables = 0, constraints = 0;
   double seconds = 0;
 };

@@ -143,12 +143,18 @@ SolveReport solveWithIpopt(const ShootingProblem& problem, const std::vector<dou
   r.controls.assign(sol.begin(), sol.begin() + problem.controls());
   for (double& c : r.controls) c = std::clamp(c, o.lower, o.upper);
   r.cost = problem.costOf(r.controls);
+  r.periodicity_gap = problem.periodicityGap(r.controls).cwiseAbs().maxCoeff();
+  r.feasible = r.periodicity_gap <= kFeasibleGap;
   // An interior-point iterate can end worse than its start (an iteration limit,
-  // a failed restoration); the bound keeps the better of the two.
+  // a failed restoration); the bound keeps the start when it is feasible and
+  // better, or feasible where the end is not.
   const double start_cost = problem.costOf(start);
-  if (!(r.cost <= start_cost)) {
+  const double start_gap = problem.periodicityGap(start).cwiseAbs().maxCoeff();
+  if (start_gap <= kFeasibleGap && (!r.feasible || !(r.cost <= start_cost))) {
     r.controls = start;
     r.cost = start_cost;
+    r.periodicity_gap = start_gap;
+    r.feasible = true;
     r.status += " (ended above its start: the start kept)";
   }
   r.nlp_cost = nlp->nlp_cost_;

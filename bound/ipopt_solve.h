@@ -19,11 +19,17 @@ struct SolveOptions {
   int print_level = 0;
 };
 
+// A rollout closes its periodic orbit within this (rad, rad/s, A): IPOPT's own
+// constraint tolerance is 1e-4 on the defects; the rollout adds up their residue.
+constexpr double kFeasibleGap = 1e-3;
+
 struct SolveReport {
   std::vector<double> controls;  // the best point's commands
   double cost = 0;               // its cost along its own rollout (defects closed)
   double nlp_cost = 0;           // the NLP's objective at the solution
   double constraint_violation = 0;  // largest |defect|
+  double periodicity_gap = 0;       // largest |x_N - x_orbit| of the controls' rollout (0 when not periodic)
+  bool feasible = true;             // periodicity_gap within kFeasibleGap
   int iterations = 0;
   std::string status;            // IPOPT's return status, in words
   double seconds = 0;

@@ -6,11 +6,19 @@
 namespace mrknee::bound {
 
 ShootingProblem::ShootingProblem(const Plant& plant, std::vector<double> weights, double change_weight,
-                                 int segment_samples)
+                                 int segment_samples, int periodic_from)
     : plant_(plant), w_(std::move(weights)), rho_(change_weight) {
   if (static_cast<int>(w_.size()) != plant.samples()) throw std::invalid_argument("one weight per sample expected");
   const int n = plant.samples(), len = std::max(1, segment_samples);
   for (int k = 0; k < n; k += len) starts_.push_back(k);
+  if (periodic_from >= 0 && periodic_from < n) {
+    // A segment starts where the orbit does, and the orbit spans two segments at
+    // least (so that its start state and the last segment's are different variables).
+    if (!std::binary_search(starts_.begin(), starts_.end(), periodic_from))
+      starts_.insert(std::upper_bound(starts_.begin(), starts_.end(), periodic_from), periodic_from);
+    if (starts_.back() == periodic_from && n - periodic_from >= 2) starts_.push_back(periodic_from + (n - periodic_from) / 2);
+    periodic_ = static_cast<int>(std::find(starts_.begin(), starts_.end(), periodic_from) - starts_.begin());
+  }
   // Defect j (rows 3j..3j+2) = end state of segment j minus s_{j+1}.
   for (int j = 0; j + 1 < segments(); ++j) {
     for (int r = 0; r < 3; ++r) {
@@ -20,6 +28,27 @@ ShootingProblem::ShootingProblem(const Plant& plant, std::vector<double> weights
       jac_rows_.push_back(3 * j + r), jac_cols_.push_back(n + 3 * j + r);
     }
   }
+  // Periodicity (rows after the defects): end state of the last segment minus
+  // the orbit's start state (s_periodic, or the fixed initial state when 0).
+  if (periodic_ >= 0) {
+    const int j = segments() - 1, row0 = 3 * (segments() - 1);
+    for (int r = 0; r < 3; ++r) {
+      if (j > 0)
+        for (int col = 0; col < 3; ++col) jac_rows_.push_back(row0 + r), jac_cols_.push_back(n + 3 * (j - 1) + col);
+      for (int k = starts_[j]; k < n; ++k) jac_rows_.push_back(row0 + r), jac_cols_.push_back(k);
+      if (periodic_ > 0) jac_rows_.push_back(row0 + r), jac_cols_.push_back(n + 3 * (periodic_ - 1) + r);
+    }
+  }
+}
+
+State3 ShootingProblem::periodicityGap(const std::vector<double>& c) const {
+  if (periodic_ < 0) return State3::Zero();
+  State3 x = plant_.initialState(), orbit = x;
+  for (int k = 0; k < controls(); ++k) {
+    if (k == starts_[periodic_]) orbit = x;
+    x = plant_.step(x, c[k], k);
+  }
+  return x - orbit;
 }
 
 void ShootingProblem::evaluate(const double* v, Evaluation& out) const {
@@ -55,9 +84,14 @@ void ShootingProblem::evaluate(const double* v, Evaluation& out) const {
     }
     if (j > 0)
       for (int r = 0; r < 3; ++r) out.gradient[n + 3 * (j - 1) + r] += lambda[r];
-    if (j + 1 == segments()) break;
-    // The defect and its Jacobian, in the order the constructor laid it out.
-    const State3 next(v[n + 3 * j], v[n + 3 * j + 1], v[n + 3 * j + 2]);
+    const bool last = j + 1 == segments();
+    if (last && periodic_ < 0) break;
+    // The defect (or, after the last segment, the periodicity residual) and its
+    // Jacobian, in the order the constructor laid it out.
+    const State3 next = !last       ? State3(v[n + 3 * j], v[n + 3 * j + 1], v[n + 3 * j + 2])
+                        : periodic_ ? State3(v[n + 3 * (periodic_ - 1)], v[n + 3 * (periodic_ - 1) + 1],
+                                             v[n + 3 * (periodic_ - 1) + 2])
+                                    : plant_.initialState();
     const State3 defect = x[len] - next;
     Eigen::Matrix<double, 3, Eigen::Dynamic> dc(3, len);
     Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
@@ -70,7 +104,7 @@ void ShootingProblem::evaluate(const double* v, Evaluation& out) const {
       if (j > 0)
         for (int col = 0; col < 3; ++col) out.jacobian[jac_at++] = P(r, col);
       for (int i = 0; i < len; ++i) out.jacobian[jac_at++] = dc(r, i);
-      out.jacobian[jac_at++] = -1.0;
+      if (!last || periodic_ > 0) out.jacobian[jac_at++] = -1.0;
     }
   }
 }

@@ -23,12 +23,19 @@ namespace mrknee::bound {
 class ShootingProblem {
  public:
   // weights: per sample (size N). segment_samples >= 1 (>= N: single shooting).
-  ShootingProblem(const Plant& plant, std::vector<double> weights, double change_weight, int segment_samples);
+  // periodic_from >= 0: the state at the end of the horizon must equal the state
+  // at that sample (3 more constraints): the evaluated cycles are a periodic
+  // orbit, the steady state a controller runs in, rather than a transient that
+  // arrives prepared and leaves the knee wherever the horizon ends.
+  ShootingProblem(const Plant& plant, std::vector<double> weights, double change_weight, int segment_samples,
+                  int periodic_from = -1);
 
   int controls() const { return plant_.samples(); }
   int segments() const { return static_cast<int>(starts_.size()); }
   int variables() const { return controls() + 3 * (segments() - 1); }
-  int constraints() const { return 3 * (segments() - 1); }
+  int constraints() const { return 3 * (segments() - 1) + (periodic_ >= 0 ? 3 : 0); }
+  // The periodicity residual of a schedule's rollout: x_N - x_{periodic_from} (0 when not periodic).
+  State3 periodicityGap(const std::vector<double>& controls) const;
   int jacobianNonzeros() const { return static_cast<int>(jac_rows_.size()); }
   const std::vector<int>& jacobianRows() const { return jac_rows_; }
   const std::vector<int>& jacobianCols() const { return jac_cols_; }
@@ -56,6 +63,7 @@ class ShootingProblem {
   std::vector<double> w_;
   double rho_;
   std::vector<int> starts_;  // first sample of each segment; segment j is [starts_[j], starts_[j+1])
+  int periodic_ = -1;        // the segment whose start state the horizon's end must equal (-1: none)
   std::vector<int> jac_rows_, jac_cols_;
   int segmentEnd(int j) const { return j + 1 < segments() ? starts_[j + 1] : controls(); }
 };

@@ -85,6 +85,8 @@ std::string boundJson(const bound::BoundResult& b) {
                       {"nlp_cost_deg2_s", st.solve.nlp_cost},
                       {"iterations", st.solve.iterations},
                       {"constraint_violation", st.solve.constraint_violation},
+                      {"periodicity_gap", st.solve.periodicity_gap},
+                      {"feasible", st.solve.feasible},
                       {"status", st.solve.status},
                       {"seconds", st.solve.seconds}});
   nlohmann::json controllers = nlohmann::json::array();
@@ -105,7 +107,10 @@ std::string boundJson(const bound::BoundResult& b) {
        {{"cost_deg2_s", b.replay_cost},
         {"optimiser_cost_deg2_s", b.cost},
         {"metrics", metricsOf(b.replay.metrics)},
-        {"replay_max_deviation_deg", b.replay_max_deviation_deg}}},
+        {"replay_max_deviation_deg", b.replay_max_deviation_deg},
+        {"periodic", b.scenario.bound.periodic},
+        {"periodicity_gap_deg", b.periodicity_gap_deg},
+        {"periodicity_gap_deg_s", b.periodicity_gap_deg_s}}},
       {"optimiser",
        {{"solver", "IPOPT (interior point), limited-memory quasi-Newton Hessian"},
         {"method", b.segments > 1 ? "multiple shooting" : "single shooting"},
