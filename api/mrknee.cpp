@@ -8,20 +8,20 @@ namespace mrknee::api {
 
 PreparedScenario prepareScenario(const biomech::Scenario& input, const std::string& origin) {
   PreparedScenario p;
-  biomech::validate(input);
-  if (const std::string stroke = biomech::strokeCoverage(input); !stroke.empty()) {
+  // One resolution of the gait serves the checks, the stroke and the run.
+  p.model = biomech::describe(input);
+  if (const std::string stroke = biomech::strokeCoverage(*p.model); !stroke.empty()) {
     if (input.stroke_limit == "error") throw InputError(stroke);
     p.warnings.push_back(cli::locateKeyError(origin, stroke));
   }
-  std::string warning;
-  p.scenario = biomech::resolveDefaults(input, &warning);
-  if (!warning.empty()) p.warnings.push_back(warning);
+  p.scenario = p.model->scenario;
+  if (!p.model->warning.empty()) p.warnings.push_back(p.model->warning);
   return p;
 }
 
 Simulation simulate(const PreparedScenario& p) {
   Simulation sim{p.scenario, {}, cli::utcNow()};
-  sim.result = biomech::run(p.scenario);
+  sim.result = p.model ? biomech::run(p.model) : biomech::run(p.scenario);
   return sim;
 }
 

@@ -12,6 +12,7 @@
 //   the time series up to the failure.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ namespace mrknee::api {
 struct PreparedScenario {
   biomech::Scenario scenario;         // resolved: what the run uses and scenario.yaml records
   std::vector<std::string> warnings;  // e.g. a stroke too short for the gait (when stroke limits are not errors)
+  // The resolved description simulate() runs (its scenario is `scenario`); null
+  // in a PreparedScenario built by hand, which simulate() then resolves itself.
+  std::shared_ptr<const biomech::ModelDescription> model;
 };
 
 // `origin` names the scenario's file for the messages ("" when built in code).

@@ -109,8 +109,12 @@ std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const
 }
 
 KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observer)
-    : scenario_(resolveDefaults(input)),  // idempotent on a resolved scenario
-      reference_(std::make_unique<gaits::GaitReference>(resolveGait(scenario_).curves, scenario_.gait.cycle_s)),
+    : KneeModel(describeUnchecked(input), observer) {}  // idempotent on a resolved scenario
+
+KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers::SampleObserver* observer)
+    : model_(std::move(model)),
+      scenario_(model_->scenario),
+      reference_(std::make_unique<gaits::GaitReference>(model_->gait, scenario_.gait.cycle_s)),
       bpnn_(scenario_.controller.inverse == "bpnn" ? makeBpnn(scenario_) : nullptr),
       law_(makeControlLaw(scenario_, controllers::InverseModel{bpnn_.get()})),
       matter_(system_),

@@ -26,10 +26,13 @@ class KneeModel {
  public:
   // observer (may be null) is told of every controller sample.
   explicit KneeModel(const Scenario& scenario, controllers::SampleObserver* observer = nullptr);
+  // The resolved description (describe()): nothing is resolved again.
+  explicit KneeModel(std::shared_ptr<const ModelDescription> model, controllers::SampleObserver* observer = nullptr);
   KneeModel(const KneeModel&) = delete;
   KneeModel& operator=(const KneeModel&) = delete;
 
   const Scenario& scenario() const { return scenario_; }
+  const ModelDescription& description() const { return *model_; }
   const gaits::GaitReference& reference() const { return *reference_; }
   SimTK::MultibodySystem& system() { return system_; }
   const SimTK::MultibodySystem& system() const { return system_; }
@@ -84,7 +87,8 @@ class KneeModel {
   const HipDriveElement* hipDrive() const { return hip_drive_; }  // null unless walk.hip_drive is torque
 
  private:
-  Scenario scenario_;
+  std::shared_ptr<const ModelDescription> model_;
+  const Scenario& scenario_;  // model_->scenario
   std::unique_ptr<gaits::GaitReference> reference_;
   std::unique_ptr<ProstheticThigh> walk_thigh_;  // mode walk only
   std::unique_ptr<actuators::BpnnInverse> bpnn_;  // when controller.inverse is bpnn

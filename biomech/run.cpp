@@ -220,15 +220,17 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Multib
 
 }  // namespace
 
-RunResult run(const Scenario& input) {
-  validate(input);
-  const Scenario scenario = resolveDefaults(input);
+RunResult run(const Scenario& input) { return run(describe(input)); }
+
+RunResult run(std::shared_ptr<const ModelDescription> description) {
+  const Scenario& scenario = description->scenario;
   RunResult out;
+  out.model = description;
   const double duration = scenario.sim.cycles * scenario.gait.cycle_s;
   out.rows.reserve(static_cast<size_t>(duration * scenario.controller.rate_hz) + 2);
   if (scenario.mode == "walk") out.walk_rows.reserve(out.rows.capacity());
   Recorder recorder(scenario, out);
-  KneeModel model(scenario, &recorder);
+  KneeModel model(description, &recorder);
   recorder.attach(&model);
   if (model.bpnn()) out.bpnn = model.bpnn()->report();
 

@@ -131,12 +131,15 @@ struct RunResult {
   std::optional<WalkMetrics> walk;  // swing replays (mode swing)
   std::vector<WalkRow> walk_rows;   // whole-cycle walking (mode walk), one per row
   std::optional<WalkSummary> gait;  // whole-cycle walking: per-stride metrics
+  std::shared_ptr<const ModelDescription> model;  // what ran (its gait for the summary)
   double realtimeFactor() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
 };
 
 // Runs the scenario (validated first). A failing simulation comes back with
 // complete = false and the rows up to the failure; bad input throws InputError.
 RunResult run(const Scenario& scenario);
+// Runs a resolved description (describe()): nothing is validated or resolved again.
+RunResult run(std::shared_ptr<const ModelDescription> model);
 
 Metrics computeMetrics(const Scenario& scenario, const std::vector<SampleRow>& rows);
 // The strides of a whole-cycle walking run (scenario resolved).

@@ -47,8 +47,8 @@ Scenario withModeDefaults(const Scenario& in) {
   return s;
 }
 
-void validate(const Scenario& input) {
-  const Scenario s = withModeDefaults(input);
+// Every check but the one that needs the gait, in validate's order.
+static void validateBeforeGait(const Scenario& s) {
   require(s.sim.eval_cycles <= s.sim.cycles, "sim.eval_cycles", "cannot exceed sim.cycles");
   require(s.gait.cycle_s == 0 || s.gait.cycle_s >= 0.2, "gait.cycle_s", "expected 0 (the mode's default) or at least 0.2 s");
   if (s.mode == "walk") validateWalk(s);
@@ -78,10 +78,18 @@ void validate(const Scenario& input) {
           "must be above controller.fsm.walk.toe_off_bw");
   require(!(s.controller.type == "fsm" || s.controller.type == "constant") || s.controller.actuator == "mr-damper",
           "controller.actuator", "ideal-torque needs a torque law (sosmc, smc, pd, pd-ct), not " + s.controller.type);
-  // A sampled controller needs the integrator to stop at every sample; far above
-  // the dynamics' bandwidth nothing is gained and the run only slows.
-  const double cycle = resolveGait(s).cycle_s;
-  require(s.controller.rate_hz * cycle >= 10, "controller.rate_hz", "fewer than 10 samples per gait cycle");
+}
+
+// A sampled controller needs the integrator to stop at every sample; far above
+// the dynamics' bandwidth nothing is gained and the run only slows.
+static void validateRate(const Scenario& s, double cycle_s) {
+  require(s.controller.rate_hz * cycle_s >= 10, "controller.rate_hz", "fewer than 10 samples per gait cycle");
+}
+
+void validate(const Scenario& input) {
+  const Scenario s = withModeDefaults(input);
+  validateBeforeGait(s);
+  validateRate(s, resolveGait(s).cycle_s);
 }
 
 // The incline the library gait is asked for.
@@ -124,8 +132,9 @@ ResolvedGait resolveGait(const Scenario& s, std::string* warning) {
   return {std::move(curves), cycle};
 }
 
-std::string strokeCoverage(const Scenario& s) {
-  const gaits::GaitCurves curves = resolveGait(s).curves;
+std::string strokeCoverage(const Scenario& s) { return strokeCoverage(s, resolveGait(s).curves); }
+
+std::string strokeCoverage(const Scenario& s, const gaits::GaitCurves& curves) {
   const geometry::Stations st = geometry::stationsOf(s.linkage);
   double lo = INFINITY, hi = -INFINITY;
   for (int i = 0; i < 1000; ++i) {
@@ -142,9 +151,10 @@ std::string strokeCoverage(const Scenario& s) {
   return buf;
 }
 
-Scenario resolveDefaults(const Scenario& s, std::string* warning) {
+Scenario resolveDefaults(const Scenario& s, std::string* warning) { return resolveDefaults(s, resolveGait(s, warning), warning); }
+
+Scenario resolveDefaults(const Scenario& s, const ResolvedGait& g, std::string* warning) {
   Scenario r = withModeDefaults(s);
-  const ResolvedGait g = resolveGait(s, warning);
   r.gait.cycle_s = g.cycle_s;
   if (r.walk.speed_mps <= 0) r.walk.speed_mps = g.curves.speed_mps;
   if (r.mode != "bench") require(r.walk.speed_mps > 0, "walk.speed_mps", "this gait has no speed of its own: set walk.speed_mps");
@@ -160,6 +170,33 @@ Scenario resolveDefaults(const Scenario& s, std::string* warning) {
   }
   return r;
 }
+
+namespace {
+std::shared_ptr<const ModelDescription> describeResolved(const Scenario& input, ResolvedGait g, std::string warning) {
+  auto m = std::make_shared<ModelDescription>();
+  m->scenario = resolveDefaults(input, g, &warning);
+  m->gait = std::move(g.curves);
+  m->warning = std::move(warning);
+  return m;
+}
+}  // namespace
+
+std::shared_ptr<const ModelDescription> describe(const Scenario& input) {
+  const Scenario s = withModeDefaults(input);
+  validateBeforeGait(s);
+  std::string warning;
+  ResolvedGait g = resolveGait(s, &warning);
+  validateRate(s, g.cycle_s);
+  return describeResolved(input, std::move(g), std::move(warning));
+}
+
+std::shared_ptr<const ModelDescription> describeUnchecked(const Scenario& input) {
+  std::string warning;
+  ResolvedGait g = resolveGait(input, &warning);
+  return describeResolved(input, std::move(g), std::move(warning));
+}
+
+std::string strokeCoverage(const ModelDescription& m) { return strokeCoverage(m.scenario, m.gait); }
 
 controllers::NominalModel nominalModel(const Scenario& s) {
   controllers::NominalModel m;

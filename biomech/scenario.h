@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "actuators/damper_element.h"
@@ -228,10 +229,29 @@ ResolvedGait resolveGait(const Scenario& s, std::string* warning = nullptr);
 // Whether the damper's stroke covers the lengths the reference gait asks of it
 // (from the closed-form geometry over the knee curve): "" or what is wrong.
 std::string strokeCoverage(const Scenario& s);
+std::string strokeCoverage(const Scenario& s, const gaits::GaitCurves& gait);
 
 // The scenario with what it leaves to the data filled in (gait.cycle_s = 0, a
 // walk.speed_mps of 0): the values a run uses and its scenario.yaml records.
 Scenario resolveDefaults(const Scenario& s, std::string* warning = nullptr);
+// The same with the gait already resolved (g = resolveGait(s)).
+Scenario resolveDefaults(const Scenario& s, const ResolvedGait& g, std::string* warning = nullptr);
+
+// The immutable description of one run, resolved once (MuJoCo's mjModel beside
+// its mjData): the scenario with its mode's defaults filled in and the reference
+// gait read, interpolated or loaded once. The simulation (KneeModel), the
+// metrics, the summary and the renderer read it, and the running state stays in
+// Simbody's State; nothing in it changes during a run, so threads may share it.
+struct ModelDescription {
+  Scenario scenario;        // resolveDefaults(input): what the run uses and scenario.yaml records
+  gaits::GaitCurves gait;   // resolveGait(input).curves
+  std::string warning;      // what resolveDefaults(input, &warning) says ("" when nothing)
+};
+// Validates (InputError as validate) and resolves, the gait once.
+std::shared_ptr<const ModelDescription> describe(const Scenario& input);
+// The same without validate's checks (resolveDefaults' own still throw).
+std::shared_ptr<const ModelDescription> describeUnchecked(const Scenario& input);
+std::string strokeCoverage(const ModelDescription& m);
 
 // The model the controller believes in, from the plant and the factors.
 controllers::NominalModel nominalModel(const Scenario& s);

@@ -75,6 +75,7 @@ std::string compareTable(const std::vector<CompareRow>& rows) {
 
 int compareCommand(const CompareOptions& o) {
   std::vector<biomech::Scenario> scenarios;
+  std::vector<std::shared_ptr<const biomech::ModelDescription>> models;
   std::string dir;
   try {
     biomech::Scenario base = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
@@ -85,8 +86,8 @@ int compareCommand(const CompareOptions& o) {
     for (const auto& c : o.controllers) {
       biomech::Scenario s = base;
       applySet(s, "controller.type=" + c);
-      biomech::validate(s);
-      scenarios.push_back(biomech::resolveDefaults(s));
+      models.push_back(biomech::describe(s));
+      scenarios.push_back(models.back()->scenario);
     }
   } catch (const InputError& e) {
     std::cerr << "mrknee: " << e.what() << "\n";
@@ -96,7 +97,7 @@ int compareCommand(const CompareOptions& o) {
   std::vector<CompareRow> rows(scenarios.size());
   std::atomic<size_t> next{0};
   auto worker = [&] {
-    for (size_t i; (i = next++) < scenarios.size();) rows[i] = {o.controllers[i], biomech::run(scenarios[i])};
+    for (size_t i; (i = next++) < scenarios.size();) rows[i] = {o.controllers[i], biomech::run(models[i])};
   };
   std::vector<std::thread> pool;
   for (int j = 1; j < std::max(1, o.jobs); ++j) pool.emplace_back(worker);

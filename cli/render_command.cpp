@@ -21,6 +21,7 @@ namespace {
 // A scenario and its poses, from a run directory or from simulating.
 struct Recording {
   biomech::Scenario scenario;
+  std::shared_ptr<const biomech::ModelDescription> model;  // resolved once (a simulated scene; null for --run)
   std::string scenario_file;  // for the file:line of key errors
   std::vector<viz::Pose> poses;
   std::string default_out;    // where a frame goes without --out
@@ -50,10 +51,9 @@ Recording fromScenario(const RenderOptions& o) {
   rec.scenario_file = o.scenario_file;
   biomech::Scenario s = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
   for (const auto& set : o.sets) applySet(s, set);
-  biomech::validate(s);
-  std::string warning;
-  rec.scenario = biomech::resolveDefaults(s, &warning);
-  if (!warning.empty()) std::cerr << "mrknee: warning: " << warning << "\n";
+  rec.model = biomech::describe(s);
+  rec.scenario = rec.model->scenario;
+  if (!rec.model->warning.empty()) std::cerr << "mrknee: warning: " << rec.model->warning << "\n";
   rec.default_out = "render.png";
   return rec;  // simulated once the scene is known to be drawable
 }
@@ -62,7 +62,7 @@ Recording fromScenario(const RenderOptions& o) {
 // computed is lost and the picture can be redrawn later with --run.
 void simulate(Recording& rec, bool quiet) {
   const std::string start = utcNow();
-  const biomech::RunResult r = biomech::run(rec.scenario);
+  const biomech::RunResult r = rec.model ? biomech::run(rec.model) : biomech::run(rec.scenario);
   const std::string dir = freshRunDirectory("runs/" + rec.scenario.name);
   writeRunDirectory(dir, rec.scenario, r, start);
   if (!r.complete) throw SimulationError("simulation failed " + r.failure + " (the run up to there is in " + dir + ")");
@@ -223,7 +223,7 @@ int draw(const RenderOptions& o, Recording& rec) {
     }
   }();
   if (rec.poses.empty()) simulate(rec, o.quiet);
-  placeHip(rec.scenario, rec.poses);
+  placeHip(rec.scenario, rec.poses, rec.model ? &rec.model->gait : nullptr);
   const bool walking = rec.scenario.mode == "walk", markers = walking && !o.no_markers;
   if (markers) {
     draw.grf_m_per_n = kArrowMPerBodyWeight / biomech::bodyWeight(rec.scenario);

@@ -51,6 +51,6 @@ void addRenderCommand(CLI::App& app, std::function<int()>& action);
 // swing), fixed (bench).
 viz::SceneDesc sceneOf(const biomech::Scenario& s);
 std::vector<viz::Pose> posesOf(const biomech::RunResult& r);
-void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses);
+void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses, const gaits::GaitCurves* gait = nullptr);
 
 }  // namespace mrknee::cli

@@ -61,7 +61,7 @@ std::vector<viz::Pose> posesOf(const biomech::RunResult& r) {
   return poses;
 }
 
-void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses) {
+void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses, const gaits::GaitCurves* gait) {
   if (s.mode == "walk") {
     // Whole-cycle walking: the body's hip is free; the recording says where it was
     // (the socket keeps the thigh's hip point within about 1 cm of it).
@@ -72,7 +72,7 @@ void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses) {
   }
   if (s.mode != "swing") return;  // the bench's hip is fixed at the origin
   // Swing replays: the same pure path as the simulation's hip Motion (biomech/hip_path.h).
-  const gaits::GaitReference reference(biomech::resolveGait(s).curves, s.gait.cycle_s);
+  const gaits::GaitReference reference(gait ? *gait : biomech::resolveGait(s).curves, s.gait.cycle_s);
   const biomech::TerrainProfile terrain(s.terrain);
   const biomech::HipPath path = biomech::walkingHipPath(s, reference, terrain);
   for (auto& p : poses) {

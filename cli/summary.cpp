@@ -12,8 +12,9 @@ namespace mrknee::cli {
 namespace {
 // The peak flexion of the gait the run followed (not always the default's
 // Camargo normal), over 1000 points of its cycle.
-std::string referencePeak(const biomech::Scenario& s) {
-  const gaits::GaitCurves g = biomech::resolveGait(s).curves;
+std::string referencePeak(const biomech::Scenario& s, const biomech::RunResult& r) {
+  gaits::GaitCurves resolved;  // only for a result without its description
+  const gaits::GaitCurves& g = r.model ? r.model->gait : (resolved = biomech::resolveGait(s).curves);
   double peak = -INFINITY, at = 0;
   for (int i = 0; i < 1000; ++i)
     if (const double k = g.knee_deg.value(i / 1000.0); k > peak) peak = k, at = i / 10.0;
@@ -38,7 +39,7 @@ std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r
       "+9.4 at 62 % / -3.8 at 77 %");
   row("swing: RMS error (deg)", fmt::format("{:.2f}", m.swing_rms_error_deg), "-");
   row("peak knee flexion (deg @ %)", fmt::format("{:.1f} @ {:.0f}", m.peak_knee_flexion_deg, m.peak_knee_flexion_pct),
-      referencePeak(s));
+      referencePeak(s, r));
   row("damper length min (mm)", fmt::format("{:.1f}", m.damper_length_min_mm),
       "193.7 at 100 % (psi0 = 0 allows no less than 195)");
   row("damper length max (mm)", fmt::format("{:.1f}", m.damper_length_max_mm), "227 at 72 %");

@@ -53,9 +53,9 @@ ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario
   ConditionRecord c{id, "ok", "", spec.keys, spec.conditions.at(id), {}};
   try {
     biomech::Scenario s = conditionScenario(spec, id);
-    biomech::validate(s);
-    s = biomech::resolveDefaults(s);
-    biomech::RunResult r = biomech::run(s);
+    const auto model = biomech::describe(s);  // the gait resolved once
+    s = model->scenario;
+    biomech::RunResult r = biomech::run(model);
     if (r.complete) {
       c.metrics = sweepMetricValues(s, r);
       // A complete run that hit the stroke end or tripped has metrics, but not of
