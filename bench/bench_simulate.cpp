@@ -7,9 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <cstdio>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "biomech/knee_model.h"
+#include "biomech/noise_floor.h"
 #include "biomech/run.h"
 
 using namespace mrknee;
@@ -99,15 +103,36 @@ const biomech::RunResult& reference(const biomech::Scenario& s) {
   r.sim.accuracy = 1e-8;
   return cache.emplace(s.sensor.adc_bits, biomech::run(r)).first->second;
 }
+// The metrics' distance from the reference's noise floor (biomech/noise_floor.h):
+// z of the worst metric; the accuracy contract of the 12-bit default is z <= 3.
+const biomech::MetricNoiseFloor& noiseFloor() {
+  static const biomech::MetricNoiseFloor floor = biomech::metricNoiseFloor(base());
+  return floor;
+}
+struct SideBySide {
+  std::string name;
+  double rtf_cpu, rtf_wall, realizations_per_ms, knee_dev, knee_dev_ideal, z;
+  std::string z_metric;
+};
+std::vector<SideBySide> g_rows;  // printed together after the run
 }  // namespace
 static void VsReference(benchmark::State& st, const char* name, double accuracy) {
   auto s = base();
   s.sim.integrator = name;
   s.sim.accuracy = accuracy;
   const biomech::RunResult r = runScenario(st, s);
+  const biomech::MetricZ z = biomech::worstMetricZ(noiseFloor(), r.metrics);
   st.counters["knee_dev_deg"] = maxKneeDeviation(reference(s), r);
+  st.counters["metric_z"] = z.z;
   s.sensor.adc_bits = 0;
   st.counters["knee_dev_ideal_deg"] = maxKneeDeviation(reference(s), biomech::run(s));
+  const SideBySide row{name, st.counters["realtime_factor_cpu"], st.counters["realtime_factor"],
+                       st.counters["realizations_per_sim_ms"], st.counters["knee_dev_deg"],
+                       st.counters["knee_dev_ideal_deg"], z.z, z.name};
+  // The harness calls a benchmark more than once while it sizes the iterations: the last call counts.
+  auto it = std::find_if(g_rows.begin(), g_rows.end(), [&](const SideBySide& x) { return x.name == row.name; });
+  if (it != g_rows.end()) *it = row;
+  else g_rows.push_back(row);
 }
 BENCHMARK_CAPTURE(VsReference, rk_merson_1e-6, "rk-merson", 1e-6)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VsReference, rk3_1e-6, "rk3", 1e-6)->Unit(benchmark::kMillisecond);
@@ -226,4 +251,18 @@ static void BareSimbodyPendulum(benchmark::State& st, bool events) {
 BENCHMARK_CAPTURE(BareSimbodyPendulum, events_1kHz, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BareSimbodyPendulum, no_events, false)->Unit(benchmark::kMillisecond);
 
-BENCHMARK_MAIN();
+// Every integrator side by side in one table (after the benchmarks' own lines).
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  if (!g_rows.empty()) {
+    std::printf("\n%-34s %9s %9s %8s %12s %12s %8s  %s\n", "integrator (default bench, 3 s)", "x rt cpu", "x rt wall",
+                "real/ms", "knee dev 12b", "knee dev id", "metric z", "(worst metric; contract z <= 3)");
+    for (const SideBySide& r : g_rows)
+      std::printf("%-34s %9.1f %9.1f %8.2f %12.4f %12.4f %8.2f  %s\n", r.name.c_str(), r.rtf_cpu, r.rtf_wall,
+                  r.realizations_per_ms, r.knee_dev, r.knee_dev_ideal, r.z, r.z_metric.c_str());
+    std::printf("knee dev: largest |knee - knee of RK-Merson 1e-8| over the run (deg), 12-bit and ideal sensor\n");
+  }
+  benchmark::Shutdown();
+  return 0;
+}

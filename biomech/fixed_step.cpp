@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "biomech/knee_model.h"
 
@@ -59,8 +60,9 @@ class Stepper {
     s.setTime(t1);  // exactly: the last sub-step lands on the sample
     ++stats_.steps;
     const Vector& y = s.getY();
+    const double* yp = y.getContiguousScalarData();
     for (int i = 0; i < y.size(); ++i)
-      if (!std::isfinite(y[i])) throw std::runtime_error("the state is not finite");
+      if (!std::isfinite(yp[i])) throw std::runtime_error("the state is not finite");
   }
 
  private:
@@ -83,14 +85,16 @@ class Stepper {
   }
 
   // In place on raw arrays: SimTK's Vector expressions allocate a temporary per
-  // term, a measurable share of a step this small.
+  // term, and its element access and assignment are out-of-line calls (a
+  // measurable share of a step this small). The state's Y is contiguous.
   void rk(State& s, const Tableau& tb, double h) {
     const double t0 = s.getTime();
     const int n = s.getNY();
-    y0_ = s.getY();
+    const double* y_start = s.getY().getContiguousScalarData();
+    y0_.assign(y_start, y_start + n);
     for (int i = 0; i < tb.stages; ++i) {
       if (i > 0) {
-        Vector& y = s.updY();
+        double* y = s.updY().updContiguousScalarData();
         for (int e = 0; e < n; ++e) {
           double v = y0_[e];
           for (int j = 0; j < i; ++j) v += h * tb.a[i][j] * k_[j][e];
@@ -99,9 +103,10 @@ class Stepper {
         s.setTime(t0 + tb.c[i] * h);
       }
       evaluate(s);
-      k_[i] = s.getYDot();
+      const double* yd = s.getYDot().getContiguousScalarData();
+      k_[i].assign(yd, yd + n);
     }
-    Vector& y = s.updY();
+    double* y = s.updY().updContiguousScalarData();
     for (int e = 0; e < n; ++e) {
       double v = y0_[e];
       for (int i = 0; i < tb.stages; ++i) v += h * tb.b[i] * k_[i][e];
@@ -113,7 +118,8 @@ class Stepper {
   const SimbodyMatterSubsystem& matter_;
   FixedScheme scheme_;
   FixedStepStats& stats_;
-  Vector u_, z_, q_, qdot_, y0_, y_, k_[4];  // kept to spare an allocation a step
+  Vector u_, z_, q_, qdot_;  // kept to spare an allocation a step
+  std::vector<double> y0_, k_[4];
 };
 
 }  // namespace

@@ -131,7 +131,7 @@ double WorkLedger::power(const State& s, WorkChannel c) const {
     case WorkChannel::ThighDrive: {
       if (src_.hip_drive_power) return src_.hip_drive_power(s);
       // The generalized force that keeps the thigh on its prescribed angle.
-      Vector motion_forces;
+      thread_local Vector motion_forces;  // scratch, overwritten: spares an allocation a realization
       src_.matter->findMotionForces(s, motion_forces);
       // Simbody returns them with the sign of a residual (what the motion removes from
       // the applied forces); the power the drive puts in is the opposite, which the
@@ -148,9 +148,16 @@ double WorkLedger::power(const State& s, WorkChannel c) const {
       return src_.socket->power(s);
     case WorkChannel::KneeStop: {
       if (!src_.knee_stop) return 0.0;
-      Vector_<SpatialVec> bf(src_.matter->getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
-      Vector_<Vec3> pf(src_.matter->getNumParticles(), Vec3(0));
-      Vector mf(s.getNU(), 0.0);
+      // Scratch zeroed here (the element adds into it): spares three allocations a realization.
+      thread_local Vector_<SpatialVec> bf;
+      thread_local Vector_<Vec3> pf;
+      thread_local Vector mf;
+      bf.resize(src_.matter->getNumBodies());
+      pf.resize(src_.matter->getNumParticles());
+      mf.resize(s.getNU());
+      bf = SpatialVec(Vec3(0), Vec3(0));
+      pf = Vec3(0);
+      mf = 0.0;
       src_.knee_stop->calcForceContribution(s, bf, pf, mf);
       return src_.shank.getOneFromUPartition(s, 0, mf) * src_.shank.getOneU(s, MobilizerUIndex(0));
     }

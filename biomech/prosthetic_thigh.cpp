@@ -51,13 +51,16 @@ Eval ProstheticThigh::legLine(double t) const {
 }
 
 Eval ProstheticThigh::at(double t) const {
-  const Eval th = ref_.thighAt(t);
-  if (!enabled_) return th;
+  if (!enabled_) return ref_.thighAt(t);
   const double T = ref_.cycleTime();
   const Eval w0 = weight(ref_.phase(t));
-  if (w0.value == 0 && w0.d1 == 0 && w0.d2 == 0) return th;
+  if (w0.value == 0 && w0.d1 == 0 && w0.d2 == 0) return ref_.thighAt(t);
   const Eval w{w0.value, w0.d1 / T, w0.d2 / (T * T)};  // in time
+  // One evaluation of the reference serves the thigh and the leg line (thighAt
+  // gives the same products: gaits/gait_reference.cpp).
   const Eval leg = legLine(t);
+  const gaits::JointReference r = ref_.at(t);
+  const Eval th{r.thigh, r.thigh_d, r.thigh_dd};
   const Eval d{leg.value - th.value, leg.d1 - th.d1, leg.d2 - th.d2};
   return {th.value + w.value * d.value, th.d1 + w.d1 * d.value + w.value * d.d1,
           th.d2 + w.d2 * d.value + 2 * w.d1 * d.d1 + w.value * d.d2};

@@ -1,5 +1,7 @@
 #include "biomech/terrain.h"
 
+#include <cstring>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -70,6 +72,21 @@ void FootContactElement::realizeTopology(State& s) const {
 }
 
 FootContactElement::Contact FootContactElement::contact(const State& s, int i) const {
+  const Vector& y = s.getY();
+  if (!y.hasContiguousData()) return computeContact(s, i);
+  const double* d = y.getContiguousScalarData();
+  const size_t n = static_cast<size_t>(y.size());
+  if (s.getTime() != memo_t_ || memo_y_.size() != n || std::memcmp(d, memo_y_.data(), n * sizeof(double)) != 0) {
+    memo_t_ = s.getTime();
+    memo_y_.assign(d, d + n);
+    memo_.resize(spheres_.size());
+    memo_valid_.assign(spheres_.size(), 0);
+  }
+  if (!memo_valid_[i]) memo_[i] = computeContact(s, i), memo_valid_[i] = 1;
+  return memo_[i];
+}
+
+FootContactElement::Contact FootContactElement::computeContact(const State& s, int i) const {
   const ContactSphere& sp = spheres_[i];
   const Vec3 c3 = shank_.findStationLocationInGround(s, sp.station);
   const TerrainProfile::Nearest n = terrain_.nearest(Vec2(c3[0], c3[1]));

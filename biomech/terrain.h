@@ -103,7 +103,15 @@ class FootContactElement : public SimTK::Force::Custom::Implementation {
     SimTK::Vec3 velocity;   // of the contact point
     double bristle_rate;    // z' of the bristle law
   };
+  // calcForce, realizeAcceleration, the work ledger's power and the recorder ask
+  // for one state's contacts up to four times: contact() keeps those of the last
+  // (t, y) asked about. A memo of a pure function of (t, y): no result changes.
   Contact contact(const SimTK::State& s, int i) const;
+  Contact computeContact(const SimTK::State& s, int i) const;
+  mutable double memo_t_ = NAN;
+  mutable std::vector<double> memo_y_;
+  mutable std::vector<Contact> memo_;
+  mutable std::vector<char> memo_valid_;
   bool bristle() const { return p_.friction_model == "bristle"; }
 
   const SimTK::GeneralForceSubsystem& forces_;

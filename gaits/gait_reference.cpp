@@ -25,17 +25,25 @@ double GaitReference::phase(double t) const {
 }
 
 JointReference GaitReference::at(double t) const {
+    if (t == memo_t_) return memo_;
     // d/dt = (1/cycle_s) d/dp, so the k-th time derivative scales by cycle_s^-k.
     const double p = phase(t);
     const double s1 = kDegToRad / cycle_s_, s2 = s1 / cycle_s_;
-    const FourierSeries::Eval th = curves_.thigh_deg.eval(p), kn = curves_.knee_deg.eval(p);
-    return {th.value * kDegToRad, th.d1 * s1, th.d2 * s2, kn.value * kDegToRad, kn.d1 * s1, kn.d2 * s2};
+    const FourierSeries::Eval kn = curves_.knee_deg.eval(p);
+    const FourierSeries::Eval th = thighAt(t);  // the same products as below
+    memo_ = {th.value, th.d1, th.d2, kn.value * kDegToRad, kn.d1 * s1, kn.d2 * s2};
+    memo_t_ = t;
+    return memo_;
 }
 
 FourierSeries::Eval GaitReference::thighAt(double t) const {
+    if (t == memo_t_) return {memo_.thigh, memo_.thigh_d, memo_.thigh_dd};
+    if (t == thigh_t_) return thigh_;
     const double s1 = kDegToRad / cycle_s_, s2 = s1 / cycle_s_;
     const FourierSeries::Eval th = curves_.thigh_deg.eval(phase(t));
-    return {th.value * kDegToRad, th.d1 * s1, th.d2 * s2};
+    thigh_ = {th.value * kDegToRad, th.d1 * s1, th.d2 * s2};
+    thigh_t_ = t;
+    return thigh_;
 }
 
 }  // namespace mrknee::gaits

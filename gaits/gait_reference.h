@@ -1,6 +1,8 @@
 // A gait's curves played back in time: reference angles with exact time derivatives.
 #pragma once
 
+#include <cmath>
+
 #include "gaits/gait_curves.h"
 
 namespace mrknee::gaits {
@@ -34,6 +36,14 @@ public:
 private:
     GaitCurves curves_;
     double cycle_s_;
+    // The last at(): a controller sample asks for the reference at one time from
+    // the law, the thigh sensor and the recorder. A memo of a pure function of t,
+    // bit-identical; it makes a GaitReference unfit to share between threads
+    // (each run builds its own).
+    mutable double memo_t_ = NAN;
+    mutable JointReference memo_{};
+    mutable double thigh_t_ = NAN;  // the last thighAt() (a hip Motion asks before the sample does)
+    mutable FourierSeries::Eval thigh_{};
 };
 
 }  // namespace mrknee::gaits

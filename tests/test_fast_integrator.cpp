@@ -22,7 +22,11 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
+#include "biomech/noise_floor.h"
 #include "biomech/run.h"
 #include "biomech/scenario.h"
 #include "geometry/geometry.h"
@@ -209,4 +213,61 @@ TEST(FastIntegrator, TwelveBitLoopAmplifiesAMicrodegree) {
   s.initial_knee_offset_rad = 1e-6 * M_PI / 180;
   const b::RunResult nudged = runWith(s, "rk-merson");
   EXPECT_GT(maxKneeDeviationDeg(ref, nudged), kKneeContractDeg);
+}
+
+// Walking with ideal sensors (knee potentiometer and pylon load cell without
+// ADC): RK-Merson at 1e-6 is 0.001 deg from 1e-8 there, so the contract is
+// meaningful. The foot's contact and the 5 kN m/rad stop need 0.1 ms sub-steps
+// (measured over 4 strides: 8.4 deg at 1 ms, 2.8 at 0.5 ms, 0.074 at 0.25 ms,
+// 0.0003 deg at 0.1 ms), 20 realizations per ms against RK-Merson's 9: walking
+// gains nothing from the fast path and stays on rk-merson.
+TEST(FastIntegrator, ContractWhenWalkingAtTenthMillisecondSteps) {
+  b::Scenario s;
+  s.mode = "walk";
+  s.sensor.adc_bits = 0;
+  s.load_sensor.adc_bits = 0;
+  s.sim.cycles = 2;
+  s.sim.eval_cycles = 1;
+  contractCase(s, 1e-4);
+}
+
+// The default, quantised loop (12-bit potentiometer): a pointwise contract cannot
+// hold (TwelveBitLoopAmplifiesAMicrodegree), so the metrics are held to the
+// reference's own noise floor. The ensemble differs from RK-Merson at 1e-8 only
+// below anything physical: RK-Merson at accuracies 1e-6 to 1e-10 and at 1e-8
+// started 1e-6 to 1e-3 deg off its reference knee either side (at most 1/90 of
+// an ADC step, 360/4096 deg). Each metric's floor is the ensemble's standard
+// deviation (or a thousandth of its unit, one sample of a percent or fraction,
+// where the ensemble agrees exactly), and the fast path must stay within 3 of
+// them of the ensemble mean. Measured (z = |fast - mean| / sd, the worst metric):
+// fixed-rk2 1.6 (peak damper force), fixed-rk3/rk4 2.4, fixed-rk2 at 0.5 and
+// 0.25 ms 2.7 and 0.8; fixed-euler 7.8 and a coil lag 5 % long (10.5 ms) 39,
+// which the floor tells apart (the test below).
+namespace {
+const b::MetricNoiseFloor& defaultNoiseFloor() {
+  static const b::MetricNoiseFloor floor = b::metricNoiseFloor(b::Scenario{});
+  return floor;
+}
+std::pair<double, std::string> worstZ(const b::Metrics& m) {
+  const b::MetricZ w = b::worstMetricZ(defaultNoiseFloor(), m);
+  return {w.z, w.name};
+}
+constexpr double kNoiseFloorContractZ = 3.0;
+}  // namespace
+
+TEST(FastIntegrator, DefaultSensorMetricsWithinTheReferencesNoiseFloor) {
+  for (const char* integrator : {"fixed-rk2", "fixed-rk3"}) {
+    const b::RunResult r = runWith(b::Scenario{}, integrator);
+    const auto [z, name] = worstZ(r.metrics);
+    EXPECT_LE(z, kNoiseFloorContractZ) << integrator << ": " << name;
+  }
+}
+
+// The floor has teeth: a coil lag 5 % long on the same fast path, or explicit
+// Euler's first-order error, is outside it.
+TEST(FastIntegrator, NoiseFloorTellsAFivePercentCoilLagApart) {
+  b::Scenario s;
+  s.damper.tau_s *= 1.05;
+  EXPECT_GT(worstZ(runWith(s, "fixed-rk2").metrics).first, kNoiseFloorContractZ);
+  EXPECT_GT(worstZ(runWith(b::Scenario{}, "fixed-euler").metrics).first, kNoiseFloorContractZ);
 }
