@@ -4,8 +4,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
+#include <mutex>
 #include <set>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "biomech/scenario_keys.h"
 #include "cli/plot.h"
@@ -71,6 +76,9 @@ std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std:
     for (size_t k = 0; k < keys.size() && !names; ++k)
       if (std::holds_alternative<std::string>(ok.front()->values[k]) && distinct_count[k] == ok.size()) names = k;
   std::filesystem::create_directories(plots_dir);
+  // The figures are drawn after the conditions, one gnuplot process each: drawn
+  // one after another they were the sweep's serial tail (issue 14), so two draw at once.
+  std::vector<std::pair<PlotSpec, std::string>> figures;
   try {
     for (size_t k = 0; k < keys.size(); ++k) {
       // Nothing to see against a key that does not vary.
@@ -117,13 +125,27 @@ std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std:
           for (const auto& [x, y] : pts) s.x.push_back(x), s.y.push_back(y);
           spec.series.push_back(std::move(s));
         }
-        if (!spec.series.empty()) plotLines(spec, plots_dir + "/" + h.metric + "_vs_" + keys[k]);
+        if (!spec.series.empty()) figures.emplace_back(std::move(spec), plots_dir + "/" + h.metric + "_vs_" + keys[k]);
       }
     }
   } catch (const std::exception& e) {
     return e.what();
   }
-  return "";
+  std::atomic<size_t> next{0};
+  std::mutex m;
+  std::string error;
+  auto draw = [&] {
+    for (size_t i; (i = next++) < figures.size();) try {
+        plotLines(figures[i].first, figures[i].second);
+      } catch (const std::exception& e) {
+        const std::lock_guard<std::mutex> lock(m);
+        if (error.empty()) error = e.what();
+      }
+  };
+  std::thread other(draw);
+  draw();
+  other.join();
+  return error;
 }
 
 }  // namespace mrknee::cli
