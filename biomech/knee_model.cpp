@@ -108,10 +108,11 @@ std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const
   throw InputError("key controller.type: unknown controller " + c.type);
 }
 
-KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observer)
-    : KneeModel(describeUnchecked(input), observer) {}  // idempotent on a resolved scenario
+KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observer, const controllers::ControlLaw* law)
+    : KneeModel(describeUnchecked(input), observer, law) {}  // idempotent on a resolved scenario
 
-KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers::SampleObserver* observer)
+KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers::SampleObserver* observer,
+                     const controllers::ControlLaw* law)
     : model_(std::move(model)),
       scenario_(model_->scenario),
       reference_(std::make_unique<gaits::GaitReference>(model_->gait, scenario_.gait.cycle_s)),
@@ -182,7 +183,7 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
     port_ = std::make_unique<DamperPort>(*damper_);
 
   controllers::SampledControllerParts parts{1.0 / scenario.controller.rate_hz,
-                                            law_.get(),
+                                            law ? law : law_.get(),
                                             scenario.sensor,
                                             reference_.get(),
                                             [this](State& s) { return thighTruth(s); },

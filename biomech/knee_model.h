@@ -25,9 +25,12 @@ namespace mrknee::biomech {
 class KneeModel {
  public:
   // observer (may be null) is told of every controller sample.
-  explicit KneeModel(const Scenario& scenario, controllers::SampleObserver* observer = nullptr);
+  // law: when given, replaces the scenario's control law (kept by the caller; the bound's replay).
+  explicit KneeModel(const Scenario& scenario, controllers::SampleObserver* observer = nullptr,
+                     const controllers::ControlLaw* law = nullptr);
   // The resolved description (describe()): nothing is resolved again.
-  explicit KneeModel(std::shared_ptr<const ModelDescription> model, controllers::SampleObserver* observer = nullptr);
+  explicit KneeModel(std::shared_ptr<const ModelDescription> model, controllers::SampleObserver* observer = nullptr,
+                     const controllers::ControlLaw* law = nullptr);
   KneeModel(const KneeModel&) = delete;
   KneeModel& operator=(const KneeModel&) = delete;
 

@@ -222,7 +222,9 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Multib
 
 RunResult run(const Scenario& input) { return run(describe(input)); }
 
-RunResult run(std::shared_ptr<const ModelDescription> description) {
+RunResult run(const Scenario& input, const controllers::ControlLaw* law) { return run(describe(input), law); }
+
+RunResult run(std::shared_ptr<const ModelDescription> description, const controllers::ControlLaw* law) {
   const Scenario& scenario = description->scenario;
   RunResult out;
   out.model = description;
@@ -230,7 +232,7 @@ RunResult run(std::shared_ptr<const ModelDescription> description) {
   out.rows.reserve(static_cast<size_t>(duration * scenario.controller.rate_hz) + 2);
   if (scenario.mode == "walk") out.walk_rows.reserve(out.rows.capacity());
   Recorder recorder(scenario, out);
-  KneeModel model(description, &recorder);
+  KneeModel model(description, &recorder, law);
   recorder.attach(&model);
   if (model.bpnn()) out.bpnn = model.bpnn()->report();
 

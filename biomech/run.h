@@ -138,8 +138,10 @@ struct RunResult {
 // Runs the scenario (validated first). A failing simulation comes back with
 // complete = false and the rows up to the failure; bad input throws InputError.
 RunResult run(const Scenario& scenario);
+// The same with `law` in place of the scenario's control law (an open-loop schedule).
+RunResult run(const Scenario& scenario, const controllers::ControlLaw* law);
 // Runs a resolved description (describe()): nothing is validated or resolved again.
-RunResult run(std::shared_ptr<const ModelDescription> model);
+RunResult run(std::shared_ptr<const ModelDescription> model, const controllers::ControlLaw* law = nullptr);
 
 Metrics computeMetrics(const Scenario& scenario, const std::vector<SampleRow>& rows);
 // The strides of a whole-cycle walking run (scenario resolved).

@@ -181,6 +181,30 @@ struct RenderPart {
 inline constexpr std::array<const char*, 8> kRenderParts{"thigh", "knee_link", "shell", "damper_body",
                                                          "rod",   "pylon",     "foot",  "terrain"};
 
+// `mrknee bound` (bound/bound.h): the best tracking any command schedule could
+// reach on this plant. The cost is sum_k w_k e_k^2 dt (deg^2 s) over the
+// evaluated cycles, w = 1 in swing and stance_weight in stance, plus
+// current_change_weight sum_k (c_{k+1} - c_k)^2 over the whole horizon.
+struct BoundParams {
+  double stance_weight = 1.0;   // 0: swing alone
+  // Small: a 2 A step costs 4e-4 deg^2 s, against about 10 deg^2 s of tracking
+  // cost; it only settles commands the tracking does not care about.
+  double current_change_weight = 1e-4;  // deg^2 s / A^2 (ideal torque: per (N m)^2)
+  // Multiple-shooting segment; >= the horizon is single shooting. On the default
+  // bench, 50 ms segments reached a better optimum (20.4 deg^2 s) from more
+  // starts than 0.1 s or single shooting did (25.2).
+  double segment_s = 0.05;
+  // RK4 steps per controller sample in the optimiser's plant: at 2 the Simbody
+  // replay of the default bound stays within 1e-4 deg of the optimiser's trajectory.
+  int substeps = 2;
+  int starts = 4;               // the best controller's schedule, 0 A, Imax/2, then random schedules
+  // Per start. The cost changes by 0.2 % from 200 to 400 iterations on the default bench.
+  int max_iterations = 150;
+  double tolerance = 1e-6;      // IPOPT's tol
+  long long seed = 1;           // of the random starts
+  double torque_limit_nm = 0;  // controller.actuator ideal-torque: |torque| bound; 0 = unconstrained
+};
+
 struct Scenario {
   std::string name = "seed-bench";
   // bench: hip fixed in space (the seed's test); walk: whole strides over the
@@ -212,6 +236,7 @@ struct Scenario {
   TerrainParams terrain;
   ContactParams contact;
   double initial_knee_offset_rad = 0.0;  // the knee starts this far from its reference
+  BoundParams bound;
   std::array<RenderPart, kRenderParts.size()> render;
 };
 

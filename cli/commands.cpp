@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "biomech/biomech.h"
+#include "cli/bound_command.h"
 #include "cli/compare.h"
 #include "cli/damper_command.h"
 #include "cli/gait_command.h"
@@ -18,7 +19,7 @@
 #include "cli/scenario_yaml.h"
 #include "cli/summary.h"
 #include "cli/geometry_command.h"
-#include "cli/sweep_engine.h"
+#include "cli/sweep_command.h"
 #include "cli/version.h"
 
 namespace mrknee::cli {
@@ -105,6 +106,7 @@ int run(int argc, char** argv) {
   compare->add_option("--jobs", cmp.jobs, "parallel runs (default 1)")->check(CLI::PositiveNumber);
   compare->add_flag("--quiet", cmp.quiet, "print nothing on success");
   compare->add_flag("--force", cmp.force, "replace an existing --out directory");
+  compare->add_flag("--bound", cmp.bound, "add the passivity bound's row and an efficiency column (mrknee bound)");
 
   SweepOptions swp;
   std::function<int()> geometry_action;
@@ -113,6 +115,8 @@ int run(int argc, char** argv) {
   addDamperCommand(app, damper_action);
   std::function<int()> render_action;
   addRenderCommand(app, render_action);
+  std::function<int()> bound_action;
+  addBoundCommand(app, bound_action);
 
   auto* sweep = app.add_subcommand("sweep", "run a grid, list or Monte Carlo of scenario variations (README: Sweeps)");
   sweep->add_option("sweep", swp.sweep_file, "sweep YAML file")->required()->check(CLI::ExistingFile);
@@ -167,6 +171,7 @@ int run(int argc, char** argv) {
   if (geometry_action) return geometry_action();
   if (damper_action) return damper_action();
   if (render_action) return render_action();
+  if (bound_action) return bound_action();
   if (merge->parsed()) return mergeCommand(mrg);
   if (gait_list->parsed()) return gaitListCommand();
   if (gait_show->parsed()) return gaitShowCommand(gshow);
