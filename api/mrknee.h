@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ namespace mrknee::api {
 struct PreparedScenario {
   biomech::Scenario scenario;         // resolved: what the run uses and scenario.yaml records
   std::vector<std::string> warnings;  // e.g. a stroke too short for the gait (when stroke limits are not errors)
+  // The resolved description simulate() runs (its scenario is `scenario`); null
+  // in a PreparedScenario built by hand, which simulate() then resolves itself.
+  std::shared_ptr<const biomech::ModelDescription> model;
 };
 
 // `origin` names the scenario's file for the messages ("" when built in code).

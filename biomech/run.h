@@ -131,6 +131,7 @@ struct RunResult {
   std::optional<WalkMetrics> walk;  // swing replays (mode swing)
   std::vector<WalkRow> walk_rows;   // whole-cycle walking (mode walk), one per row
   std::optional<WalkSummary> gait;  // whole-cycle walking: per-stride metrics
+  std::shared_ptr<const ModelDescription> model;  // what ran (its gait for the summary)
   double realtimeFactor() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
 };
 
@@ -139,6 +140,8 @@ struct RunResult {
 RunResult run(const Scenario& scenario);
 // The same with `law` in place of the scenario's control law (an open-loop schedule).
 RunResult run(const Scenario& scenario, const controllers::ControlLaw* law);
+// Runs a resolved description (describe()): nothing is validated or resolved again.
+RunResult run(std::shared_ptr<const ModelDescription> model, const controllers::ControlLaw* law = nullptr);
 
 Metrics computeMetrics(const Scenario& scenario, const std::vector<SampleRow>& rows);
 // The strides of a whole-cycle walking run (scenario resolved).
