@@ -28,6 +28,10 @@ void requireBoundable(const biomech::Scenario& s) {
   if (s.damper.model == actuators::DamperModel::BoucWen && s.controller.actuator != "ideal-torque")
     throw InputError("key damper.model: the bound takes the sigmoid and Bingham laws (bouc-wen's internal states "
                      "are not in its plant)");
+  if (s.bound.periodic && s.sim.eval_cycles >= s.sim.cycles)
+    throw InputError("key bound.periodic: the orbit needs a cycle before the evaluated ones to be reached from the "
+                     "initial state (sim.cycles " + std::to_string(s.sim.cycles) + ", sim.eval_cycles " +
+                     std::to_string(s.sim.eval_cycles) + "): add a cycle or set bound.periodic false");
   const double n = s.sim.cycles * s.gait.cycle_s * s.controller.rate_hz;
   if (n > 2e5)
     throw InputError("key controller.rate_hz: the bound optimises one command per sample, and " +

@@ -32,14 +32,14 @@ const std::vector<std::string>& sweepMetricColumns() {
       "stance_peak_flexion_deg", "stance_peak_flexion_pct", "stance_pct", "hyperextension_deg",
       "damper_work_per_stride_J", "thigh_drive_work_per_stride_J", "compensation_work_j", "stride_rms_error_sd_deg",
       "stride_swing_rms_error_sd_deg",
-      // The count of metrics.json's list (walking's trips are above): what makes a
-      // condition's status stroke-limit or trips (issue 13).
-      "stroke_limit_events",
       // `bound: true` sweeps (bound/bound.h): the condition's own cost under the
       // bound's cost, the bound's cost and errors (its Simbody replay), and the
       // efficiency (the bound's cost over the condition's). Empty otherwise.
       "cost_deg2_s", "bound_cost_deg2_s", "bound_rms_error_deg", "bound_swing_rms_error_deg",
-      "bound_max_pos_error_deg", "bound_max_neg_error_deg", "efficiency"};
+      "bound_max_pos_error_deg", "bound_max_neg_error_deg", "efficiency",
+      // The count of metrics.json's list (walking's trips are above): what makes a
+      // condition's status stroke-limit or trips (issue 13), beside the status.
+      "stroke_limit_events"};
   return columns;
 }
 

@@ -220,7 +220,8 @@ TEST(Bound, RaisingImaxNeverRaisesIt) {
 TEST(BoundCli, WritesARunDirectoryAndTheOptimisersReport) {
   const fs::path out = fs::temp_directory_path() / "mrknee-bound-cli";
   fs::remove_all(out);
-  const auto r = runProgram("bound --quiet --set sim.cycles=1 --set bound.starts=1 --set bound.max_iterations=20 --out " +
+  const auto r = runProgram("bound --quiet --set sim.cycles=1 --set bound.periodic=false --set bound.starts=1 "
+                            "--set bound.max_iterations=20 --out " +
                             out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(slurp(out / "bound.json"));
@@ -250,7 +251,8 @@ TEST(BoundCli, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
   const std::pair<const char*, const char*> cases[] = {{"--set bound.stance_weight=-1", "bound.stance_weight"},
                                                        {"--set bound.current_change_weight=-0.1", "bound.current_change_weight"},
                                                        {"--set mode=walk", "mode"},
-                                                       {"--set damper.model=bouc-wen", "damper.model"}};
+                                                       {"--set damper.model=bouc-wen", "damper.model"},
+                                                       {"--set sim.cycles=1", "bound.periodic"}};
   for (const auto& [args, key] : cases) {
     const auto r = runProgram(std::string("bound --quiet ") + args + " --out " + out.string());
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;
@@ -263,7 +265,7 @@ TEST(BoundCli, CompareGainsTheBoundsRowAndAnEfficiencyColumn) {
   const fs::path out = fs::temp_directory_path() / "mrknee-bound-compare";
   fs::remove_all(out);
   const auto r = runProgram("compare --quiet --bound --controllers sosmc,pd --set sim.cycles=1 --set bound.starts=1 "
-                            "--set bound.max_iterations=20 --out " + out.string());
+                            "--set bound.periodic=false --set bound.max_iterations=20 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string csv = slurp(out / "compare.csv");
   EXPECT_NE(csv.find(",bound_cost_deg2_s,efficiency\n"), std::string::npos) << csv;
@@ -318,7 +320,7 @@ TEST(BoundCli, ASweepWithBoundTrueAddsTheBoundsColumns) {
   const fs::path dir = fs::temp_directory_path() / "mrknee-bound-sweep";
   fs::remove_all(dir);
   writeText(dir / "sweep.yaml", "bound: true\n"
-                                "set: {sim.cycles: 1, bound.starts: 1, bound.max_iterations: 15}\n"
+                                "set: {sim.cycles: 1, bound.periodic: false, bound.starts: 1, bound.max_iterations: 15}\n"
                                 "list:\n  - {controller.type: sosmc}\n  - {controller.type: pd}\n");
   const auto r = runProgram("sweep --quiet --no-plots --jobs 2 " + (dir / "sweep.yaml").string() + " --out " +
                             (dir / "out").string());
@@ -341,7 +343,7 @@ TEST(BoundCli, ASweepWithBoundTrueAddsTheBoundsColumns) {
 TEST(BoundCli, GeometryRanksTheVariantsByTheirBound) {
   const fs::path dir = fs::temp_directory_path() / "mrknee-bound-geometry";
   fs::remove_all(dir);
-  writeText(dir / "base.yaml", "sim: {cycles: 1}\nbound: {starts: 1, max_iterations: 15}\n");
+  writeText(dir / "base.yaml", "sim: {cycles: 1}\nbound: {periodic: false, starts: 1, max_iterations: 15}\n");
   writeText(dir / "variants.yaml",
             "base: base.yaml\nvariants:\n"
             "  - {name: seed, linkage.l_cb_mm: 45, linkage.l_cd_mm: 240, linkage.psi0_deg: 0}\n"
