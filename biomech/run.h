@@ -131,6 +131,7 @@ struct RunResult {
   std::optional<WalkMetrics> walk;  // swing replays (mode swing)
   std::vector<WalkRow> walk_rows;   // whole-cycle walking (mode walk), one per row
   std::optional<WalkSummary> gait;  // whole-cycle walking: per-stride metrics
+  std::string law_label;            // what commanded the run when not the scenario's controller (plots' titles)
   std::shared_ptr<const ModelDescription> model;  // what ran (its gait for the summary)
   double realtimeFactor() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
 };

@@ -221,6 +221,7 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
   // The replay: the schedule open-loop through the Simbody plant.
   const controllers::ScheduleLaw law(out.controls, plant.dt(), torque);
   out.replay = biomech::run(s, &law);
+  out.replay.law_label = "passivity bound's schedule";
   out.replay_cost = out.replay.complete ? costOfRun(s, out.replay) : INFINITY;
   const std::vector<State3> x = problem.rollout(out.controls);
   out.optimiser_knee_deg.resize(n);

@@ -46,14 +46,19 @@ struct Ranked {
   bound::BoundResult b;
 };
 
+const bound::ControllerRun* bestController(const bound::BoundResult& b) {
+  const bound::ControllerRun* best = nullptr;
+  for (const auto& c : b.controllers)
+    if (std::isfinite(c.cost) && (!best || c.cost < best->cost)) best = &c;
+  return best;
+}
+
 std::string rankingCsv(const std::vector<Ranked>& rs) {
   std::string out = "rank,variant,bound_cost_deg2_s,bound_rms_error_deg,bound_swing_rms_error_deg,"
                     "bound_max_pos_error_deg,bound_max_neg_error_deg,best_controller,best_controller_cost_deg2_s\n";
   for (size_t i = 0; i < rs.size(); ++i) {
     const auto& b = rs[i].b;
-    const bound::ControllerRun* best = nullptr;
-    for (const auto& c : b.controllers)
-      if (std::isfinite(c.cost) && (!best || c.cost < best->cost)) best = &c;
+    const bound::ControllerRun* best = bestController(b);
     const auto& m = b.replay.metrics;
     out += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{}\n", i + 1, rs[i].name, b.replay_cost,
                        m.rms_error_deg, m.swing_rms_error_deg, m.max_pos_error_deg, m.max_neg_error_deg,
@@ -68,9 +73,7 @@ std::string rankingTable(const std::vector<Ranked>& rs) {
   for (size_t i = 0; i < rs.size(); ++i) {
     const auto& b = rs[i].b;
     const auto& m = b.replay.metrics;
-    const bound::ControllerRun* best = nullptr;
-    for (const auto& c : b.controllers)
-      if (std::isfinite(c.cost) && (!best || c.cost < best->cost)) best = &c;
+    const bound::ControllerRun* best = bestController(b);
     out += fmt::format("{:<4} {:<20} {:>12.3f} {:>8.2f} {:>9.2f} {:>15}   {}\n", i + 1, rs[i].name, b.replay_cost,
                        m.rms_error_deg, m.swing_rms_error_deg,
                        fmt::format("{:+.2f}/{:+.2f}", m.max_pos_error_deg, m.max_neg_error_deg),

@@ -139,8 +139,10 @@ std::string seedClauses(int lt) {
       lt, lt);
 }
 
-std::string runLabel(const biomech::Scenario& s) {
-  return fmt::format("{} ({} mode, {} controller)", s.name, s.mode, s.controller.type);
+// What commanded the run: the scenario's controller, or what RunResult::law_label names (the bound's schedule).
+std::string runLabel(const biomech::Scenario& s, const biomech::RunResult& r) {
+  const std::string law = r.law_label.empty() ? s.controller.type + " controller" : r.law_label;
+  return fmt::format("{} ({} mode, {})", s.name, s.mode, law);
 }
 std::string gaitLabel(const biomech::Scenario& s) { return s.gait.file.empty() ? s.gait.source : s.gait.file; }
 
@@ -166,7 +168,7 @@ std::string cycleCurves(const std::string& dat, size_t n, int column, const std:
 std::string knee_body(const std::string& dat, const std::vector<Cycle>& cycles, const biomech::Scenario& s,
                       const biomech::RunResult& r) {
   const size_t n = cycles.size();
-  std::string b = fmt::format("set title {}\n", q("Knee angle and its reference over the gait cycle\n" + runLabel(s) +
+  std::string b = fmt::format("set title {}\n", q("Knee angle and its reference over the gait cycle\n" + runLabel(s, r) +
                                                     "; " + cyclesLabel(n, r, s)));
   b += "set xlabel \"gait cycle (%, 0 = heel strike of the reference)\"\nset ylabel \"knee flexion (deg)\"\n";
   b += "set xrange [0:100]\nset xtics 10\nset key top left\nset offsets 0, 0, graph 0.22, 0\n";
@@ -180,7 +182,7 @@ std::string error_body(const std::string& dat, const std::vector<Cycle>& cycles,
                        const biomech::RunResult& r) {
   const size_t n = cycles.size();
   std::string b = fmt::format("set title {}\n", q("Knee tracking error (knee angle minus reference) over the gait cycle\n" +
-                                                    runLabel(s) + "; " + cyclesLabel(n, r, s)));
+                                                    runLabel(s, r) + "; " + cyclesLabel(n, r, s)));
   b += "set xlabel \"gait cycle (%, 0 = heel strike of the reference)\"\n"
        "set ylabel \"knee error (deg, + = more flexed than the reference)\"\n";
   b += "set xrange [0:100]\nset xtics 10\nset xzeroaxis lt -1 lw 1\nset key top left\nset offsets 0, 0, graph 0.30, 0\n";
@@ -226,8 +228,8 @@ std::string evalWindow(const biomech::Scenario& s) {
                          a, end);
 }
 
-std::string current_body(const std::string& dat, const biomech::Scenario& s) {
-  std::string b = fmt::format("set title {}\n", q("Coil current, commanded and actual, " + shownSpan(s) + "\n" + runLabel(s) +
+std::string current_body(const std::string& dat, const biomech::Scenario& s, const biomech::RunResult& r) {
+  std::string b = fmt::format("set title {}\n", q("Coil current, commanded and actual, " + shownSpan(s) + "\n" + runLabel(s, r) +
                                                     evalNote(s)));
   b += "set xlabel \"time (s)\"\nset ylabel \"coil current (A)\"\nset key top left\nset offsets 0, 0, graph 0.22, 0\n";
   b += evalWindow(s);
@@ -242,9 +244,9 @@ std::string current_body(const std::string& dat, const biomech::Scenario& s) {
   return b;
 }
 
-std::string damper_body(const std::string& dat, const biomech::Scenario& s) {
+std::string damper_body(const std::string& dat, const biomech::Scenario& s, const biomech::RunResult& r) {
   std::string b = "set multiplot layout 2,1 title " +
-                  q("Damper force and damper length " + shownSpan(s) + "\n" + runLabel(s) + evalNote(s)) +
+                  q("Damper force and damper length " + shownSpan(s) + "\n" + runLabel(s, r) + evalNote(s)) +
                   "\n";
   b += evalWindow(s);
   b += "set key top left\nset offsets 0, 0, graph 0.22, 0\nset lmargin 12\nset format x \"\"\nset xlabel \"\"\n";
@@ -269,7 +271,7 @@ std::string ground_body(const std::string& dat, const biomech::Scenario& s, cons
   const std::string unit = in_bw ? fmt::format("body weights, 1 BW = {:.0f} N", bw) : "N";
   const std::string scale = in_bw ? fmt::format("/{:.9g}", bw) : "";
   std::string b = "set multiplot layout 2,1 title " +
-                  q("Ground reaction on the prosthetic foot and toe clearance " + shownSpan(s) + "\n" + runLabel(s) + evalNote(s)) +
+                  q("Ground reaction on the prosthetic foot and toe clearance " + shownSpan(s) + "\n" + runLabel(s, r) + evalNote(s)) +
                   "\n";
   b += evalWindow(s);
   b += "set key top left\nset offsets 0, 0, graph 0.22, 0\nset lmargin 12\nset format x \"\"\nset xlabel \"\"\nset xzeroaxis lt -1 lw 1\n";
@@ -372,8 +374,8 @@ std::string writeRunPlots(const std::string& plots_dir, const biomech::Scenario&
       sc.figure(plots_dir, figureNamed(figures, "knee_angle"), knee_body(dat, cycles, s, r));
       sc.figure(plots_dir, figureNamed(figures, "knee_error"), error_body(dat, cycles, s, r));
     }
-    sc.figure(plots_dir, figureNamed(figures, "coil_current"), current_body(dat, shown));
-    sc.figure(plots_dir, figureNamed(figures, "damper"), damper_body(dat, shown));
+    sc.figure(plots_dir, figureNamed(figures, "coil_current"), current_body(dat, shown, r));
+    sc.figure(plots_dir, figureNamed(figures, "damper"), damper_body(dat, shown, r));
     if (walk) sc.figure(plots_dir, figureNamed(figures, "ground_reaction"), ground_body(dat, shown, r));
     // A run that failed before its evaluated cycles has no knee angle or error figure.
     return runGnuplotCatching(plots_dir, sc, "run_plots");

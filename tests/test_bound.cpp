@@ -114,7 +114,7 @@ TEST(BoundGradient, AgreesWithFiniteDifferencesAtRandomSchedules) {
     for (int k = 0; k < plant.samples(); ++k) pct[k] = plant.gaitPercent(k);
     std::vector<double> w = bd::sampleWeights(s, pct);
     for (double& x : w) x *= kDeg * kDeg;
-    for (const auto [seg, periodic] : {std::pair{50, -1}, std::pair{plant.samples(), -1}, std::pair{50, 300}}) {
+    for (const auto& [seg, periodic] : {std::pair{50, -1}, std::pair{plant.samples(), -1}, std::pair{50, 300}}) {
       const bd::ShootingProblem p(plant, w, 1e-3, seg, periodic);
       const bool torque = plant.idealTorque();
       std::vector<double> v = p.variablesOf(randomSchedule(plant.samples(), torque ? -2.0 : 0.0, 2.0, 3));
