@@ -187,8 +187,9 @@ inline constexpr std::array<const char*, 8> kRenderParts{"thigh", "knee_link", "
 // current_change_weight sum_k (c_{k+1} - c_k)^2 over the whole horizon.
 struct BoundParams {
   double stance_weight = 1.0;   // 0: swing alone
-  // Small: a 2 A step costs 4e-4 deg^2 s, against about 10 deg^2 s of tracking
-  // cost; it only settles commands the tracking does not care about.
+  // Small: a 2 A step costs 4e-4 deg^2 s, against 2.3 (swing alone) to 65 (whole
+  // cycle) deg^2 s of tracking cost on the default bench; it only settles
+  // commands the tracking does not care about.
   double current_change_weight = 1e-4;  // deg^2 s / A^2 (ideal torque: per (N m)^2)
   // Multiple-shooting segment; >= the horizon is single shooting. On the default
   // bench, 50 ms segments reached a better optimum (20.4 deg^2 s) from more
