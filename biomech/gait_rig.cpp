@@ -47,37 +47,66 @@ Real SocketElement::calcPotentialEnergy(const State& s) const {
 
 void SoundLegElement::realizeTopology(State& s) const {
   // The centre of pressure changes the force: it invalidates Stage::Dynamics.
-  anchor_dv_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<Vec2>(Vec2(0)));
+  anchor_dv_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<Vec4>(Vec4(0, 0, -1, 0)));
 }
 
-double SoundLegElement::phase(double t) const {
-  const double u = t / rig_.cycle_s - rig_.p.sound_leg_offset_pct / 100.0;
-  return u - std::floor(u);
+namespace {
+// The discrete variable's fields: the foot (x, y), the heel strike's index k and
+// the ground's slope under the foot (dy/dx).
+constexpr int kFootX = 0, kFootY = 1, kStride = 2, kSlope = 3;
+}  // namespace
+
+double SoundLegElement::heelStrikeTime(long k) const {
+  return (static_cast<double>(k) + rig_.p.sound_leg_offset_pct / 100.0) * rig_.cycle_s;
 }
 
-bool SoundLegElement::inStance(double t) const { return phase(t) < rig_.stance_fraction; }
+long SoundLegElement::strideIndex(const State& s) const {
+  return std::lround(Value<Vec4>::downcast(forces_.getDiscreteVariable(s, anchor_dv_)).get()[kStride]);
+}
 
-double SoundLegElement::nextHeelStrike(double t, bool include_t) const {
-  const double off = rig_.p.sound_leg_offset_pct / 100.0, T = rig_.cycle_s;
-  double k = std::ceil(t / T - off);
-  double t_next = (k + off) * T;
-  if (t_next < t || (!include_t && t_next <= t)) t_next += T;
-  return t_next;
+double SoundLegElement::phase(const State& s) const {
+  return (s.getTime() - heelStrikeTime(strideIndex(s))) / rig_.cycle_s;
+}
+
+bool SoundLegElement::inStance(const State& s) const { return phase(s) < rig_.stance_fraction; }
+
+double SoundLegElement::nextHeelStrike(const State& s, bool include_t) const {
+  // The counter says which heel strike comes next; its time is compared, never floored.
+  const double t = s.getTime(), t_next = heelStrikeTime(strideIndex(s) + 1);
+  return (t_next > t || (include_t && t_next == t)) ? t_next : heelStrikeTime(strideIndex(s) + 2);
 }
 
 Vec2 SoundLegElement::footAnchor(const State& s) const {
-  return Value<Vec2>::downcast(forces_.getDiscreteVariable(s, anchor_dv_));
+  const Vec4& a = Value<Vec4>::downcast(forces_.getDiscreteVariable(s, anchor_dv_));
+  return Vec2(a[kFootX], a[kFootY]);
 }
 
-void SoundLegElement::placeFoot(State& s) const {
+void SoundLegElement::start(State& s) const {
+  // The last heel strike at or before t, found by comparing event times.
+  const double t = s.getTime();
+  long k = static_cast<long>(std::floor(t / rig_.cycle_s - rig_.p.sound_leg_offset_pct / 100.0));
+  while (heelStrikeTime(k + 1) <= t) ++k;
+  while (heelStrikeTime(k) > t) --k;
+  placeFoot(s, k);
+}
+
+void SoundLegElement::strike(State& s) const { placeFoot(s, strideIndex(s) + 1); }
+
+void SoundLegElement::placeFoot(State& s, long k) const {
   // Where the foot goes if the body walks on at the nominal speed: under the hip
   // at mid-stance. Taken from the body's state, so a body that lags steps short.
-  const double x = originOf(body_, s)[0] + rig_.speed_mps * rig_.cycle_s * (rig_.stance_fraction / 2 - phase(s.getTime()));
-  Value<Vec2>::updDowncast(forces_.updDiscreteVariable(s, anchor_dv_)) = Vec2(x, terrain_.height(x));
+  // A body faster than the nominal speed steps further (the capture point).
+  const double ph = (s.getTime() - heelStrikeTime(k)) / rig_.cycle_s;
+  const double x = originOf(body_, s)[0] + rig_.speed_mps * rig_.cycle_s * (rig_.stance_fraction / 2 - ph) +
+                   rig_.p.sound_leg_capture_s * (velocityOf(body_, s)[0] - rig_.speed_mps);
+  constexpr double kHalfBaseM = 0.01;  // the slope under the foot, over 2 cm
+  const double slope = (terrain_.height(x + kHalfBaseM) - terrain_.height(x - kHalfBaseM)) / (2 * kHalfBaseM);
+  Value<Vec4>::updDowncast(forces_.updDiscreteVariable(s, anchor_dv_)) =
+      Vec4(x, terrain_.height(x), static_cast<double>(k), slope);
 }
 
 Vec3 SoundLegElement::force(const State& s) const {
-  const double t = s.getTime(), ph = phase(t), sf = rig_.stance_fraction;
+  const double t = s.getTime(), ph = phase(s), sf = rig_.stance_fraction;
   if (ph >= sf) return Vec3(0);
   const GrfSample g = measuredGrf(rig_.speed_mps, ph);
   const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw, g.vertical_bw, 0);
@@ -92,7 +121,21 @@ Vec3 SoundLegElement::force(const State& s) const {
   const double fade = ramp(ph / kFadeFraction) * ramp((sf - ph) / kFadeFraction);
   const double radial = fade * (rig_.p.sound_leg_stiffness_n_per_m * (l0 - l) -
                                 rig_.p.sound_leg_damping_ns_per_m * (l_d - l0_d));
-  return feed_forward + radial * r / l;
+  return pushOnly(feed_forward + radial * r / l, r / l,
+                  Value<Vec4>::downcast(forces_.getDiscreteVariable(s, anchor_dv_)).get()[kSlope]);
+}
+
+Vec3 SoundLegElement::pushOnly(const Vec3& f, const Vec3& along_leg, double slope) const {
+  // A leg cannot pull the body toward its foot: no negative part along the leg.
+  Vec3 out = f;
+  const double axial = dot(out, along_leg);
+  if (axial < 0) out -= axial * along_leg;
+  // Nor can its foot hold more than friction: the part along the ground at most
+  // mu times the part into it (none when it is not pressed).
+  const Vec3 n = Vec3(-slope, 1, 0) / std::sqrt(1 + slope * slope), tangent(n[1], -n[0], 0);
+  const double fn = std::max(0.0, dot(out, n)), ft = dot(out, tangent);
+  const double ft_max = friction_ * fn;
+  return fn * n + std::clamp(ft, -ft_max, ft_max) * tangent;
 }
 
 double SoundLegElement::power(const State& s) const { return dot(force(s), velocityOf(body_, s)); }
@@ -104,10 +147,14 @@ void SoundLegElement::calcForce(const State& s, Vector_<SpatialVec>& body_forces
 // Regulator ------------------------------------------------------------------
 
 Vec3 HipRegulatorElement::force(const State& s) const {
-  const PathPoint nom = path_.at(s.getTime());
   const Vec3 p = originOf(body_, s), v = velocityOf(body_, s);
   const double w = 1.0 / rig_.p.regulator_time_s, m = rig_.p.body_mass_kg;
-  return m * Vec3(w * w * (nom.x - p[0]) + 2 * w * (nom.x_d - v[0]), w * w * (nom.y - p[1]) + 2 * w * (nom.y_d - v[1]), 0);
+  if (clock_path_) {
+    const PathPoint nom = path_.at(s.getTime());
+    return m * Vec3(w * w * (nom.x - p[0]) + 2 * w * (nom.x_d - v[0]), w * w * (nom.y - p[1]) + 2 * w * (nom.y_d - v[1]), 0);
+  }
+  const PathPoint nom = path_.over(p[0], v[0], s.getTime());
+  return m * Vec3(0, w * w * (nom.y - p[1]) + 2 * w * (nom.y_d - v[1]), 0);
 }
 
 double HipRegulatorElement::power(const State& s) const { return dot(force(s), velocityOf(body_, s)); }
@@ -163,6 +210,8 @@ double WorkLedger::power(const State& s, WorkChannel c) const {
     }
     case WorkChannel::Contact:
       return src_.foot->power(s);
+    case WorkChannel::KneeActuator:
+      return src_.knee_actuator_power(s);
     case WorkChannel::Count:
       break;
   }

@@ -49,31 +49,48 @@ class SocketElement : public SimTK::Force::Custom::Implementation {
 // its nominal path. The centre of pressure is placed at each of its heel strikes
 // relative to where the body then is (under the hip at mid-stance), not at fixed
 // world footprints (those fell within 4 s in GAIT_RIG.md's prototype).
+//
+// Its phase comes from its event counter: the index k of its last heel strike,
+// kept with the foot, so that the stance starts at exactly 0 at the event that
+// placed it. (u - floor(u) of a float time read 1 - eps at some heel strikes and
+// put the foot a stride behind the body: docs/GAIT_RIG.md.) A leg only pushes:
+// its force along the leg is never negative and its tangential part stays inside
+// the friction cone of the ground under its foot.
 class SoundLegElement : public SimTK::Force::Custom::Implementation {
  public:
   SoundLegElement(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& body, const RigSetup& rig,
-                  const HipPath& path, const TerrainProfile& terrain)
-      : forces_(forces), body_(body), rig_(rig), path_(path), terrain_(terrain) {}
+                  const HipPath& path, const TerrainProfile& terrain, double friction)
+      : forces_(forces), body_(body), rig_(rig), path_(path), terrain_(terrain), friction_(friction) {}
   SimTK::Vec3 force(const SimTK::State& s) const;  // on the body
   double power(const SimTK::State& s) const;
-  bool inStance(double t) const;
+  bool inStance(const SimTK::State& s) const;
+  double phase(const SimTK::State& s) const;  // of the sound leg since its last heel strike, >= 0
+  long strideIndex(const SimTK::State& s) const;  // k of the last heel strike, at (k + offset) T
   SimTK::Vec2 footAnchor(const SimTK::State& s) const;
-  // Places the foot for the stance that starts at time t (the body's state now).
-  void placeFoot(SimTK::State& s) const;
-  double nextHeelStrike(double t, bool include_t) const;
+  // The heel strike k's time, (k + offset) T: the one expression both the event's
+  // schedule and the phase use.
+  double heelStrikeTime(long k) const;
+  // Starts the counter at t (the last heel strike at or before it) and places the
+  // foot for that stance: the run's first state.
+  void start(SimTK::State& s) const;
+  // The next heel strike: counts it and places the foot (the body's state now).
+  void strike(SimTK::State& s) const;
+  double nextHeelStrike(const SimTK::State& s, bool include_t) const;
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector&) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
   void realizeTopology(SimTK::State& s) const override;
 
  private:
-  double phase(double t) const;  // of the sound leg, [0, 1)
+  void placeFoot(SimTK::State& s, long k) const;
+  SimTK::Vec3 pushOnly(const SimTK::Vec3& f, const SimTK::Vec3& along_leg, double slope) const;
   const SimTK::GeneralForceSubsystem& forces_;
   SimTK::MobilizedBody body_;
   RigSetup rig_;
   const HipPath& path_;
   const TerrainProfile& terrain_;
-  mutable SimTK::DiscreteVariableIndex anchor_dv_;
+  double friction_;
+  mutable SimTK::DiscreteVariableIndex anchor_dv_;  // (x, y, k): the foot and its heel strike's index
 };
 
 // Places the sound foot at each of its heel strikes (a scheduled event: the
@@ -82,20 +99,21 @@ class SoundLegStepper : public SimTK::ScheduledEventHandler {
  public:
   explicit SoundLegStepper(const SoundLegElement& leg) : leg_(leg) {}
   SimTK::Real getNextEventTime(const SimTK::State& s, bool include_current_time) const override {
-    return leg_.nextHeelStrike(s.getTime(), include_current_time);
+    return leg_.nextHeelStrike(s, include_current_time);
   }
-  void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override { leg_.placeFoot(s); }
+  void handleEvent(SimTK::State& s, SimTK::Real, bool&) const override { leg_.strike(s); }
 
  private:
   const SoundLegElement& leg_;
 };
 
 // What the person's trunk and hip do to keep on the path: a critically damped
-// PD on the body toward the nominal hip path.
+// PD on the body toward the nominal hip height over the terrain under it
+// (walk.regulator height), or toward the clock's whole path (path).
 class HipRegulatorElement : public SimTK::Force::Custom::Implementation {
  public:
   HipRegulatorElement(const SimTK::MobilizedBody& body, const RigSetup& rig, const HipPath& path)
-      : body_(body), rig_(rig), path_(path) {}
+      : body_(body), rig_(rig), path_(path), clock_path_(rig.p.regulator == "path") {}
   SimTK::Vec3 force(const SimTK::State& s) const;
   double power(const SimTK::State& s) const;
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
@@ -106,14 +124,18 @@ class HipRegulatorElement : public SimTK::Force::Custom::Implementation {
   SimTK::MobilizedBody body_;
   RigSetup rig_;
   const HipPath& path_;
+  bool clock_path_;  // walk.regulator path: x toward v t too
 };
 
 // The work each source does on the multibody system, integrated exactly as
 // continuous states (J), so that a stride's energy can be balanced:
 // d(KE + PE_gravity)/dt = the sum of these powers.
-enum class WorkChannel { ThighDrive = 0, SoundLeg, Regulator, Damper, Socket, KneeStop, Contact, Count };
+// knee_actuator: the torque applied on the knee pin directly (the ideal actuator
+// and the scenario's disturbance), which can add energy where the damper cannot.
+enum class WorkChannel { ThighDrive = 0, SoundLeg, Regulator, Damper, Socket, KneeStop, Contact, KneeActuator, Count };
 inline constexpr const char* kWorkChannelNames[] = {"thigh_drive", "sound_leg", "regulator", "damper",
-                                                    "socket",      "knee_stop", "contact"};
+                                                    "socket",      "knee_stop", "contact",   "knee_actuator"};
+inline constexpr int kWorkChannels = static_cast<int>(WorkChannel::Count);
 
 struct WorkSources {
   const SimTK::SimbodyMatterSubsystem* matter;
@@ -126,6 +148,7 @@ struct WorkSources {
   const SimTK::Force* knee_stop;  // may be null
   std::function<double(const SimTK::State&)> damper_power;
   std::function<double(const SimTK::State&)> hip_drive_power;  // a torque-driven thigh; null when prescribed
+  std::function<double(const SimTK::State&)> knee_actuator_power;
 };
 
 class WorkLedger : public SimTK::Force::Custom::Implementation {

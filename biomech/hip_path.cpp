@@ -46,25 +46,32 @@ HipPath walkingHipPath(const Scenario& sc, const gaits::GaitReference& reference
   return HipPath(sc, speed, terrain.height(heel[0]) + sc.foot.radius_m - heel[1]);
 }
 
-PathPoint HipPath::at(double t) const {
+HipPath::Follow HipPath::follow(double x) const {
+  // A straight ramp, or the stairs' slope between their ends.
+  if (slope_ == 0) return {ramp_ * x, ramp_, 0};
+  const double ua = (x - xa_) / kBlendM, ub = (x - xb_) / kBlendM;
+  const double sa = sigmoid(ua), sb = sigmoid(ub);
+  return {slope_ * kBlendM * (softplus(ua) - softplus(ub)), slope_ * (sa - sb),
+          slope_ * (sa * (1 - sa) - sb * (1 - sb)) / kBlendM};
+}
+
+PathPoint HipPath::over(double x, double x_d, double t) const {
   PathPoint p{};
-  p.x = v_ * t;
-  p.x_d = v_;
+  p.x = x;
+  p.x_d = x_d;
   // Excursion: lowest at the double supports, twice per stride.
   const double w = 4.0 * M_PI / cycle_, ph = w * (t - low_ * cycle_);
   const double e = -amp_ * std::cos(ph), e_d = amp_ * w * std::sin(ph), e_dd = amp_ * w * w * std::cos(ph);
-  // Terrain following: a straight ramp, or the stairs' slope between their ends.
-  double g = ramp_ * p.x, g_d = ramp_ * v_, g_dd = 0;
-  if (slope_ != 0) {
-    const double ua = (p.x - xa_) / kBlendM, ub = (p.x - xb_) / kBlendM;
-    const double sa = sigmoid(ua), sb = sigmoid(ub);
-    g = slope_ * kBlendM * (softplus(ua) - softplus(ub));
-    g_d = slope_ * (sa - sb) * v_;
-    g_dd = slope_ * (sa * (1 - sa) - sb * (1 - sb)) / kBlendM * v_ * v_;
-  }
-  p.y = h0_ + g + e;
-  p.y_d = g_d + e_d;
-  p.y_dd = g_dd + e_dd;
+  const Follow f = follow(x);
+  p.y = h0_ + f.g + e;
+  p.y_d = f.g_x * x_d + e_d;
+  p.y_dd = f.g_xx * x_d * x_d + e_dd;
+  return p;
+}
+
+PathPoint HipPath::at(double t) const {
+  PathPoint p = over(v_ * t, v_, t);
+  p.x_dd = 0;
   return p;
 }
 

@@ -19,8 +19,16 @@ class HipPath {
   // of the excursion.
   HipPath(const Scenario& s, double speed_mps, double height0_m);
   PathPoint at(double t) const;
+  // The same path's height over the terrain under a hip at x moving at x_d (the
+  // walking rig's regulator, sound leg and fall test: referenced to where the
+  // body is, not to the clock's x = v t). x'' is not known here: y_dd omits it.
+  PathPoint over(double x, double x_d, double t) const;
 
  private:
+  struct Follow {
+    double g, g_x, g_xx;  // the terrain-following height and its x derivatives
+  };
+  Follow follow(double x) const;
   double v_, cycle_, h0_, amp_, low_, slope_, xa_, xb_, ramp_;
 };
 

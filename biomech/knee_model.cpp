@@ -104,6 +104,11 @@ std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const
   if (c.type == "smc") return std::make_unique<controllers::SmcLaw>(c.smc, nominal, inverse);
   if (c.type == "pd") return std::make_unique<controllers::PdLaw>(c.pd, nominal, inverse);
   if (c.type == "pd-ct") return std::make_unique<controllers::PdCtLaw>(c.pd_ct, nominal, inverse);
+  if (c.type == "impedance-ct") {
+    controllers::ImpedanceCtGains g = c.impedance_ct;
+    if (s.mode == "walk") g.release_pct = s.walk.thigh_release_start_pct;  // as the rig's thigh
+    return std::make_unique<controllers::ImpedanceCtLaw>(g, nominal, inverse);
+  }
   if (c.type == "fsm") return std::make_unique<controllers::FsmLaw>(c.fsm);
   throw InputError("key controller.type: unknown controller " + c.type);
 }
@@ -232,7 +237,7 @@ void KneeModel::setUpRig() {
   auto* socket = new SocketElement(body_, carrier_, sc.rig);
   Force::Custom(forces_, socket);
   socket_ = socket;
-  auto* sound = new SoundLegElement(forces_, body_, rig_, *path_, *terrain_);
+  auto* sound = new SoundLegElement(forces_, body_, rig_, *path_, *terrain_, sc.contact.friction);
   Force::Custom(forces_, sound);
   sound_leg_ = sound;
   auto* stepper = new SoundLegStepper(*sound);
@@ -248,7 +253,9 @@ void KneeModel::setUpRig() {
                     const actuators::DamperReading d = damper->read(s);
                     return -d.force_n * d.velocity_m_s;  // the force resists lengthening
                   },
-                  nullptr};
+                  nullptr,
+                  // Created after the rig (the forces' order is the bench's): read through this.
+                  [this](const State& s) { return knee_torque_->power(s); }};
   if (const HipDriveElement* drive = hip_drive_) src.hip_drive_power = [drive](const State& s) { return drive->power(s); };
   auto* ledger = new WorkLedger(forces_, src);
   Force::Custom(forces_, ledger);
@@ -256,6 +263,11 @@ void KneeModel::setUpRig() {
 }
 
 PathPoint KneeModel::hipPath(double t) const { return path_ ? path_->at(t) : PathPoint{}; }
+
+PathPoint KneeModel::hipPathUnderHip(const State& s) const {
+  if (body_.isEmptyHandle()) return hipPath(s.getTime());
+  return path_->over(body_.getBodyOriginLocation(s)[0], body_.getBodyOriginVelocity(s)[0], s.getTime());
+}
 
 gaits::FourierSeries::Eval KneeModel::hipDriveThigh(double t) const {
   if (scenario_.hip.motion == "locked") return {scenario_.hip.locked_rad, 0, 0};
@@ -346,7 +358,7 @@ State KneeModel::initialWalkState(double t0) const {
   const double depth = std::pow(bodyWeight(scenario_) / scenario_.contact.stiffness_n_per_m15, 2.0 / 3.0);
   place(nom.y + squeeze - gap - depth);
   damper_->startInternalState(s);
-  if (sound_leg_->inStance(t0)) sound_leg_->placeFoot(s);
+  sound_leg_->start(s);
   return s;
 }
 

@@ -45,6 +45,9 @@ class KneeModel {
   const FootContactElement* foot() const { return foot_; }
   const TerrainProfile* terrain() const { return terrain_.get(); }
   PathPoint hipPath(double t) const;  // zero on the bench
+  // Walking whole cycles: the path's height over the terrain under the body's hip
+  // (what the regulator and the fall test use); else hipPath(t).
+  PathPoint hipPathUnderHip(const SimTK::State& s) const;
   // Whole-cycle walking only (null otherwise): the rig's elements.
   const SocketElement* socket() const { return socket_; }
   const SoundLegElement* soundLeg() const { return sound_leg_; }

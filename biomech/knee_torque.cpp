@@ -26,6 +26,10 @@ double KneeTorqueElement::heldTorque(const State& s) const {
   return Value<Real>::downcast(forces_.getDiscreteVariable(s, torque_dv_));
 }
 
+double KneeTorqueElement::power(const State& s) const {
+  return (heldTorque(s) + disturbanceTorque(disturbance_, s.getTime())) * shank_.getOneU(s, MobilizerUIndex(0));
+}
+
 void KneeTorqueElement::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobility_forces) const {
   // The knee pin's coordinate is theta2 - theta1: with the thigh prescribed, a
   // generalized force on it is a torque on the shank about C (MODEL.md's Q2).

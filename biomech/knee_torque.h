@@ -19,6 +19,8 @@ class KneeTorqueElement : public SimTK::Force::Custom::Implementation {
   // Torque on the shank, positive toward extension (theta2 increasing).
   void holdTorque(SimTK::State& s, double torque_nm) const;
   double heldTorque(const SimTK::State& s) const;
+  // Into the multibody system (the walking rig's work ledger): the torque times the knee pin's rate.
+  double power(const SimTK::State& s) const;
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }

@@ -1,6 +1,8 @@
 // The whole-cycle walking rig's parameters (see gait_rig.h).
 #pragma once
 
+#include <string>
+
 namespace mrknee::biomech {
 
 struct RigParams {
@@ -15,7 +17,20 @@ struct RigParams {
   double sound_leg_stiffness_n_per_m = 20e3, sound_leg_damping_ns_per_m = 1.7e3;
   double sound_leg_offset_pct = 50;  // the sound leg's heel strike, half a stride after the prosthesis's
   // A weak PD toward the nominal hip path, critically damped (GAIT_RIG.md: about 1 s).
+  // "height" regulates the hip's height over the terrain under it alone: speed
+  // then comes from foot placement and push-off (issue 21). "path" also pulls the
+  // body toward the clock's x = v t (the rig before: 26 to 39 J per stride of
+  // propulsion at speed, docs/GAIT_RIG.md). With the clock-driven thigh "path"
+  // stays the default: "height" alone lets the body fall behind the clock at speed
+  // (0.89 m/s realised of 1.8 with the rig's ideal knee), README "Walking".
   double regulator_time_s = 1.0;
+  std::string regulator = "path";
+  // Capture-point feedback of the sound foot's placement (Hof 2005, J Biomech
+  // 38:1: the extrapolated centre of mass x + x'/w0, w0 = sqrt(g/l)): the foot
+  // lands c (x' - v) further ahead of a body that is faster than the nominal
+  // speed; sqrt(0.95 m / 9.81 m/s^2) = 0.31 s for a 0.95 m leg. Off (0) with the
+  // clock-driven thigh: at 0.31 s the default walk's first peak rose 1.29 -> 1.46 BW.
+  double sound_leg_capture_s = 0.0;
 };
 
 }  // namespace mrknee::biomech

@@ -64,7 +64,7 @@ class Recorder : public controllers::SampleObserver {
   bool recordWalk(const State& s, const controllers::Measurement& m) {
     const KneeModel& k = *model_;
     const Vec3 hip = k.hipLocation(s);
-    const PathPoint nom = k.hipPath(s.getTime());
+    const PathPoint nom = k.hipPathUnderHip(s);  // the fall test: below the path over the terrain under the hip
     const KneeModel::GroundReaction g = k.groundReaction(s);
     const KneeModel::PylonLoad load = k.pylonLoad(s);
     const FootContactElement& foot = *k.foot();

@@ -74,7 +74,7 @@ struct WalkRow {
   double knee_rate_rad_s;
   double sound_leg_fy_n;
   // Work done on the multibody system since the start, per source (WorkChannel order), J.
-  std::array<double, 7> work_j;
+  std::array<double, kWorkChannels> work_j;
   double mechanical_energy_j;  // kinetic + gravitational
   double socket_energy_j, contact_energy_j, stop_energy_j;  // elastic stores
 };
@@ -98,7 +98,7 @@ struct StrideMetrics {
   double hyperextension_deg = 0;         // beyond the extension stop
   int buckling_events = 0, trips = 0;
   // Work per stride (J): on the multibody system, per source, and the balance.
-  std::array<double, 7> work_j{};
+  std::array<double, kWorkChannels> work_j{};
   double mechanical_energy_change_j = 0, stored_energy_change_j = 0;
   double damper_dissipation_j = 0, socket_dissipation_j = 0, contact_dissipation_j = 0, stop_dissipation_j = 0;
   double compensation_work_j = 0;        // sound leg + regulator: what the person supplies besides the thigh

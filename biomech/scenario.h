@@ -62,7 +62,7 @@ struct HipParams {
 };
 
 struct ControllerParams {
-  std::string type = "sosmc";  // sosmc | smc | pd | pd-ct | fsm | constant
+  std::string type = "sosmc";  // sosmc | smc | pd | pd-ct | impedance-ct | fsm | constant
   std::string inverse = "exact";       // exact | bpnn (the seed's network, section 3.4)
   std::string actuator = "mr-damper";  // mr-damper | ideal-torque (applies the wanted torque exactly)
   int bpnn_hidden = 0;                 // 0: the network's default size
@@ -89,6 +89,12 @@ struct ControllerParams {
   // PD with computed torque: error poles at about 2 x 3.2 Hz (kp = 400, kd = 40),
   // critically damped, well inside the 1 kHz sampling.
   controllers::PdCtGains pd_ct{400.0, 40.0};
+  // The rig's control knee (tracking_laws.h): swing as pd_ct; in stance 1000 N m/rad
+  // holds the knee within 3 deg of extension under 50 N m, about the healthy
+  // stance's peak knee moment of 0.6 N m/kg (Winter 2009, ch. 5), and 25 N m s/rad
+  // is about critical on the leg's 0.15 kg m^2 about the knee; the load
+  // thresholds are the load sensor's (load_sensor.h).
+  controllers::ImpedanceCtGains impedance_ct{400.0, 40.0, 1000.0, 25.0, 0.10, 0.05};
   controllers::FsmParams fsm;
 };
 

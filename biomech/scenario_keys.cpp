@@ -266,6 +266,10 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.rig.sound_leg_damping_ns_per_m; }));
   k.push_back(real("walk.sound_leg_offset_pct", "gait percent of the sound leg's heel strike", 30, 70, 1,
                    [](Scenario& s) -> double& { return s.rig.sound_leg_offset_pct; }));
+  k.push_back(text("walk.regulator", "what the hip regulator holds: height over the terrain under the hip, or the clock's path",
+                   {"height", "path"}, [](Scenario& s) -> std::string& { return s.rig.regulator; }));
+  k.push_back(real("walk.sound_leg_capture_s", "sound foot placement: capture-point gain on the body's speed error (s)", 0, 2, 1,
+                   [](Scenario& s) -> double& { return s.rig.sound_leg_capture_s; }));
   k.push_back(real("walk.regulator_time_s", "time constant of the regulator toward the nominal hip path (s)", 0.05, 1e3, 1,
                    [](Scenario& s) -> double& { return s.rig.regulator_time_s; }));
   k.push_back(vec2("foot.heel_mm", "heel sphere centre from the ankle, shank frame (mm)",
@@ -402,7 +406,7 @@ std::vector<KeyDef> makeKeys() {
   bw("a", "A (dimensionless)", 0, 1e6, &WP::a);
   bw("n", "exponent n", 1, 10, &WP::n);
   // controller
-  k.push_back(text("controller.type", "control law", {"sosmc", "smc", "pd", "pd-ct", "fsm", "constant"},
+  k.push_back(text("controller.type", "control law", {"sosmc", "smc", "pd", "pd-ct", "impedance-ct", "fsm", "constant"},
                    [](Scenario& s) -> std::string& { return s.controller.type; }));
   k.push_back(text("controller.inverse", "force to current: exact closed form or the seed's BP network",
                    {"exact", "bpnn"}, [](Scenario& s) -> std::string& { return s.controller.inverse; }));
@@ -439,6 +443,18 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.controller.pd_ct.kp_per_s2; }));
   k.push_back(real("controller.pd_ct.kd_per_s", "computed-torque PD: kd (1/s)", 0, 1e5, 1,
                    [](Scenario& s) -> double& { return s.controller.pd_ct.kd_per_s; }));
+  auto ict = [&k](const std::string& name, const std::string& doc, double hi, double controllers::ImpedanceCtGains::*f) {
+    k.push_back(real("controller.impedance_ct." + name, doc, 0, hi, 1,
+                     [f](Scenario& s) -> double& { return s.controller.impedance_ct.*f; }));
+  };
+  ict("kp_per_s2", "impedance-ct: swing computed-torque kp (1/s^2)", 1e7, &controllers::ImpedanceCtGains::kp_per_s2);
+  ict("kd_per_s", "impedance-ct: swing computed-torque kd (1/s)", 1e5, &controllers::ImpedanceCtGains::kd_per_s);
+  ict("stance_stiffness_nm_per_rad", "impedance-ct: stance stiffness toward extension (N m/rad)", 1e6,
+      &controllers::ImpedanceCtGains::stance_stiffness_nm_per_rad);
+  ict("stance_damping_nms_per_rad", "impedance-ct: stance damping (N m s/rad)", 1e5,
+      &controllers::ImpedanceCtGains::stance_damping_nms_per_rad);
+  ict("load_on_bw", "impedance-ct: pylon load that starts stance (body weights)", 5, &controllers::ImpedanceCtGains::load_on_bw);
+  ict("load_off_bw", "impedance-ct: pylon load that ends stance (body weights)", 5, &controllers::ImpedanceCtGains::load_off_bw);
   auto fsm = [&k](const std::string& name, const std::string& doc, double lo, double hi, double scale,
                   double controllers::FsmParams::*f) {
     k.push_back(real("controller.fsm." + name, doc, lo, hi, scale, [f](Scenario& s) -> double& { return s.controller.fsm.*f; }));

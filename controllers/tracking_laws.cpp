@@ -55,4 +55,18 @@ double PdCtLaw::torque(const Measurement& m, LawMemory&, ControlOutput&) const {
   return inverseDynamics(nominal_, m, m.shank_ref_dd + g_.kp_per_s2 * e + g_.kd_per_s * e_d);
 }
 
+double ImpedanceCtLaw::torque(const Measurement& m, LawMemory& mem, ControlOutput&) const {
+  // Stance from the pylon load, with hysteresis (fsm_state 1 = stance).
+  const double load_bw = m.body_weight_n > 0 ? m.pylon_axial_n / m.body_weight_n : 0.0;
+  if (mem.fsm_state == 0 && m.has_load && load_bw > g_.load_on_bw) mem.fsm_state = 1;
+  else if (mem.fsm_state == 1 && load_bw < g_.load_off_bw) mem.fsm_state = 0;
+  if (mem.fsm_state == 1 && m.gait_percent < g_.release_pct) {
+    // Flexion (knee > 0) turns the shank back (theta2 below theta1): the torque
+    // that resists it turns the shank forward, +theta2.
+    return g_.stance_stiffness_nm_per_rad * m.knee_rad + g_.stance_damping_nms_per_rad * m.knee_d;
+  }
+  const auto [e, e_d] = shankErrors(m);
+  return inverseDynamics(nominal_, m, m.shank_ref_dd + g_.kp_per_s2 * e + g_.kd_per_s * e_d);
+}
+
 }  // namespace mrknee::controllers

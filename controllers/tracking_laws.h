@@ -64,4 +64,27 @@ class PdCtLaw : public GainedTorqueLaw<PdCtGains> {
   double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const override;
 };
 
+// The rig's control knee (issue 21's rig gate, with controller.actuator
+// ideal-torque): what a walking rig must carry if it is to be trusted. In stance
+// (pylon load on) a stiff impedance holds the knee near full extension, as the
+// rig's straight-leg thigh assumes (prosthetic_thigh.h); in swing it is the
+// computed-torque PD above. Stance switches on at load_on_bw body weights of
+// pylon load and off below load_off_bw: the load sensor's heel-strike and
+// toe-off thresholds (load_sensor.h, LegSim's 0.05 BW switch). From the rig's
+// thigh release on, the loaded knee tracks the reference's pre-swing flexion.
+struct ImpedanceCtGains {
+  double kp_per_s2, kd_per_s;                // swing, as PdCtGains
+  double stance_stiffness_nm_per_rad, stance_damping_nms_per_rad;
+  double load_on_bw, load_off_bw;
+  // Gait percent (the clock's) from which a loaded knee is let flex for swing, as
+  // the rig's thigh releases it (walk.thigh_release_start_pct); 100: never.
+  double release_pct = 100;
+};
+class ImpedanceCtLaw : public GainedTorqueLaw<ImpedanceCtGains> {
+ public:
+  using GainedTorqueLaw::GainedTorqueLaw;
+  using TorqueLaw::torque;
+  double torque(const Measurement& m, LawMemory& mem, ControlOutput& out) const override;
+};
+
 }  // namespace mrknee::controllers
