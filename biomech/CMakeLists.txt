@@ -3,3 +3,6 @@ target_include_directories(mrknee_biomech PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrknee_biomech PUBLIC mrknee_controllers mrknee_actuators mrknee_gaits mrknee_geometry mrknee_simbody
                       PRIVATE mrknee_warnings)
 mrknee_use_pch(mrknee_biomech)
+# Walking: the contacts, failures and ground-reaction comparison of the stride metrics.
+target_sources(mrknee_biomech PRIVATE walk_contacts.cpp walk_failures.cpp stance_grf.cpp)
+target_link_libraries(mrknee_biomech PRIVATE fmt::fmt)

@@ -98,9 +98,11 @@ class Recorder : public controllers::SampleObserver {
     w.socket_energy_j = k.socket()->calcPotentialEnergy(s);
     w.contact_energy_j = foot.elasticEnergy(s);
     w.stop_energy_j = k.kneeStop().isEmptyHandle() ? 0.0 : k.kneeStop().calcPotentialEnergyContribution(s);
+    // The hook of the cause extension-timeout (run.h, WalkRow::extension_timeout): the
+    // rig's terminal catch sets it here, e.g. w.extension_timeout = k.<catch gave up>(s).
     out_.walk_rows.push_back(w);
     if (hip[1] < nom.y - 2 * scenario_.walk.fall_drop_m) {
-      fell_ = true;
+      fell_at_ = s.getTime();
       fail(s.getTime(), "the body fell: the hip is " + std::to_string((nom.y - hip[1]) * 1e3) +
                             " mm below its path (twice walk.fall_drop_mm)");
       return false;
@@ -109,7 +111,7 @@ class Recorder : public controllers::SampleObserver {
   }
 
  public:
-  bool fell_ = false;
+  std::optional<double> fell_at_;  // the time of the fall that ended the run
 
  private:
   // Walking: clearance, trips and the heel strike, stride by stride. A stride's
@@ -298,8 +300,11 @@ RunResult run(std::shared_ptr<const ModelDescription> description, const control
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (scenario.mode == "swing") out.walk = recorder.walk_ ? *recorder.walk_ : WalkMetrics{};
   if (out.complete && !out.rows.empty()) out.metrics = computeMetrics(scenario, out.rows);
-  if (scenario.mode == "walk" && !out.rows.empty())
-    out.gait = computeWalkSummary(scenario, out.rows, out.walk_rows, recorder.fell_ ? 1 : 0);
+  if (scenario.mode == "walk" && !out.rows.empty()) {
+    out.gait = computeWalkSummary(scenario, out.rows, out.walk_rows, recorder.fell_at_);
+    // The fall's message names its knee cause (walk_failures.h).
+    if (const FailureEvent* f = out.gait->fall()) out.failure += "; " + describeFailure(*f);
+  }
   return out;
 }
 

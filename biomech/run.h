@@ -12,6 +12,7 @@
 
 #include "biomech/gait_rig.h"
 #include "biomech/scenario.h"
+#include "biomech/walk_failures.h"
 
 namespace mrknee::biomech {
 
@@ -77,6 +78,11 @@ struct WalkRow {
   std::array<double, 7> work_j;
   double mechanical_energy_j;  // kinetic + gravitational
   double socket_energy_j, contact_energy_j, stop_energy_j;  // elastic stores
+  // The hook of the cause extension-timeout (walk_failures.h): true from the
+  // sample at which the person's terminal catch, having waited for the knee to
+  // extend, gave up. Nothing sets it yet; the rig will, in Recorder::recordWalk
+  // (run.cpp), from its own state. Each onset is a failure of kind "catch".
+  bool extension_timeout = false;
 };
 
 // Whole-cycle walking: one stride's figures (strides start at the reference heel strike).
@@ -90,6 +96,9 @@ struct StrideMetrics {
   double heel_strike_pct = 0;            // contact onset, % of the stride (may be late: > 100 wraps to the next)
   double grf_first_peak_bw = 0, grf_first_peak_pct = 0;
   double grf_vertical_max_bw = 0;
+  // RMS difference from Camargo's measured reaction at the walking speed over the
+  // stance, time-normalised (stance_grf.h), body weights; 0 without a stance.
+  double grf_vertical_rms_bw = 0, grf_fore_aft_rms_bw = 0;
   double heel_strike_impact_bw = 0;      // largest vertical reaction in the 50 ms after contact onset
   double heel_strike_knee_velocity_deg_s = 0;
   double peak_swing_flexion_deg = 0, peak_swing_flexion_pct = 0;
@@ -116,7 +125,12 @@ struct WalkSummary {
   std::vector<StrideMetrics> strides;
   StrideMetrics mean, sd;  // over the evaluated strides
   int falls = 0;
+  int strides_completed = 0;  // strides whose end the run reached, warm-up ones included
   double body_weight_n = 0;
+  std::vector<FailureEvent> failures;  // every stride's, in time order; a fall last (walk_failures.h)
+  const FailureEvent* fall() const {
+    return !failures.empty() && failures.back().kind == FailureKind::Fall ? &failures.back() : nullptr;
+  }
 };
 
 struct RunResult {
@@ -145,8 +159,9 @@ RunResult run(const Scenario& scenario, const controllers::ControlLaw* law);
 RunResult run(std::shared_ptr<const ModelDescription> model, const controllers::ControlLaw* law = nullptr);
 
 Metrics computeMetrics(const Scenario& scenario, const std::vector<SampleRow>& rows);
-// The strides of a whole-cycle walking run (scenario resolved).
+// The strides of a whole-cycle walking run (scenario resolved); fall_time_s when
+// the run ended in a fall there.
 WalkSummary computeWalkSummary(const Scenario& scenario, const std::vector<SampleRow>& rows,
-                               const std::vector<WalkRow>& walk, int falls);
+                               const std::vector<WalkRow>& walk, std::optional<double> fall_time_s = std::nullopt);
 
 }  // namespace mrknee::biomech

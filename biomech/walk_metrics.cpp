@@ -5,37 +5,18 @@
 #include "biomech/gait_rig.h"
 #include "biomech/knee_model.h"
 #include "biomech/run.h"
+#include "biomech/stance_grf.h"
+#include "biomech/walk_contacts.h"
 
 namespace mrknee::biomech {
 
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
-constexpr double kMergeGapS = 0.010;    // contacts closer than this are one (a bounce of the heel)
 constexpr double kImpactWindowS = 0.050;  // the heel strike's impact: the first 50 ms of contact
 
-struct Interval {
-  size_t begin, end;  // rows [begin, end)
-};
-
-// Contact intervals over the whole run: vertical reaction above the threshold.
-std::vector<Interval> contactIntervals(const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w, double thr) {
-  std::vector<Interval> out;
-  for (size_t i = 0; i < w.size(); ++i) {
-    if (w[i].grf_y_n <= thr) continue;
-    if (!out.empty() && rows[i].time_s - rows[out.back().end - 1].time_s <= kMergeGapS)
-      out.back().end = i + 1;
-    else
-      out.push_back({i, i + 1});
-  }
-  return out;
-}
-
-size_t firstRowAtOrAfter(const std::vector<SampleRow>& rows, double t) {
-  return static_cast<size_t>(
-      std::lower_bound(rows.begin(), rows.end(), t - 1e-9, [](const SampleRow& r, double v) { return r.time_s < v; }) -
-      rows.begin());
-}
+using contacts::firstRowAtOrAfter;
+using contacts::Interval;
 
 // Largest net sliding (m) of a contact point over its loaded stretches in [b, e).
 double slipOf(const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w, size_t b, size_t e, double thr,
@@ -71,6 +52,8 @@ const std::vector<StrideField>& strideFields() {
       {"grf_first_peak_bw", &StrideMetrics::grf_first_peak_bw},
       {"grf_first_peak_pct", &StrideMetrics::grf_first_peak_pct},
       {"grf_vertical_max_bw", &StrideMetrics::grf_vertical_max_bw},
+      {"grf_vertical_rms_bw", &StrideMetrics::grf_vertical_rms_bw},
+      {"grf_fore_aft_rms_bw", &StrideMetrics::grf_fore_aft_rms_bw},
       {"heel_strike_impact_bw", &StrideMetrics::heel_strike_impact_bw},
       {"heel_strike_knee_velocity_deg_s", &StrideMetrics::heel_strike_knee_velocity_deg_s},
       {"peak_swing_flexion_deg", &StrideMetrics::peak_swing_flexion_deg},
@@ -91,14 +74,17 @@ const std::vector<StrideField>& strideFields() {
 }
 
 WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w,
-                               int falls) {
+                               std::optional<double> fall_time_s) {
   WalkSummary out;
-  out.falls = falls;
+  out.falls = fall_time_s ? 1 : 0;
   out.body_weight_n = bodyWeight(sc);
   const double T = sc.gait.cycle_s, bw = out.body_weight_n, thr = sc.walk.contact_threshold_n;
   if (rows.empty()) return out;
-  const std::vector<Interval> contacts = contactIntervals(rows, w, thr);
+  const std::vector<Interval> contacts = contacts::contactIntervals(rows, w, thr);
   const double t_last = rows.back().time_s;
+  // A stride is complete when the run reached its end (the evaluated strides' test below).
+  for (int k = 0; k < sc.sim.cycles && (k + 1) * T <= t_last + 1.5 / sc.controller.rate_hz; ++k) ++out.strides_completed;
+  out.failures = walkFailures(sc, rows, w, fall_time_s);
   for (int k = sc.sim.cycles - sc.sim.eval_cycles; k < sc.sim.cycles; ++k) {
     const double t0 = k * T, t1 = (k + 1) * T;
     if (t1 > t_last + 1.5 / sc.controller.rate_hz) break;  // the run ended before this stride did
@@ -130,18 +116,9 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
     m.rms_error_deg = n ? std::sqrt(se / n) : 0;
     m.swing_rms_error_deg = ns ? std::sqrt(ss / ns) : 0;
     // The stance: the long contact that starts near this stride's heel strike.
-    const Interval* stance = nullptr;
-    const Interval* next = nullptr;
-    for (const Interval& c : contacts) {
-      const double on = rows[c.begin].time_s, dur = rows[c.end - 1].time_s - on;
-      // A short contact is a trip, unless the run's end cut it short.
-      if (dur < 0.1 * T && c.end < rows.size()) continue;
-      if (!stance && on >= t0 - 0.2 * T && on < t0 + 0.3 * T) stance = &c;
-      else if (stance && on >= t1 - 0.2 * T && on < t1 + 0.3 * T) {
-        next = &c;
-        break;
-      }
-    }
+    const contacts::StrideContacts sk = contacts::strideContacts(contacts, rows, k, T);
+    const Interval* stance = sk.stance;
+    const Interval* next = sk.next;
     const double pct_of = 100.0 / T;
     size_t swing_begin = i0, swing_end = i1;
     if (stance) {
@@ -159,6 +136,12 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
       }
       m.foot_slip_mm = 1e3 * std::max(slipOf(rows, w, stance->begin, stance->end, thr, true),
                                       slipOf(rows, w, stance->begin, stance->end, thr, false));
+      std::vector<double> ts, fy, fx;
+      for (size_t i = stance->begin; i < stance->end; ++i)
+        ts.push_back(rows[i].time_s), fy.push_back(w[i].grf_y_n / bw), fx.push_back(w[i].grf_x_n / bw);
+      const StanceGrfRms g = stanceGrfRms(ts, fy, fx, sc.walk.speed_mps);
+      m.grf_vertical_rms_bw = g.vertical_bw;
+      m.grf_fore_aft_rms_bw = g.fore_aft_bw;
       swing_begin = stance->end;
     }
     const double t_next = next ? rows[next->begin].time_s : t1;
@@ -179,17 +162,9 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
     }
     if (!std::isfinite(m.min_toe_clearance_mm)) m.min_toe_clearance_mm = 0;
     // Trips: any contact in the swing, between toe-off and the next stance.
-    for (const Interval& c : contacts) {
-      const double on = rows[c.begin].time_s;
-      if (c.begin > swing_begin && on < t_next - 1e-9 && &c != next) ++m.trips;
-    }
+    contacts::forEachTrip(contacts, rows, swing_begin, t_next, next, [&m](const Interval&) { ++m.trips; });
     // Buckling: the loaded knee flexing past the threshold (onsets).
-    bool buckled = false;
-    for (size_t i = i0; i < i1; ++i) {
-      const bool b = w[i].pylon_load_n > sc.walk.buckling_load_bw * bw && rows[i].knee_deg > sc.walk.buckling_flexion_rad * kDeg;
-      if (b && !buckled) ++m.buckling_events;
-      buckled = b;
-    }
+    contacts::forEachBuckling(sc, rows, w, i0, i1, bw, [&m](size_t) { ++m.buckling_events; });
     // Work and energy over the stride.
     const WalkRow &a = w[i0], &z = w[i1];
     double sum = 0;
