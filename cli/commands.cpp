@@ -49,6 +49,7 @@ int simulateCommand(const SimulateOptions& o) {
     return 2;
   }
   if (!r.complete) {
+    if (!o.quiet) std::cout << walkFailureSummary(s, r);
     std::cerr << "mrknee: simulation failed " << r.failure << "\n"
               << "mrknee: the time series up to the failure is in " << dir << " (metrics.json: complete false)\n";
     return 3;

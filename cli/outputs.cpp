@@ -78,10 +78,28 @@ nlohmann::ordered_json strideJson(const biomech::StrideMetrics& m, bool with_cou
   return j;
 }
 
+nlohmann::ordered_json failureJson(const biomech::FailureEvent& e) {
+  auto finite = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
+  nlohmann::ordered_json j{{"kind", biomech::failureKindName(e.kind)},
+                           {"cause", biomech::kneeCauseName(e.cause)},
+                           {"time_s", e.time_s},
+                           {"stride", e.stride},
+                           {"gait_percent", e.gait_percent},
+                           {"knee_deg", e.knee_deg}};
+  if (e.kind == biomech::FailureKind::Fall) {
+    // The knee event the fall is traced to (null when unknown).
+    j["cause_time_s"] = finite(e.cause_time_s);
+    j["cause_knee_deg"] = finite(e.cause_knee_deg);
+  }
+  return j;
+}
+
 // Whole-cycle walking: the headline figures at the top level (sweeps read them by
-// name), then each stride, and the mean and SD over the evaluated strides.
+// name), then each stride, and the mean and SD over the evaluated strides. A walk
+// that fell has figures only of the strides it completed (none evaluated: null).
 void walkJson(nlohmann::ordered_json& j, const biomech::WalkSummary& g) {
   const auto& m = g.mean;
+  const bool any = !g.strides.empty();
   double worst_slip = 0, min_clear = INFINITY, max_grf = 0, max_hyper = 0;
   for (const auto& s : g.strides) {
     worst_slip = std::max(worst_slip, s.foot_slip_mm);
@@ -89,32 +107,42 @@ void walkJson(nlohmann::ordered_json& j, const biomech::WalkSummary& g) {
     max_grf = std::max(max_grf, s.grf_vertical_max_bw);
     max_hyper = std::max(max_hyper, s.hyperextension_deg);
   }
+  auto stride = [any](double x) { return any ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
   j["strides_evaluated"] = g.strides.size();
   j["body_weight_N"] = g.body_weight_n;
   j["falls"] = g.falls;
+  j["strides_completed"] = g.strides_completed;
+  if (const biomech::FailureEvent* f = g.fall()) {
+    j["fall_time_s"] = f->time_s;
+    j["fall_cause"] = biomech::kneeCauseName(f->cause);
+  }
   j["buckling_events"] = m.buckling_events;
   j["trips"] = m.trips;
   j["min_toe_clearance_mm"] = std::isfinite(min_clear) ? nlohmann::ordered_json(min_clear) : nlohmann::ordered_json();
-  j["foot_slip_mm"] = worst_slip;
-  j["grf_vertical_peak_bw"] = m.grf_first_peak_bw;
-  j["grf_vertical_peak_pct"] = m.grf_first_peak_pct;
-  j["grf_vertical_max_bw"] = max_grf;
-  j["heel_strike_impact_bw"] = m.heel_strike_impact_bw;
-  j["heel_strike_knee_velocity_deg_s"] = m.heel_strike_knee_velocity_deg_s;
-  j["stance_peak_flexion_deg"] = m.stance_peak_flexion_deg;
-  j["stance_peak_flexion_pct"] = m.stance_peak_flexion_pct;
-  j["stance_pct"] = m.stance_pct;
-  j["hyperextension_deg"] = max_hyper;
-  j["damper_work_per_stride_J"] = m.work_j[static_cast<int>(biomech::WorkChannel::Damper)];
-  j["thigh_drive_work_per_stride_J"] = m.work_j[static_cast<int>(biomech::WorkChannel::ThighDrive)];
-  j["compensation_work_j"] = m.compensation_work_j;
-  j["stride_rms_error_sd_deg"] = g.sd.rms_error_deg;
-  j["stride_swing_rms_error_sd_deg"] = g.sd.swing_rms_error_deg;
+  j["foot_slip_mm"] = stride(worst_slip);
+  j["grf_vertical_peak_bw"] = stride(m.grf_first_peak_bw);
+  j["grf_vertical_peak_pct"] = stride(m.grf_first_peak_pct);
+  j["grf_vertical_max_bw"] = stride(max_grf);
+  j["heel_strike_impact_bw"] = stride(m.heel_strike_impact_bw);
+  j["heel_strike_knee_velocity_deg_s"] = stride(m.heel_strike_knee_velocity_deg_s);
+  j["stance_peak_flexion_deg"] = stride(m.stance_peak_flexion_deg);
+  j["stance_peak_flexion_pct"] = stride(m.stance_peak_flexion_pct);
+  j["stance_pct"] = stride(m.stance_pct);
+  j["hyperextension_deg"] = stride(max_hyper);
+  j["damper_work_per_stride_J"] = stride(m.work_j[static_cast<int>(biomech::WorkChannel::Damper)]);
+  j["thigh_drive_work_per_stride_J"] = stride(m.work_j[static_cast<int>(biomech::WorkChannel::ThighDrive)]);
+  j["compensation_work_j"] = stride(m.compensation_work_j);
+  j["stride_rms_error_sd_deg"] = stride(g.sd.rms_error_deg);
+  j["stride_swing_rms_error_sd_deg"] = stride(g.sd.swing_rms_error_deg);
+  // Every stride's (warm-up ones too), so that a fall's cause is there to see.
+  auto failures = nlohmann::ordered_json::array();
+  for (const auto& e : g.failures) failures.push_back(failureJson(e));
+  j["failures"] = failures;
   auto list = nlohmann::ordered_json::array();
   for (const auto& s : g.strides) list.push_back(strideJson(s, true));
   j["strides"] = list;
-  j["stride_mean"] = strideJson(g.mean, false);
-  j["stride_sd"] = strideJson(g.sd, false);
+  j["stride_mean"] = any ? strideJson(g.mean, false) : nlohmann::ordered_json();
+  j["stride_sd"] = any ? strideJson(g.sd, false) : nlohmann::ordered_json();
 }
 
 // Each evaluated cycle's errors: the aggregate's own computation over a window of
@@ -186,14 +214,12 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
   nlohmann::ordered_json j;
   j["complete"] = r.complete;
   if (!r.complete) {
-    // No metrics of a run that did not finish: they would describe a different run.
+    // No aggregates over the evaluated window of a run that did not reach its end:
+    // they would describe a different run. A walk still says how far it got and
+    // why, with the figures of each whole stride it completed.
     j["failure"] = r.failure;
     j["samples_recorded"] = r.rows.size();
-    if (r.gait) {
-      // A walk that fell still says how far it got.
-      j["falls"] = r.gait->falls;
-      j["strides_completed"] = r.gait->strides.size();
-    }
+    if (r.gait) walkJson(j, *r.gait);
     j["mrknee_version"] = kVersion;
     return j.dump(2) + "\n";
   }

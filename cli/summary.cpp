@@ -20,7 +20,30 @@ std::string referencePeak(const biomech::Scenario& s, const biomech::RunResult& 
     if (const double k = g.knee_deg.value(i / 1000.0); k > peak) peak = k, at = i / 10.0;
   return fmt::format("reference gait: {} {:.1f} @ {:.0f} %", g.name, peak, at);
 }
+
+// Each knee event of a walk, one a line (at most `most`, then how many more).
+std::string failureLines(const biomech::WalkSummary& g, size_t most) {
+  std::string out;
+  if (g.failures.empty()) return out;
+  out += fmt::format("  knee causes of falls, trips and buckling ({}; every stride, warm-up too):\n", g.failures.size());
+  for (size_t i = 0; i < g.failures.size() && i < most; ++i)
+    out += "    " + biomech::describeFailure(g.failures[i]) + "\n";
+  if (g.failures.size() > most) out += fmt::format("    ... and {} more (metrics.json: failures)\n", g.failures.size() - most);
+  return out;
+}
 }  // namespace
+
+std::string walkFailureSummary(const biomech::Scenario& s, const biomech::RunResult& r) {
+  if (!r.gait) return "";
+  const biomech::WalkSummary& g = *r.gait;
+  std::string out = fmt::format("{} | walk stopped: strides completed {}, evaluated {} | {} at {:g} Hz\n", s.name,
+                                g.strides_completed, g.strides.size(), s.controller.type, s.controller.rate_hz);
+  if (const biomech::FailureEvent* f = g.fall()) out += "  " + biomech::describeFailure(*f) + "\n";
+  if (!g.strides.empty())
+    out += fmt::format("  over the {} evaluated strides: swing RMS error {:.2f} deg, trips / buckling {} / {}\n",
+                       g.strides.size(), g.mean.swing_rms_error_deg, g.mean.trips, g.mean.buckling_events);
+  return out + failureLines(g, 12);
+}
 
 std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r) {
   const auto& m = r.metrics;
@@ -87,12 +110,15 @@ std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r
     row("heel strike impact (BW, first 50 ms)", fmt::format("{:.2f}", m.heel_strike_impact_bw), "-");
     row("min toe clearance (mm)", fmt::format("{:.1f}", clear), "healthy 12.9 +/- 4.5 (Winter 1992)");
     row("trips / buckling / falls", fmt::format("{} / {} / {}", m.trips, m.buckling_events, g.falls), "-");
+    row("GRF RMS from measured: vert / AP (BW)",
+        pm(m.grf_vertical_rms_bw, m.grf_fore_aft_rms_bw, "{:.3f} / {:.3f}"), "0 = Camargo's stance at this speed");
     row("foot slip per stance, worst (mm)", fmt::format("{:.2f}", slip), "-");
     row("work per stride: damper (J)", fmt::format("{:.2f}", m.work_j[static_cast<int>(biomech::WorkChannel::Damper)]), "-");
     row("work per stride: thigh drive (J)",
         fmt::format("{:.2f}", m.work_j[static_cast<int>(biomech::WorkChannel::ThighDrive)]), "-");
     row("compensation (sound leg + regulator, J)", fmt::format("{:.2f}", m.compensation_work_j), "-");
   }
+  if (r.gait) out += failureLines(*r.gait, 12);
   if (r.bpnn)
     row("BP network inverse: max train error", fmt::format("{:.4f} A", r.bpnn->train_max_error_a),
         fmt::format("0.026 (section 3.4, no unit); ours {:.4f} of Imax, validation {:.4f} A{}",

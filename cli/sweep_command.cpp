@@ -29,7 +29,7 @@ int sweepCommand(const SweepOptions& o) {
     const sweeps::SweepSummary& s = out.summary;
     if (!o.quiet) {
       for (const auto& w : s.warnings) std::cerr << "mrknee: warning: " << w << "\n";
-      std::cout << fmt::format("{} conditions (shard {}/{}): {} ok, {} stroke-limit or trips, {} failed, {} invalid; "
+      std::cout << fmt::format("{} conditions (shard {}/{}): {} ok, {} stroke-limit or trips, {} failed or fell, {} invalid; "
                                "{} run, {} resumed, {:.1f} s\n"
                                "  files in {}\n",
                                s.in_shard, out.shard.index + 1, out.shard.count, s.ok, s.warned, s.failed, s.invalid,

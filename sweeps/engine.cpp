@@ -93,6 +93,11 @@ ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario
       else if (trips > 0)
         c.status = "trips", c.error = fmt::format("{} trips", trips);
       if (spec.bound) setBoundColumns(c, s, r);
+    } else if (const biomech::FailureEvent* f = r.gait ? r.gait->fall() : nullptr) {
+      // A fall is the walk's outcome: the row keeps the figures of the strides it
+      // completed, the fall's time and (in the error) its knee cause.
+      c.status = "fell", c.error = biomech::describeFailure(*f);
+      c.metrics = sweepMetricValues(s, r);
     } else c = {id, "failed", "simulation failed " + r.failure, spec.keys, spec.conditions[id], {}};
     if (scenario) *scenario = s;
     if (result) *result = std::move(r);
@@ -107,6 +112,9 @@ ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario
 }
 
 namespace {
+// A fall counts as a failure (exit status 3), as it did before it had a status of its own.
+bool failedStatus(const std::string& status) { return status == "failed" || status == "fell"; }
+
 std::string storedHash(const fs::path& sweep_yaml) {
   try {
     return YAML::LoadFile(sweep_yaml.string())["sweep_hash"].as<std::string>();
@@ -151,7 +159,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
         writeFileAtomically(conditionPath(o.out_dir, c.id), conditionJson(c, spec.hash).dump(2) + "\n");
         if (o.progress) {
           std::lock_guard<std::mutex> lock(progress_mutex);
-          o.progress(++finished, limit, c.status != "failed" && c.status != "invalid");
+          o.progress(++finished, limit, !failedStatus(c.status) && c.status != "invalid");
         }
       }
     } catch (...) {
@@ -174,7 +182,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
     if (id < spec.conditions.size() && o.shard.contains(id)) rows.emplace(id, std::move(c));
   writeFileAtomically((dir / "results.csv").string(), resultsCsv(spec.keys, rows));
   for (const auto& [id, c] : rows)
-    (c.status == "ok" ? sum.ok : c.status == "failed" ? sum.failed : c.status == "invalid" ? sum.invalid : sum.warned)++;
+    (c.status == "ok" ? sum.ok : failedStatus(c.status) ? sum.failed : c.status == "invalid" ? sum.invalid : sum.warned)++;
   if (o.plots) {
     const std::string warning = writeSweepPlots((dir / "plots").string(), spec.keys, rows, spec.mode);
     if (!warning.empty()) sum.warnings.push_back(warning);

@@ -42,7 +42,7 @@ struct SweepRunOptions {
 
 struct SweepSummary {
   size_t in_shard = 0, skipped = 0, ran = 0;  // skipped: already done (--resume)
-  size_t ok = 0, failed = 0, invalid = 0;     // over every finished condition of the shard
+  size_t ok = 0, failed = 0, invalid = 0;     // over every finished condition of the shard (failed: fell too)
   size_t warned = 0;  // complete, but status stroke-limit or trips
   double wall_s = 0;
   std::vector<std::string> warnings;  // e.g. no gnuplot for the plots: not a failure

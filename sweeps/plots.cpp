@@ -58,7 +58,8 @@ std::string writeSweepPlots(const std::string& plots_dir, const std::vector<std:
                             const std::map<size_t, ConditionRecord>& rows, const std::string& mode) {
   std::vector<const ConditionRecord*> ok;
   for (const auto& [id, c] : rows)
-    if (!c.metrics.empty() && c.values.size() == keys.size()) ok.push_back(&c);  // every complete run
+    // Every complete run (a fall keeps some walking figures but none of the headline ones).
+    if (!c.metrics.empty() && c.status != "fell" && c.values.size() == keys.size()) ok.push_back(&c);
   if (ok.size() < 2) return "";
   if (!gnuplotAvailable())
     return gnuplotMissingMessage();

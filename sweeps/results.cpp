@@ -27,7 +27,7 @@ const std::vector<std::string>& sweepMetricColumns() {
       "desired_torque_tv_per_cycle_Nm", "min_toe_clearance_mm", "min_toe_clearance_pct", "min_heel_clearance_mm",
       "heel_strike_knee_velocity_deg_s", "peak_contact_force_N",
       // mode walk (stride means; falls, trips and buckling summed over the strides)
-      "strides_evaluated", "body_weight_N", "falls", "buckling_events", "trips", "foot_slip_mm",
+      "strides_evaluated", "body_weight_N", "falls", "strides_completed", "fall_time_s", "buckling_events", "trips", "foot_slip_mm",
       "grf_vertical_peak_bw", "grf_vertical_peak_pct", "grf_vertical_max_bw", "heel_strike_impact_bw",
       "stance_peak_flexion_deg", "stance_peak_flexion_pct", "stance_pct", "hyperextension_deg",
       "damper_work_per_stride_J", "thigh_drive_work_per_stride_J", "compensation_work_j", "stride_rms_error_sd_deg",

@@ -23,11 +23,13 @@ std::vector<std::optional<double>> sweepMetricValues(const biomech::Scenario& s,
 
 struct ConditionRecord {
   size_t id = 0;
-  std::string status;  // ok | failed | invalid
+  std::string status;  // ok | stroke-limit | trips | fell | failed | invalid
   std::string error;
   std::vector<std::string> keys;
   std::vector<biomech::KeyValue> values;
-  std::vector<std::optional<double>> metrics;  // by sweepMetricColumns(); empty unless ok
+  // By sweepMetricColumns(); empty for failed and invalid. A walk that fell keeps
+  // the figures of the strides it completed (the window's aggregates empty).
+  std::vector<std::optional<double>> metrics;
 };
 
 nlohmann::ordered_json conditionJson(const ConditionRecord& c, const std::string& sweep_hash);
