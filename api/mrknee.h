@@ -81,7 +81,7 @@ struct SweepOutcome {
 };
 
 // Runs the sweep as `mrknee sweep` does (the same files, byte for byte). A
-// failing or invalid condition is a row of the table (status failed/invalid),
+// failing or invalid condition is a row of the table (status fell/failed/invalid),
 // not an exception; bad input (the file, a key, --shard, DIR) throws InputError.
 SweepOutcome sweep(const SweepRequest& r);
 

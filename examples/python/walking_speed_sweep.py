@@ -39,8 +39,9 @@ def main():
     table = mrknee.sweep(SWEEP, jobs=args.jobs, out=os.path.join(out, "sweep"), plots=False, force=True,
                          progress=lambda done, total, ok: print(f"{done}/{total} conditions", flush=True),
                          table="pandas")
-    # A failed condition (a fall) is a row without metrics; a stride with a trip
-    # keeps its metrics, with status "trips": drawn, and listed here.
+    # A fall (status "fell") keeps only the figures of the strides it completed and
+    # its knee cause in "error"; a stride with a trip keeps its metrics, with status
+    # "trips": drawn, and listed here.
     if (table["status"] != "ok").any():
         print(table.loc[table["status"] != "ok", ["gait.speed_mps", "controller.type", "status", "error"]]
               .to_string(index=False))

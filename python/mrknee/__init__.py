@@ -126,7 +126,7 @@ def sweep(spec, jobs=None, out=None, shard=None, resume=False, force=False, keep
     Returns results.csv of `out` as a table: a pandas DataFrame when pandas is
     installed (table="auto" or "pandas"), else (or with table="numpy") a dict of
     numpy arrays by column: condition, the swept keys, the metrics (NaN where
-    absent), status (ok, stroke-limit, trips, failed, invalid) and error. A
+    absent), status (ok, stroke-limit, trips, fell, failed, invalid) and error. A
     failed or invalid condition is a row, not an exception. Warnings (plots
     not made) go through warnings.warn.
     """
