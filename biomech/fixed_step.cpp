@@ -137,7 +137,7 @@ bool integrateFixed(const KneeModel& model, FixedScheme scheme, double max_step_
   double next = count * period;
   while (next < t) next = ++count * period;
   // Walking's other scheduled event: the sound leg's heel strikes.
-  const SoundLegStepper* leg = model.soundLegStepper();
+  const ScheduledEventHandler* leg = model.rigEvents();
   double next_leg = leg ? leg->getNextEventTime(s, true) : INFINITY;
   for (;;) {
     if (t >= t_end) break;  // an interval ends before the events at its end

@@ -122,10 +122,10 @@ Vec3 SoundLegElement::force(const State& s) const {
   const double radial = fade * (rig_.p.sound_leg_stiffness_n_per_m * (l0 - l) -
                                 rig_.p.sound_leg_damping_ns_per_m * (l_d - l0_d));
   return pushOnly(feed_forward + radial * r / l, r / l,
-                  Value<Vec4>::downcast(forces_.getDiscreteVariable(s, anchor_dv_)).get()[kSlope]);
+                  Value<Vec4>::downcast(forces_.getDiscreteVariable(s, anchor_dv_)).get()[kSlope], friction_);
 }
 
-Vec3 SoundLegElement::pushOnly(const Vec3& f, const Vec3& along_leg, double slope) const {
+Vec3 pushOnly(const Vec3& f, const Vec3& along_leg, double slope, double mu) {
   // A leg cannot pull the body toward its foot: no negative part along the leg.
   Vec3 out = f;
   const double axial = dot(out, along_leg);
@@ -134,7 +134,7 @@ Vec3 SoundLegElement::pushOnly(const Vec3& f, const Vec3& along_leg, double slop
   // mu times the part into it (none when it is not pressed).
   const Vec3 n = Vec3(-slope, 1, 0) / std::sqrt(1 + slope * slope), tangent(n[1], -n[0], 0);
   const double fn = std::max(0.0, dot(out, n)), ft = dot(out, tangent);
-  const double ft_max = friction_ * fn;
+  const double ft_max = mu * fn;
   return fn * n + std::clamp(ft, -ft_max, ft_max) * tangent;
 }
 
@@ -186,7 +186,7 @@ double WorkLedger::power(const State& s, WorkChannel c) const {
       return -src_.thigh.getOneFromUPartition(s, 0, motion_forces) * src_.thigh.getOneU(s, MobilizerUIndex(0));
     }
     case WorkChannel::SoundLeg:
-      return src_.sound_leg->power(s);
+      return src_.sound_leg_power(s);
     case WorkChannel::Regulator:
       return src_.regulator->power(s);
     case WorkChannel::Damper:

@@ -24,7 +24,13 @@ struct RigSetup {
   RigParams p;
   double cycle_s, speed_mps, stance_fraction;  // of the sound leg (measured reaction)
   double body_weight_n;                        // the whole person, prosthetic leg included
+  double toe_off_fraction = 0.6;               // the reference gait's toe-off (gait.toe_off_pct / 100)
 };
+
+// What a leg can do to the body through its foot: push along the leg, never
+// pull (the part of f along along_leg is not negative), and hold along the
+// ground at most mu times what it presses into it (the slope's normal).
+SimTK::Vec3 pushOnly(const SimTK::Vec3& f, const SimTK::Vec3& along_leg, double slope, double mu);
 
 // 2-D spring-damper between the body's hip point and the thigh's (the socket).
 class SocketElement : public SimTK::Force::Custom::Implementation {
@@ -83,7 +89,6 @@ class SoundLegElement : public SimTK::Force::Custom::Implementation {
 
  private:
   void placeFoot(SimTK::State& s, long k) const;
-  SimTK::Vec3 pushOnly(const SimTK::Vec3& f, const SimTK::Vec3& along_leg, double slope) const;
   const SimTK::GeneralForceSubsystem& forces_;
   SimTK::MobilizedBody body_;
   RigSetup rig_;
@@ -142,7 +147,7 @@ struct WorkSources {
   SimTK::MobilizedBody thigh;  // the prescribed pin (its motion force is the thigh drive)
   SimTK::MobilizedBody shank;
   const SocketElement* socket;
-  const SoundLegElement* sound_leg;
+  std::function<double(const SimTK::State&)> sound_leg_power;  // the clock's sound leg or the person's
   const HipRegulatorElement* regulator;
   const FootContactElement* foot;
   const SimTK::Force* knee_stop;  // may be null

@@ -7,9 +7,10 @@ namespace mrknee::biomech {
 using namespace SimTK;
 
 double HipDriveElement::torque(const State& s) const {
-  const gaits::FourierSeries::Eval r = target_.at(s.getTime());
+  const gaits::FourierSeries::Eval r = target_(s);
   const double q = thigh_.getOneQ(s, MobilizerQIndex(0)), u = thigh_.getOneU(s, MobilizerUIndex(0));
-  const double pd = p_.stiffness_nm_per_rad * (r.value - q) + p_.damping_nms_per_rad * (r.d1 - u);
+  double pd = p_.stiffness_nm_per_rad * (r.value - q) + p_.damping_nms_per_rad * (r.d1 - u);
+  if (feed_forward_) pd += feed_forward_(s);
   // tanh: the drive's gain near zero and a smooth limit at the hip's strength.
   return p_.strength_nm * std::tanh(pd / p_.strength_nm);
 }

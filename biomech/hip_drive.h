@@ -12,7 +12,9 @@
 
 #include <Simbody.h>
 
-#include "biomech/prosthetic_thigh.h"
+#include <functional>
+
+#include "gaits/fourier.h"
 
 namespace mrknee::biomech {
 
@@ -20,10 +22,14 @@ struct HipDriveParams {
   double stiffness_nm_per_rad, damping_nms_per_rad, strength_nm;
 };
 
+// The target angle (rad, rad/s, rad/s^2) and a feed-forward torque (N m), from the state.
+using HipTarget = std::function<gaits::FourierSeries::Eval(const SimTK::State&)>;
+using HipFeedForward = std::function<double(const SimTK::State&)>;
+
 class HipDriveElement : public SimTK::Force::Custom::Implementation {
  public:
-  HipDriveElement(const SimTK::MobilizedBody& thigh, const ProstheticThigh& target, HipDriveParams p)
-      : thigh_(thigh), target_(target), p_(p) {}
+  HipDriveElement(const SimTK::MobilizedBody& thigh, HipTarget target, HipFeedForward feed_forward, HipDriveParams p)
+      : thigh_(thigh), target_(std::move(target)), feed_forward_(std::move(feed_forward)), p_(p) {}
   double torque(const SimTK::State& s) const;  // on the thigh about its pin, flexing +
   double power(const SimTK::State& s) const;   // into the multibody system
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
@@ -32,7 +38,8 @@ class HipDriveElement : public SimTK::Force::Custom::Implementation {
 
  private:
   SimTK::MobilizedBody thigh_;
-  const ProstheticThigh& target_;
+  HipTarget target_;
+  HipFeedForward feed_forward_;  // may be null
   HipDriveParams p_;
 };
 

@@ -148,7 +148,10 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
                               Transform());
   if (torqueDrivenHip()) {
     const WalkParams& w = scenario.walk;
-    auto* drive = new HipDriveElement(thigh_, *walk_thigh_,
+    // The person's target when it keeps its own clock (created with the rig, below), else the clock's.
+    auto target = [this](const State& s) { return person_ ? person_->thighTarget(s) : walk_thigh_->at(s.getTime()); };
+    auto feed_forward = [this](const State& s) { return person_ ? person_->hipFeedForward(s) : 0.0; };
+    auto* drive = new HipDriveElement(thigh_, target, feed_forward,
                                       {w.hip_stiffness_nm_per_rad, w.hip_damping_nms_per_rad, w.hip_strength_nm});
     Force::Custom(forces_, drive);
     hip_drive_ = drive;
@@ -200,6 +203,7 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
                                             scenario.damper.i_max_a,
                                             damper_};
   if (scenario.mode == "walk") {
+    if (scenario.walk.person == "state") parts.clock = [this](const State& s) { return referenceClock(s); };
     parts.body_weight_n = bodyWeight(scenario);
     parts.load_sensor = scenario.load_sensor;
     parts.walk = [this](State& s) {
@@ -233,21 +237,36 @@ void KneeModel::setUpWalking() {
 void KneeModel::setUpRig() {
   const Scenario& sc = scenario_;
   rig_ = RigSetup{sc.rig, sc.gait.cycle_s, sc.walk.speed_mps, measuredStanceFraction(sc.walk.speed_mps),
-                  bodyWeight(sc)};
+                  bodyWeight(sc), sc.gait.toe_off_pct / 100.0};
+  const bool state_person = sc.walk.person == "state";
+  if (state_person) rig_.p.regulator = "height";  // speed from placement and push-off (person.h)
   auto* socket = new SocketElement(body_, carrier_, sc.rig);
   Force::Custom(forces_, socket);
   socket_ = socket;
-  auto* sound = new SoundLegElement(forces_, body_, rig_, *path_, *terrain_, sc.contact.friction);
-  Force::Custom(forces_, sound);
-  sound_leg_ = sound;
-  auto* stepper = new SoundLegStepper(*sound);
-  system_.addEventHandler(stepper);
-  sound_leg_stepper_ = stepper;
+  std::function<double(const State&)> sound_power;
+  if (state_person) {
+    auto* person = new PersonElement(forces_, body_, thigh_, shank_, rig_, *path_, *terrain_, *foot_, *walk_thigh_,
+                                     sc.contact.friction, sc.shank.length_m, PersonParams{});
+    Force::Custom(forces_, person);
+    person_ = person;
+    auto* sampler = new PersonSampler(*person, PersonParams{}.sample_s);
+    system_.addEventHandler(sampler);
+    person_sampler_ = sampler;
+    sound_power = [person](const State& s) { return person->soundPower(s); };
+  } else {
+    auto* sound = new SoundLegElement(forces_, body_, rig_, *path_, *terrain_, sc.contact.friction);
+    Force::Custom(forces_, sound);
+    sound_leg_ = sound;
+    auto* stepper = new SoundLegStepper(*sound);
+    system_.addEventHandler(stepper);
+    sound_leg_stepper_ = stepper;
+    sound_power = [sound](const State& s) { return sound->power(s); };
+  }
   auto* regulator = new HipRegulatorElement(body_, rig_, *path_);
   Force::Custom(forces_, regulator);
   regulator_ = regulator;
   const actuators::MrDamperElement* damper = damper_;
-  WorkSources src{&matter_, thigh_, shank_, socket, sound, regulator, foot_,
+  WorkSources src{&matter_, thigh_, shank_, socket, sound_power, regulator, foot_,
                   knee_stop_.isEmptyHandle() ? nullptr : &knee_stop_,
                   [damper](const State& s) {
                     const actuators::DamperReading d = damper->read(s);
@@ -264,6 +283,21 @@ void KneeModel::setUpRig() {
 
 PathPoint KneeModel::hipPath(double t) const { return path_ ? path_->at(t) : PathPoint{}; }
 
+const ScheduledEventHandler* KneeModel::rigEvents() const {
+  if (person_sampler_) return person_sampler_;
+  return sound_leg_stepper_;
+}
+
+Vec3 KneeModel::soundLegForce(const State& s) const {
+  if (person_) return person_->soundForce(s);
+  return sound_leg_ ? sound_leg_->force(s) : Vec3(0);
+}
+
+controllers::ReferenceClock KneeModel::referenceClock(const State& s) const {
+  if (person_) return {person_->tau(s), person_->tauRate(s)};
+  return {s.getTime(), 1.0};
+}
+
 PathPoint KneeModel::hipPathUnderHip(const State& s) const {
   if (body_.isEmptyHandle()) return hipPath(s.getTime());
   return path_->over(body_.getBodyOriginLocation(s)[0], body_.getBodyOriginVelocity(s)[0], s.getTime());
@@ -275,7 +309,9 @@ gaits::FourierSeries::Eval KneeModel::hipDriveThigh(double t) const {
   return reference_->thighAt(t);
 }
 
-bool KneeModel::torqueDrivenHip() const { return scenario_.mode == "walk" && scenario_.walk.hip_drive == "torque"; }
+bool KneeModel::torqueDrivenHip() const {
+  return scenario_.mode == "walk" && (scenario_.walk.hip_drive == "torque" || scenario_.walk.person == "state");
+}
 
 gaits::FourierSeries::Eval KneeModel::thighTruth(State& s) const {
   if (!hip_drive_) return hipDriveThigh(s.getTime());
@@ -358,7 +394,8 @@ State KneeModel::initialWalkState(double t0) const {
   const double depth = std::pow(bodyWeight(scenario_) / scenario_.contact.stiffness_n_per_m15, 2.0 / 3.0);
   place(nom.y + squeeze - gap - depth);
   damper_->startInternalState(s);
-  sound_leg_->start(s);
+  if (person_) person_->start(s);
+  else sound_leg_->start(s);
   return s;
 }
 

@@ -14,6 +14,7 @@
 #include "biomech/hip_path.h"
 #include "biomech/hip_drive.h"
 #include "biomech/knee_torque.h"
+#include "biomech/person.h"
 #include "biomech/prosthetic_thigh.h"
 #include "biomech/terrain.h"
 #include "biomech/scenario.h"
@@ -53,8 +54,16 @@ class KneeModel {
   const SoundLegElement* soundLeg() const { return sound_leg_; }
   const HipRegulatorElement* regulator() const { return regulator_; }
   const WorkLedger* ledger() const { return ledger_; }
-  // The sound leg's heel strikes (a scheduled event; null unless walking whole cycles).
+  // The sound leg's heel strikes (a scheduled event; null unless walking whole cycles with the clock's person).
   const SoundLegStepper* soundLegStepper() const { return sound_leg_stepper_; }
+  // The person whose timing comes from the state (walk.person state; null otherwise) and its sampler.
+  const PersonElement* person() const { return person_; }
+  // The rig's own scheduled event, whichever person walks (null unless walking whole cycles).
+  const SimTK::ScheduledEventHandler* rigEvents() const;
+  // The sound leg's force on the body, whichever person walks.
+  SimTK::Vec3 soundLegForce(const SimTK::State& s) const;
+  // The gait clock the reference is read at: the person's, or (t, 1).
+  controllers::ReferenceClock referenceClock(const SimTK::State& s) const;
   const SimTK::MobilizedBody& body() const { return body_; }
   const SimTK::MobilizedBody& carrier() const { return carrier_; }
   const SimTK::Force& kneeStop() const { return knee_stop_; }
@@ -115,6 +124,8 @@ class KneeModel {
   const WorkLedger* ledger_ = nullptr;            // owned by forces_
   const SoundLegStepper* sound_leg_stepper_ = nullptr;  // owned by system_
   const HipDriveElement* hip_drive_ = nullptr;    // owned by forces_
+  const PersonElement* person_ = nullptr;         // owned by forces_
+  const PersonSampler* person_sampler_ = nullptr;  // owned by system_
   SimTK::Force knee_stop_;
   SimTK::MobilizedBody thigh_;  // a pin on the bench, planar when walking
   SimTK::MobilizedBody::Pin shank_;

@@ -26,11 +26,13 @@ class Recorder : public controllers::SampleObserver {
   bool onSample(const State& s, const controllers::Measurement& m, const controllers::ControlOutput& c) override {
     const double t = s.getTime();
     const double thigh = model_->thighAngle(s), knee = model_->kneeFlexion(s);
-    const double knee_ref = model_->reference().at(t).knee;
+    // The reference at the gait clock: the person's own when it keeps one (person.h).
+    const double tau = model_->person() ? model_->referenceClock(s).time_s : t;
+    const double knee_ref = model_->reference().at(tau).knee;
     const actuators::DamperReading d = model_->damper().read(s);
     const double arm = geometry::damperKinematics(stations_, knee).moment_arm_m;
     SampleRow r{t,
-                model_->reference().gaitPercent(t),
+                model_->reference().gaitPercent(tau),
                 thigh * kDeg,
                 (thigh - knee) * kDeg,
                 knee * kDeg,
@@ -91,15 +93,16 @@ class Recorder : public controllers::SampleObserver {
     w.heel_slip_rate_m_s = slip_rate(heel);
     w.toe_slip_rate_m_s = slip_rate(toe);
     w.knee_rate_rad_s = k.kneeFlexionRate(s);
-    w.sound_leg_fy_n = k.soundLeg()->force(s)[1];
+    w.sound_leg_fy_n = k.soundLegForce(s)[1];
     for (int c = 0; c < static_cast<int>(WorkChannel::Count); ++c)
       w.work_j[c] = k.ledger()->work(s, static_cast<WorkChannel>(c));
     w.mechanical_energy_j = k.matter().calcKineticEnergy(s) + k.gravity().calcPotentialEnergyContribution(s);
     w.socket_energy_j = k.socket()->calcPotentialEnergy(s);
     w.contact_energy_j = foot.elasticEnergy(s);
     w.stop_energy_j = k.kneeStop().isEmptyHandle() ? 0.0 : k.kneeStop().calcPotentialEnergyContribution(s);
-    // The hook of the cause extension-timeout (run.h, WalkRow::extension_timeout): the
-    // rig's terminal catch sets it here, e.g. w.extension_timeout = k.<catch gave up>(s).
+    // The cause extension-timeout (run.h): the person's terminal catch gave up waiting for the knee.
+    w.extension_timeout = k.person() && k.person()->extensionTimedOut(s);
+    w.tau_s = k.person() ? k.person()->tau(s) : NAN;
     out_.walk_rows.push_back(w);
     if (hip[1] < nom.y - 2 * scenario_.walk.fall_drop_m) {
       fell_at_ = s.getTime();

@@ -83,6 +83,7 @@ struct WalkRow {
   // extend, gave up. Nothing sets it yet; the rig will, in Recorder::recordWalk
   // (run.cpp), from its own state. Each onset is a failure of kind "catch".
   bool extension_timeout = false;
+  double tau_s = NAN;  // the person's gait clock (walk.person state), else NaN: strides are the clock's
 };
 
 // Whole-cycle walking: one stride's figures (strides start at the reference heel strike).

@@ -161,6 +161,11 @@ struct WalkParams {
   // strength 1.5 N m/kg of the 77.6 kg person (walking's peak hip moments are
   // about 1 N m/kg, Winter 2009).
   std::string hip_drive = "motion";
+  // Who walks (person.h): "clock" plays the gait against time (the rig's thigh,
+  // its sound leg's heel strikes); "state" takes its timing from the body's
+  // state (events on leg load and angle, a gait clock entrained to the legs'
+  // phase, a hip of limited strength, capture-point foot placement).
+  std::string person = "clock";
   double hip_stiffness_nm_per_rad = 900, hip_damping_nms_per_rad = 35, hip_strength_nm = 115;
 };
 

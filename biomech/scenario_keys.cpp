@@ -266,6 +266,8 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.rig.sound_leg_damping_ns_per_m; }));
   k.push_back(real("walk.sound_leg_offset_pct", "gait percent of the sound leg's heel strike", 30, 70, 1,
                    [](Scenario& s) -> double& { return s.rig.sound_leg_offset_pct; }));
+  k.push_back(text("walk.person", "who walks: clock (the gait played against time) or state (experimental: timing from the body's state; does not yet walk at speed, README Walking)",
+                   {"clock", "state"}, [](Scenario& s) -> std::string& { return s.walk.person; }));
   k.push_back(text("walk.regulator", "what the hip regulator holds: height over the terrain under the hip, or the clock's path",
                    {"height", "path"}, [](Scenario& s) -> std::string& { return s.rig.regulator; }));
   k.push_back(real("walk.sound_leg_capture_s", "sound foot placement: capture-point gain on the body's speed error (s)", 0, 2, 1,

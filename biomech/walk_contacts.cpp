@@ -1,6 +1,7 @@
 #include "biomech/walk_contacts.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mrknee::biomech::contacts {
 
@@ -22,9 +23,17 @@ size_t firstRowAtOrAfter(const std::vector<SampleRow>& rows, double t) {
       rows.begin());
 }
 
-StrideContacts strideContacts(const std::vector<Interval>& contacts, const std::vector<SampleRow>& rows, int k,
-                              double T, bool start_in_stance) {
-  const double t0 = k * T, t1 = (k + 1) * T;
+double strideStart(const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w, int k, double T) {
+  if (w.empty() || std::isnan(w.front().tau_s)) return k * T;
+  const double target = k * T;
+  const auto it = std::lower_bound(w.begin(), w.end(), target, [](const WalkRow& r, double v) { return r.tau_s < v; });
+  if (it == w.end()) return rows.back().time_s + (target - w.back().tau_s);  // past the run's end
+  return rows[static_cast<size_t>(it - w.begin())].time_s;
+}
+
+StrideContacts strideContacts(const std::vector<Interval>& contacts, const std::vector<SampleRow>& rows,
+                              const std::vector<WalkRow>& w, int k, double T, bool start_in_stance) {
+  const double t0 = strideStart(rows, w, k, T), t1 = strideStart(rows, w, k + 1, T);
   StrideContacts out;
   if (start_in_stance && !contacts.empty() && contacts.front().begin == 0) out.stance = &contacts.front();
   for (const Interval& c : contacts) {

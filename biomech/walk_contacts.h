@@ -22,6 +22,9 @@ struct Interval {
 std::vector<Interval> contactIntervals(const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w, double thr);
 
 size_t firstRowAtOrAfter(const std::vector<SampleRow>& rows, double t);
+// Where stride k starts (s): k T with the clock's person; with a person of its
+// own clock (WalkRow::tau_s), the first sample at which that clock reached k T.
+double strideStart(const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w, int k, double T);
 
 // Stride k's stance (the long contact that starts near its heel strike, k T)
 // and the next stride's (near (k + 1) T); null when there is none. A short
@@ -32,8 +35,8 @@ struct StrideContacts {
   const Interval* stance = nullptr;
   const Interval* next = nullptr;
 };
-StrideContacts strideContacts(const std::vector<Interval>& contacts, const std::vector<SampleRow>& rows, int k,
-                              double T, bool start_in_stance = false);
+StrideContacts strideContacts(const std::vector<Interval>& contacts, const std::vector<SampleRow>& rows,
+                              const std::vector<WalkRow>& w, int k, double T, bool start_in_stance = false);
 
 // The contacts that are trips of stride k: after its stance (from row
 // swing_begin) and before the next stance's onset t_next, other than that stance.

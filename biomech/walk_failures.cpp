@@ -43,7 +43,7 @@ std::vector<FailureEvent> walkFailures(const Scenario& sc, const std::vector<Sam
   auto event = [&](FailureKind kind, KneeCause cause, size_t i, int k) {
     FailureEvent e;
     e.kind = kind, e.cause = cause, e.time_s = rows[i].time_s, e.stride = k;
-    e.gait_percent = (rows[i].time_s - k * T) / T * 100.0;
+    e.gait_percent = (rows[i].time_s - contacts::strideStart(rows, w, k, T)) / T * 100.0;
     e.knee_deg = rows[i].knee_deg;
     return e;
   };
@@ -60,7 +60,7 @@ std::vector<FailureEvent> walkFailures(const Scenario& sc, const std::vector<Sam
   std::vector<StrideContacts> strides;
   const int first = static_cast<int>(std::floor(rows.front().time_s / T));
   for (int k = 0; k <= last; ++k) {
-    const StrideContacts sk = strideContacts(all, rows, k, T, k == first);
+    const StrideContacts sk = strideContacts(all, rows, w, k, T, k == first);
     strides.push_back(sk);
     // The run's first contact is the loaded start (walk.start_pct), not a landing.
     if (sk.stance && sk.stance->begin > 0) {
@@ -73,7 +73,7 @@ std::vector<FailureEvent> walkFailures(const Scenario& sc, const std::vector<Sam
   for (int k = 0; k <= last; ++k) {
     // Trips and buckling by the stride metrics' own rules (walk_metrics.cpp).
     const StrideContacts& sk = strides[k];
-    const double t0 = k * T, t1 = (k + 1) * T;
+    const double t0 = strideStart(rows, w, k, T), t1 = strideStart(rows, w, k + 1, T);
     const size_t i0 = firstRowAtOrAfter(rows, t0), i1 = std::min(rows.size() - 1, firstRowAtOrAfter(rows, t1));
     const size_t swing_begin = sk.stance ? sk.stance->end : i0;
     const double t_next = sk.next ? rows[sk.next->begin].time_s : t1;

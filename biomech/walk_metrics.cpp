@@ -83,10 +83,12 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
   const std::vector<Interval> contacts = contacts::contactIntervals(rows, w, thr);
   const double t_last = rows.back().time_s;
   // A stride is complete when the run reached its end (the evaluated strides' test below).
-  for (int k = 0; k < sc.sim.cycles && (k + 1) * T <= t_last + 1.5 / sc.controller.rate_hz; ++k) ++out.strides_completed;
+  for (int k = 0; k < sc.sim.cycles && contacts::strideStart(rows, w, k + 1, T) <= t_last + 1.5 / sc.controller.rate_hz;
+       ++k)
+    ++out.strides_completed;
   out.failures = walkFailures(sc, rows, w, fall_time_s);
   for (int k = sc.sim.cycles - sc.sim.eval_cycles; k < sc.sim.cycles; ++k) {
-    const double t0 = k * T, t1 = (k + 1) * T;
+    const double t0 = contacts::strideStart(rows, w, k, T), t1 = contacts::strideStart(rows, w, k + 1, T);
     if (t1 > t_last + 1.5 / sc.controller.rate_hz) break;  // the run ended before this stride did
     StrideMetrics m;
     m.index = k;
@@ -116,7 +118,7 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
     m.rms_error_deg = n ? std::sqrt(se / n) : 0;
     m.swing_rms_error_deg = ns ? std::sqrt(ss / ns) : 0;
     // The stance: the long contact that starts near this stride's heel strike.
-    const contacts::StrideContacts sk = contacts::strideContacts(contacts, rows, k, T);
+    const contacts::StrideContacts sk = contacts::strideContacts(contacts, rows, w, k, T);
     const Interval* stance = sk.stance;
     const Interval* next = sk.next;
     const double pct_of = 100.0 / T;

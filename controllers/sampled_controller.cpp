@@ -40,20 +40,22 @@ bool SampledController::sample(State& s) const {
   const KneeReading knee = senseKnee(parts_.sensor, mem.sensor, true_knee, dt);
   const gaits::FourierSeries::Eval th = parts_.thigh_truth(s);
   const ThighReading thigh = senseThigh(parts_.sensor, mem.sensor, th.value, th.d1, th.d2, dt);
-  const gaits::JointReference ref = parts_.reference->at(t);
+  const ReferenceClock clock = parts_.clock ? parts_.clock(s) : ReferenceClock{t, 1.0};
+  const gaits::JointReference ref = parts_.reference->at(clock.time_s);
 
   Measurement m;
   m.t_s = t;
   m.dt_s = parts_.period_s;
-  m.gait_percent = parts_.reference->gaitPercent(t);
+  m.gait_percent = parts_.reference->gaitPercent(clock.time_s);
   m.thigh_rad = thigh.angle_rad;
   m.thigh_d = thigh.rate_rad_s;
   m.thigh_dd = thigh.acc_rad_s2;
   m.knee_rad = knee.angle_rad;
   m.knee_d = knee.rate_rad_s;
   m.shank_ref_rad = ref.shank();
-  m.shank_ref_d = ref.shank_d();
-  m.shank_ref_dd = ref.shank_dd();
+  // d/dt = rate d/dtau (the clock's own acceleration left out: it changes slowly).
+  m.shank_ref_d = ref.shank_d() * clock.rate;
+  m.shank_ref_dd = ref.shank_dd() * clock.rate * clock.rate;
   if (parts_.damper) m.damper_state = parts_.damper->internalState(s);
   if (parts_.walk) {
     const WalkTruth w = parts_.walk(s);

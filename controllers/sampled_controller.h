@@ -73,6 +73,14 @@ struct WalkTruth {
 };
 using WalkSensing = std::function<WalkTruth(SimTK::State& s)>;
 
+// The gait clock the reference is read at, and its rate: (t, 1) unless a person
+// keeps a clock of its own (biomech/person.h), whose phase the knee is then
+// assumed to know (an ideal phase estimator).
+struct ReferenceClock {
+  double time_s, rate;
+};
+using ClockReading = std::function<ReferenceClock(const SimTK::State& s)>;
+
 struct SampledControllerParts {
   double period_s;
   const ControlLaw* law;                       // owned by the caller, outlives the system
@@ -89,6 +97,7 @@ struct SampledControllerParts {
   WalkSensing walk;            // null on the bench and in swing replays
   double body_weight_n = 0.0;  // walking: what the knee is configured for
   LoadSensorParams load_sensor;
+  ClockReading clock;  // null: the simulation's time
 };
 
 class SampledController : public SimTK::PeriodicEventHandler {

@@ -1,0 +1,119 @@
+// The walking rig's control experiment (issue 21): the rig's control knee
+// (impedance-ct on the ideal actuator), its work in the energy ledger, and the
+// path referenced to the terrain under the hip.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "biomech/hip_path.h"
+#include "biomech/knee_model.h"
+#include "biomech/run.h"
+#include "controllers/tracking_laws.h"
+
+using namespace mrknee;
+
+namespace {
+
+biomech::Scenario idealKneeWalk(double speed_mps) {
+  biomech::Scenario s;
+  s.mode = "walk";
+  s.gait.source = "library";
+  s.gait.speed_mps = speed_mps;
+  s.controller.type = "impedance-ct";
+  s.controller.actuator = "ideal-torque";
+  return s;
+}
+
+}  // namespace
+
+// Stance: tau = K knee + D knee' (flexion resisted); from the release on, and in
+// swing, the computed-torque PD, whose value is PdCtLaw's with the same gains.
+TEST(ImpedanceCt, StiffInLoadedStanceComputedTorqueFromTheReleaseAndInSwing) {
+  const controllers::NominalModel nominal;
+  const controllers::ImpedanceCtGains g{400, 40, 1000, 25, 0.10, 0.05, 50};
+  const controllers::ImpedanceCtLaw law(g, nominal);
+  const controllers::PdCtLaw ct(controllers::PdCtGains{400, 40}, nominal);
+  controllers::Measurement m;
+  m.has_load = true;
+  m.body_weight_n = 760;
+  m.pylon_axial_n = 0.5 * 760;
+  m.gait_percent = 20;
+  m.knee_rad = 0.1, m.knee_d = 0.5;
+  m.thigh_rad = 0.2, m.shank_ref_rad = 0.15, m.shank_ref_d = 0.3, m.shank_ref_dd = -1;
+  controllers::LawMemory mem;
+  EXPECT_DOUBLE_EQ(law.torque(m, mem), 1000 * 0.1 + 25 * 0.5);
+  controllers::LawMemory ct_mem;
+  const double ct_torque = ct.torque(m, ct_mem);
+  m.gait_percent = 55;  // past the rig's thigh release: the loaded knee may flex
+  EXPECT_DOUBLE_EQ(law.torque(m, mem), ct_torque);
+  // Unloaded (below 0.05 BW) in swing: computed torque, and the state is swing.
+  m.gait_percent = 20;
+  m.pylon_axial_n = 0.04 * 760;
+  EXPECT_DOUBLE_EQ(law.torque(m, mem), ct_torque);
+  // Between the thresholds the state holds (hysteresis): still swing at 0.08 BW.
+  m.pylon_axial_n = 0.08 * 760;
+  EXPECT_DOUBLE_EQ(law.torque(m, mem), ct_torque);
+  m.pylon_axial_n = 0.12 * 760;
+  EXPECT_DOUBLE_EQ(law.torque(m, mem), 1000 * 0.1 + 25 * 0.5);
+}
+
+// The ideal actuator adds energy where the damper cannot; its work is a channel
+// of its own, so the strides still balance (before it was in the ledger the
+// residual was -150 to -350 J a stride with this knee).
+TEST(RigGate, TheIdealKneesWorkIsInTheLedger) {
+  biomech::Scenario s = idealKneeWalk(1.16);
+  s.sim.cycles = 4;
+  s.sim.eval_cycles = 3;
+  const biomech::RunResult r = biomech::run(s);
+  ASSERT_TRUE(r.complete) << r.failure;
+  ASSERT_EQ(r.gait->strides.size(), 3u);
+  for (const auto& st : r.gait->strides) {
+    double largest = 0;
+    for (double w : st.work_j) largest = std::max(largest, std::abs(w));
+    const double knee = st.work_j[static_cast<int>(biomech::WorkChannel::KneeActuator)];
+    std::printf("  stride %d: knee actuator %.2f J, residual %.2e J (largest work %.1f J)\n", st.index, knee,
+                st.energy_residual_j, largest);
+    // The channel matters: its work is above the balance's tolerance, so a ledger
+    // without it would not balance.
+    EXPECT_GT(std::abs(knee), 2e-3 * largest);
+    EXPECT_LT(std::abs(st.energy_residual_j), 1e-3 * largest);  // as StrideEnergy: the run's 1e-6 accuracy
+  }
+}
+
+// The control experiment of the speed sweep: with the phase from the sound leg's
+// event counter, the ideal knee walks the speeds at which the float phase put a
+// sound foot behind the body (0.87 m/s fell at stride 6 and 1.10 at stride 3, at
+// 5.9 to 7.0 body weights: issue 21).
+TEST(RigGate, TheIdealKneeWalksTheSpeedsTheFloatPhaseFelled) {
+  for (double v : {0.87, 1.10}) {
+    const biomech::RunResult r = biomech::run(idealKneeWalk(v));
+    ASSERT_TRUE(r.complete) << v << " m/s: " << r.failure;
+    ASSERT_TRUE(r.gait);
+    EXPECT_EQ(r.gait->falls, 0) << v;
+    EXPECT_EQ(r.gait->mean.buckling_events, 0) << v;
+    double largest = 0;
+    for (const auto& st : r.gait->strides) largest = std::max(largest, st.grf_vertical_max_bw);
+    std::printf("  %.2f m/s: largest vertical reaction %.2f BW\n", v, largest);
+    EXPECT_LT(largest, 2.0) << v;  // the issue's bound for the rig gate
+  }
+}
+
+// The path's height over the terrain under a hip at x is the clock's path when x
+// is the clock's v t (bit for bit), and follows the ramp under the actual x.
+TEST(RigGate, ThePathIsReferencedToTheTerrainUnderTheHip) {
+  biomech::Scenario s;
+  s.mode = "walk";
+  s.terrain.type = "ramp";
+  s.terrain.incline_rad = 5 * M_PI / 180;
+  s.gait.cycle_s = 1.1;  // the excursion's period (resolved from the gait in a run)
+  const biomech::HipPath path(s, 1.2, 0.9);
+  for (double t : {0.0, 0.37, 1.91, 7.3}) {
+    const biomech::PathPoint a = path.at(t), b = path.over(1.2 * t, 1.2, t);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_EQ(a.y_d, b.y_d);
+    EXPECT_EQ(a.y_dd, b.y_dd);
+    // A hip 0.5 m behind the clock: the ramp 0.5 tan(5 deg) lower under it.
+    const biomech::PathPoint c = path.over(1.2 * t - 0.5, 1.2, t);
+    EXPECT_NEAR(a.y - c.y, 0.5 * std::tan(s.terrain.incline_rad), 1e-12);
+  }
+}
