@@ -109,7 +109,12 @@ Vec3 SoundLegElement::force(const State& s) const {
   const double t = s.getTime(), ph = phase(s), sf = rig_.stance_fraction;
   if (ph >= sf) return Vec3(0);
   const GrfSample g = measuredGrf(rig_.speed_mps, ph);
-  const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw, g.vertical_bw, 0);
+  // On a slope the legs' net fore-aft impulse over a stride is W T sin(gamma) (the
+  // weight's component along the slope, against gravity): the sound leg gives its
+  // half over its stance, at the slope under its foot (walk.sound_leg_slope_impulse).
+  const double slope = Value<Vec4>::downcast(forces_.getDiscreteVariable(s, anchor_dv_)).get()[kSlope];
+  const double incline_ap = rig_.p.sound_leg_slope_impulse ? 0.5 * std::sin(std::atan(slope)) / sf : 0.0;
+  const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw + incline_ap, g.vertical_bw, 0);
   // The leg's nominal length: from the foot to the nominal hip.
   const Vec2 a = footAnchor(s);
   const PathPoint nom = path_.at(t);
@@ -121,8 +126,7 @@ Vec3 SoundLegElement::force(const State& s) const {
   const double fade = ramp(ph / kFadeFraction) * ramp((sf - ph) / kFadeFraction);
   const double radial = fade * (rig_.p.sound_leg_stiffness_n_per_m * (l0 - l) -
                                 rig_.p.sound_leg_damping_ns_per_m * (l_d - l0_d));
-  return pushOnly(feed_forward + radial * r / l, r / l,
-                  Value<Vec4>::downcast(forces_.getDiscreteVariable(s, anchor_dv_)).get()[kSlope], friction_);
+  return pushOnly(feed_forward + radial * r / l, r / l, slope, friction_);
 }
 
 Vec3 pushOnly(const Vec3& f, const Vec3& along_leg, double slope, double mu) {
@@ -153,7 +157,7 @@ Vec3 HipRegulatorElement::force(const State& s) const {
     const PathPoint nom = path_.at(s.getTime());
     return m * Vec3(w * w * (nom.x - p[0]) + 2 * w * (nom.x_d - v[0]), w * w * (nom.y - p[1]) + 2 * w * (nom.y_d - v[1]), 0);
   }
-  const PathPoint nom = path_.over(p[0], v[0], s.getTime());
+  const PathPoint nom = path_.over(p[0], v[0], gait_clock_ ? gait_clock_(s) : s.getTime());
   return m * Vec3(0, w * w * (nom.y - p[1]) + 2 * w * (nom.y_d - v[1]), 0);
 }
 

@@ -119,6 +119,8 @@ class HipRegulatorElement : public SimTK::Force::Custom::Implementation {
  public:
   HipRegulatorElement(const SimTK::MobilizedBody& body, const RigSetup& rig, const HipPath& path)
       : body_(body), rig_(rig), path_(path), clock_path_(rig.p.regulator == "path") {}
+  // The gait clock the height's excursion follows (a person's own, person.h); null: t.
+  void setGaitClock(std::function<double(const SimTK::State&)> clock) { gait_clock_ = std::move(clock); }
   SimTK::Vec3 force(const SimTK::State& s) const;
   double power(const SimTK::State& s) const;
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
@@ -130,6 +132,7 @@ class HipRegulatorElement : public SimTK::Force::Custom::Implementation {
   RigSetup rig_;
   const HipPath& path_;
   bool clock_path_;  // walk.regulator path: x toward v t too
+  std::function<double(const SimTK::State&)> gait_clock_;
 };
 
 // The work each source does on the multibody system, integrated exactly as

@@ -263,6 +263,7 @@ void KneeModel::setUpRig() {
     sound_power = [sound](const State& s) { return sound->power(s); };
   }
   auto* regulator = new HipRegulatorElement(body_, rig_, *path_);
+  if (person_) regulator->setGaitClock([p = person_](const State& s) { return p->tau(s); });
   Force::Custom(forces_, regulator);
   regulator_ = regulator;
   const actuators::MrDamperElement* damper = damper_;

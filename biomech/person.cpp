@@ -137,7 +137,8 @@ Vec3 PersonElement::soundForce(const State& s) const {
   // put the hip at the path's height over the terrain under it, at the body's
   // actual distance from the foot.
   const Vec3 p = body_.getBodyOriginLocation(s), v = body_.getBodyOriginVelocity(s);
-  const PathPoint nom = path_.over(p[0], v[0], s.getTime());
+  // The height's excursion at the person's clock: lowest in its double supports.
+  const PathPoint nom = path_.over(p[0], v[0], tau(s));
   const Vec3 r(p[0] - d[kFootX], p[1] - d[kFootY], 0);
   const double dy0 = nom.y - d[kFootY], l0 = std::sqrt(r[0] * r[0] + dy0 * dy0);
   const double l0_d = (r[0] * v[0] + dy0 * nom.y_d) / l0, l = r.norm(), l_d = dot(r, v) / l;

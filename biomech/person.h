@@ -36,7 +36,10 @@ struct PersonParams {
   // Waits (GAIT_RIG.md's sketch): the release until the sound leg carries 0.6 W
   // and the prosthesis 0.25 W or less, or the prosthesis 0.1 W or less; the
   // catch until the knee is below 20 deg and not flexing. Each at most 0.15 T.
-  double release_wait_pct = 48, catch_wait_pct = 90;
+  // Where the clock waits, in its gait percent: the release at 52 % (the healthy
+  // thigh turns forward at about 50 %; at 48 % the walk at 1.16 m/s was 0.89 m/s,
+  // at 52 % 0.95), the catch at 90 %, where the reference knee is below 20 deg.
+  double release_wait_pct = 52, catch_wait_pct = 90;
   double wait_max_fraction = 0.15, wait_rate = 0.05;
   double catch_knee_rad = 20.0 * M_PI / 180;
   // Events (GAIT_RIG.md's sketch): sound toe-off when F_p >= 0.5 W, at least

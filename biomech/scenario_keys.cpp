@@ -270,6 +270,8 @@ std::vector<KeyDef> makeKeys() {
                    {"clock", "state"}, [](Scenario& s) -> std::string& { return s.walk.person; }));
   k.push_back(text("walk.regulator", "what the hip regulator holds: height over the terrain under the hip, or the clock's path",
                    {"height", "path"}, [](Scenario& s) -> std::string& { return s.rig.regulator; }));
+  k.push_back(boolean("walk.sound_leg_slope_impulse", "sound leg: add its half of a slope's fore-aft impulse, W T sin(gamma)",
+                      [](Scenario& s) -> bool& { return s.rig.sound_leg_slope_impulse; }));
   k.push_back(real("walk.sound_leg_capture_s", "sound foot placement: capture-point gain on the body's speed error (s)", 0, 2, 1,
                    [](Scenario& s) -> double& { return s.rig.sound_leg_capture_s; }));
   k.push_back(real("walk.regulator_time_s", "time constant of the regulator toward the nominal hip path (s)", 0.05, 1e3, 1,

@@ -117,3 +117,38 @@ TEST(RigGate, ThePathIsReferencedToTheTerrainUnderTheHip) {
     EXPECT_NEAR(a.y - c.y, 0.5 * std::tan(s.terrain.incline_rad), 1e-12);
   }
 }
+
+// The state-driven person (walk.person: state) with the rig's control knee, at
+// Camargo's normal speed: the gate's targets that it meets. It walks without a
+// fall, trip or buckling, its strides repeat (stride-time SD at most 2 % of the
+// stride: the gate's bound), and the regulator, on height only, does at most 5 J
+// a stride (the gate's bound; the clock's fore-aft regulator did 26 to 39 J at
+// speed). Its realised speed is not asserted: 0.95 of 1.16 m/s (README).
+TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
+  biomech::Scenario s = idealKneeWalk(1.16);
+  s.walk.person = "state";
+  const biomech::RunResult r = biomech::run(s);
+  ASSERT_TRUE(r.complete) << r.failure;
+  ASSERT_TRUE(r.gait);
+  EXPECT_EQ(r.gait->falls, 0);
+  EXPECT_EQ(r.gait->mean.trips, 0);
+  EXPECT_EQ(r.gait->mean.buckling_events, 0);
+  // Stride times from the prosthetic foot's contact onsets (20 N, as force plates).
+  std::vector<double> onsets;
+  for (size_t i = 1; i < r.walk_rows.size(); ++i)
+    if (r.walk_rows[i].grf_y_n > 20 && r.walk_rows[i - 1].grf_y_n <= 20) onsets.push_back(r.rows[i].time_s);
+  ASSERT_GE(onsets.size(), 10u);
+  std::vector<double> strides;
+  for (size_t i = 2; i < onsets.size(); ++i) strides.push_back(onsets[i] - onsets[i - 1]);  // past the start's
+  double mean = 0, var = 0;
+  for (double d : strides) mean += d / strides.size();
+  for (double d : strides) var += (d - mean) * (d - mean) / (strides.size() - 1);
+  std::printf("  %zu strides of %.3f s, SD %.2f %%\n", strides.size(), mean, 100 * std::sqrt(var) / mean);
+  EXPECT_LE(std::sqrt(var), 0.02 * mean);
+  for (const auto& st : r.gait->strides) {
+    EXPECT_LE(std::abs(st.work_j[static_cast<int>(biomech::WorkChannel::Regulator)]), 5.0) << "stride " << st.index;
+    double largest = 0;
+    for (double w : st.work_j) largest = std::max(largest, std::abs(w));
+    EXPECT_LT(std::abs(st.energy_residual_j), 1e-3 * largest) << "stride " << st.index;
+  }
+}
