@@ -58,7 +58,7 @@ std::vector<FailureEvent> walkFailures(const Scenario& sc, const std::vector<Sam
   };
   std::vector<Landing> landings;
   std::vector<StrideContacts> strides;
-  const int first = static_cast<int>(std::floor(rows.front().time_s / T));
+  const int first = 0;  // a walk starts inside stride 0 (walk.start_pct, 15 to 45 %)
   for (int k = 0; k <= last; ++k) {
     const StrideContacts sk = strideContacts(all, rows, w, k, T, k == first);
     strides.push_back(sk);

@@ -118,7 +118,7 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
     m.rms_error_deg = n ? std::sqrt(se / n) : 0;
     m.swing_rms_error_deg = ns ? std::sqrt(ss / ns) : 0;
     // The stance: the long contact that starts near this stride's heel strike.
-    const contacts::StrideContacts sk = contacts::strideContacts(contacts, rows, w, k, T);
+    const contacts::StrideContacts sk = contacts::strideContacts(contacts, rows, w, k, T, k == 0);
     const Interval* stance = sk.stance;
     const Interval* next = sk.next;
     const double pct_of = 100.0 / T;

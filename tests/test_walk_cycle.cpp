@@ -229,3 +229,19 @@ TEST(WalkCycle, BadWalkingInputExitsTwoNamingTheKey) {
     EXPECT_FALSE(fs::exists(out)) << c.set;
   }
 }
+
+// A walk evaluated from its first stride: that stride's stance is the loaded
+// start (walk.start_pct), not a trip, so it has a stance and the walk no trips
+// (it counted the next landing as a trip and a stance of 0 % before).
+TEST(WalkCycle, TheFirstStrideEvaluatedHasTheLoadedStartAsItsStance) {
+  biomech::Scenario s = level("constant");
+  s.sim.cycles = 3;
+  s.sim.eval_cycles = 3;
+  const biomech::RunResult r = biomech::run(s);
+  ASSERT_TRUE(r.complete) << r.failure;
+  ASSERT_EQ(r.gait->strides.size(), 3u);
+  EXPECT_EQ(r.gait->strides[0].trips, 0);
+  // The start at 30 % is single support: stride 0's stance runs from there to its toe-off near 56 %.
+  EXPECT_GT(r.gait->strides[0].stance_pct, 15.0);
+  EXPECT_EQ(r.gait->mean.trips, 0);
+}
