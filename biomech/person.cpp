@@ -27,6 +27,7 @@ enum Field : int {
   kCaught,        // the terminal catch of this stride has started
   kWaitStart,     // when the current wait began (s), or -1
   kTimedOut,      // the last catch gave up waiting for the knee
+  kStrikeTauS,    // the person's clock at the sound heel strike
   kFieldCount
 };
 
@@ -127,10 +128,12 @@ Vec3 PersonElement::soundForce(const State& s) const {
   const double fade = soundFade(s);
   if (fade <= 0) return Vec3(0);
   const Vector& d = dv(s);
-  // The measured reaction at the time into this stance: indexed by the leg's
-  // angle instead, a braking reaction holds back a body that slows, which slows
-  // the angle's phase and keeps the braking on (the body stalled within 2 s).
-  const double sigma = (s.getTime() - d[kStrikeTimeS]) / (rig_.stance_fraction * rig_.cycle_s);
+  // The measured reaction at the person's clock since this stance began. Indexed
+  // by the leg's angle instead, a braking reaction holds back a body that slows,
+  // which slows the angle's phase and keeps the braking on (the body stalled
+  // within 2 s). Indexed by t, the reaction ran out before a slower stride's
+  // stance did (first peak 1.65 BW at 1.16 m/s; at tau 1.21).
+  const double sigma = (tau(s) - d[kStrikeTauS]) / (rig_.stance_fraction * rig_.cycle_s);
   const GrfSample g = measuredGrf(rig_.speed_mps, std::clamp(sigma, 0.0, 1.0) * rig_.stance_fraction);
   const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw, g.vertical_bw, 0);
   // A spring on the hip's height alone: its rest length is the leg that would
@@ -234,6 +237,7 @@ void PersonElement::update(State& s) const {
       (legAngle(s) <= psi_contra_ref_ || phi >= rig_.p.sound_leg_offset_pct / 100.0)) {
     d[kStateS] = 1;
     d[kStrikeTimeS] = t;
+    d[kStrikeTauS] = tau(s);
     d[kStrikesS] += 1;
     placeSoundFoot(s);
   }
