@@ -135,7 +135,11 @@ Vec3 PersonElement::soundForce(const State& s) const {
   // stance did (first peak 1.65 BW at 1.16 m/s; at tau 1.21).
   const double sigma = (tau(s) - d[kStrikeTauS]) / (rig_.stance_fraction * rig_.cycle_s);
   const GrfSample g = measuredGrf(rig_.speed_mps, std::clamp(sigma, 0.0, 1.0) * rig_.stance_fraction);
-  const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw, g.vertical_bw, 0);
+  // Its half of a slope's net fore-aft impulse, W T sin(gamma) a stride (as the
+  // clock's sound leg, walk.sound_leg_slope_impulse), over its nominal stance.
+  const double incline_ap =
+      rig_.p.sound_leg_slope_impulse ? 0.5 * std::sin(std::atan(d[kSlope])) / rig_.stance_fraction : 0.0;
+  const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw + incline_ap, g.vertical_bw, 0);
   // A spring on the hip's height alone: its rest length is the leg that would
   // put the hip at the path's height over the terrain under it, at the body's
   // actual distance from the foot.
