@@ -90,3 +90,46 @@ TEST(SoundLeg, NeverPullsAndStaysInsideTheFrictionCone) {
     ASSERT_LE(ft, mu * fn + 1e-9 * (1 + f.norm())) << "outside the cone at sample " << i;
   }
 }
+
+// On a slope of gamma the legs' net fore-aft impulse over a stride is W T sin(gamma);
+// walk.sound_leg_slope_impulse adds the sound leg's half over its stance. The
+// friction cone clips it only where the foot is barely loaded (the first and last
+// few % of the stance), so the added impulse is within 10 % of W T sin(gamma) / 2.
+TEST(SoundLeg, SlopeImpulseAddsHalfOfTheWeightsComponentAlongTheSlope) {
+  auto impulse = [](bool on) {
+    biomech::Scenario sc = libraryWalk(1.16);
+    sc.terrain.type = "ramp";
+    sc.terrain.incline_rad = 5 * M_PI / 180;
+    sc.rig.sound_leg_slope_impulse = on;
+    biomech::KneeModel model(sc);
+    const biomech::Scenario& r = model.scenario();
+    const double T = r.gait.cycle_s, sf = biomech::measuredStanceFraction(r.walk.speed_mps);
+    const biomech::SoundLegElement& leg = *model.soundLeg();
+    SimTK::State s = model.initialState(r.walk.start_pct / 100.0 * T);
+    s.setTime(model.soundLegStepper()->getNextEventTime(s, false));
+    model.system().realize(s, SimTK::Stage::Position);
+    bool terminate = false;
+    model.soundLegStepper()->handleEvent(s, 0.0, terminate);
+    const double t0 = s.getTime();
+    const SimTK::Vec2 foot = leg.footAnchor(s);
+    double j = 0;
+    const int n = 2000;
+    for (int i = 0; i < n; ++i) {
+      // The body where the nominal walk puts it over the foot: the spring near rest.
+      const double t = t0 + (i + 0.5) / n * sf * T;
+      s.setTime(t);
+      const double x = foot[0] + r.walk.speed_mps * (t - t0 - 0.5 * sf * T);
+      model.body().setQToFitTranslation(s, SimTK::Vec3(x, model.hipPath(t).y + (x - r.walk.speed_mps * t) *
+                                                                                   std::tan(r.terrain.incline_rad),
+                                                       0));
+      model.body().setUToFitLinearVelocity(s, SimTK::Vec3(r.walk.speed_mps, 0, 0));
+      model.system().realize(s, SimTK::Stage::Velocity);
+      j += leg.force(s)[0] * sf * T / n;
+    }
+    return std::make_pair(j, biomech::bodyWeight(r) * T * std::sin(r.terrain.incline_rad));
+  };
+  const auto [off, w_t_sin] = impulse(false);
+  const auto [on, unused] = impulse(true);
+  std::printf("  added impulse %.2f N s, W T sin(gamma) / 2 = %.2f N s\n", on - off, 0.5 * w_t_sin);
+  EXPECT_NEAR(on - off, 0.5 * w_t_sin, 0.1 * 0.5 * w_t_sin);
+}
