@@ -99,10 +99,8 @@ void SoundLegElement::placeFoot(State& s, long k) const {
   const double ph = (s.getTime() - heelStrikeTime(k)) / rig_.cycle_s;
   const double x = originOf(body_, s)[0] + rig_.speed_mps * rig_.cycle_s * (rig_.stance_fraction / 2 - ph) +
                    rig_.p.sound_leg_capture_s * (velocityOf(body_, s)[0] - rig_.speed_mps);
-  constexpr double kHalfBaseM = 0.01;  // the slope under the foot, over 2 cm
-  const double slope = (terrain_.height(x + kHalfBaseM) - terrain_.height(x - kHalfBaseM)) / (2 * kHalfBaseM);
   Value<Vec4>::updDowncast(forces_.updDiscreteVariable(s, anchor_dv_)) =
-      Vec4(x, terrain_.height(x), static_cast<double>(k), slope);
+      Vec4(x, terrain_.height(x), static_cast<double>(k), terrain_.slopeUnder(x));
 }
 
 Vec3 SoundLegElement::force(const State& s) const {
@@ -115,12 +113,13 @@ Vec3 SoundLegElement::force(const State& s) const {
   const double slope = Value<Vec4>::downcast(forces_.getDiscreteVariable(s, anchor_dv_)).get()[kSlope];
   const double incline_ap = rig_.p.sound_leg_slope_impulse ? 0.5 * std::sin(std::atan(slope)) / sf : 0.0;
   const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw + incline_ap, g.vertical_bw, 0);
-  // The leg's nominal length: from the foot to the nominal hip.
+  // The leg's nominal length: from the foot to the nominal hip, whose height is
+  // the path's over the terrain under the body (issue 21: not under the clock's v t).
   const Vec2 a = footAnchor(s);
-  const PathPoint nom = path_.at(t);
+  const Vec3 p = originOf(body_, s), pv = velocityOf(body_, s);
+  const PathPoint nom = path_.over(p[0], pv[0], t);
   const double v = rig_.speed_mps, dx0 = v * rig_.cycle_s * (ph - sf / 2), dy0 = nom.y - a[1];
   const double l0 = std::sqrt(dx0 * dx0 + dy0 * dy0), l0_d = (dx0 * v + dy0 * nom.y_d) / l0;
-  const Vec3 p = originOf(body_, s), pv = velocityOf(body_, s);
   const Vec3 r(p[0] - a[0], p[1] - a[1], 0);
   const double l = r.norm(), l_d = dot(r, pv) / l;
   const double fade = ramp(ph / kFadeFraction) * ramp((sf - ph) / kFadeFraction);

@@ -25,6 +25,7 @@ struct RigSetup {
   double cycle_s, speed_mps, stance_fraction;  // of the sound leg (measured reaction)
   double body_weight_n;                        // the whole person, prosthetic leg included
   double toe_off_fraction = 0.6;               // the reference gait's toe-off (gait.toe_off_pct / 100)
+  double gravity_m_s2 = 9.81;                  // the scenario's (the person's mass is body_weight_n / g)
 };
 
 // What a leg can do to the body through its foot: push along the leg, never

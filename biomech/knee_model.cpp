@@ -237,7 +237,7 @@ void KneeModel::setUpWalking() {
 void KneeModel::setUpRig() {
   const Scenario& sc = scenario_;
   rig_ = RigSetup{sc.rig, sc.gait.cycle_s, sc.walk.speed_mps, measuredStanceFraction(sc.walk.speed_mps),
-                  bodyWeight(sc), sc.gait.toe_off_pct / 100.0};
+                  bodyWeight(sc), sc.gait.toe_off_pct / 100.0, sc.gravity_m_s2};
   const bool state_person = sc.walk.person == "state";
   if (state_person) rig_.p.regulator = "height";  // speed from placement and push-off (person.h)
   auto* socket = new SocketElement(body_, carrier_, sc.rig);

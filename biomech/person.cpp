@@ -172,7 +172,7 @@ double PersonElement::hipFeedForward(const State& s) const {
   const double u = (tau(s) / rig_.cycle_s - d[kStrideP]) / (p_.stance_extension_end_pct / 100.0);
   if (u <= 0 || u >= 1) return 0.0;
   // Extension (the thigh turning back, -): a half-sine bump.
-  return -p_.stance_extension_nm_per_kg * rig_.body_weight_n / 9.81 * std::sin(M_PI * u);
+  return -p_.stance_extension_nm_per_kg * rig_.body_weight_n / rig_.gravity_m_s2 * std::sin(M_PI * u);
 }
 
 void PersonElement::calcForce(const State& s, Vector_<SpatialVec>& body_forces, Vector_<Vec3>&, Vector&) const {
@@ -184,12 +184,11 @@ void PersonElement::placeSoundFoot(State& s) const {
   const Vec3 p = body_.getBodyOriginLocation(s), v = body_.getBodyOriginVelocity(s);
   const double x = p[0] + 0.5 * rig_.speed_mps * rig_.cycle_s * rig_.stance_fraction +
                    rig_.p.sound_leg_capture_s * (v[0] - rig_.speed_mps);
-  constexpr double kHalfBaseM = 0.01;
   const double y = terrain_.height(x);
   Vector& d = updDv(s);
   d[kFootX] = x;
   d[kFootY] = y;
-  d[kSlope] = (terrain_.height(x + kHalfBaseM) - terrain_.height(x - kHalfBaseM)) / (2 * kHalfBaseM);
+  d[kSlope] = terrain_.slopeUnder(x);
   d[kStrikeAngleS] = std::atan2(p[0] - x, p[1] - y);
 }
 

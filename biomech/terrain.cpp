@@ -38,6 +38,11 @@ TerrainProfile::TerrainProfile(const TerrainParams& p) {
   }
 }
 
+double TerrainProfile::slopeUnder(double x) const {
+  constexpr double kHalfBaseM = 0.01;
+  return (height(x + kHalfBaseM) - height(x - kHalfBaseM)) / (2 * kHalfBaseM);
+}
+
 double TerrainProfile::height(double x) const {
   // The highest point of the profile above x (a vertical wall belongs to the step above it).
   double h = -std::numeric_limits<double>::infinity();

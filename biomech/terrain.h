@@ -36,6 +36,9 @@ class TerrainProfile {
   };
   Nearest nearest(const SimTK::Vec2& c) const;
   double meanSlope() const { return slope_; }
+  // The slope dy/dx under a foot at x: the height's central difference over 2 cm
+  // (a foot's contact patch), so a step's edge reads as a steep ramp, not a jump.
+  double slopeUnder(double x) const;
   static double stairSign(const TerrainParams& p) { return p.stair_direction == "down" ? -1.0 : 1.0; }
   const std::vector<SimTK::Vec2>& vertices() const { return v_; }
 

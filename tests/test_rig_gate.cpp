@@ -9,16 +9,14 @@
 #include "biomech/knee_model.h"
 #include "biomech/run.h"
 #include "controllers/tracking_laws.h"
+#include "walk_scenarios.h"
 
 using namespace mrknee;
 
 namespace {
 
 biomech::Scenario idealKneeWalk(double speed_mps) {
-  biomech::Scenario s;
-  s.mode = "walk";
-  s.gait.source = "library";
-  s.gait.speed_mps = speed_mps;
+  biomech::Scenario s = mrknee::testing::libraryWalk(speed_mps);
   s.controller.type = "impedance-ct";
   s.controller.actuator = "ideal-torque";
   return s;

@@ -7,23 +7,13 @@
 
 #include "biomech/grf_data.h"
 #include "biomech/knee_model.h"
+#include "walk_scenarios.h"
 
 #include <Simbody.h>
 
 using namespace mrknee;
 
-namespace {
-
-biomech::Scenario libraryWalk(double speed_mps) {
-  biomech::Scenario s;
-  s.mode = "walk";
-  s.gait.source = "library";
-  s.gait.speed_mps = speed_mps;
-  s.gait.extrapolate = true;  // 0.80 and 1.80 m/s lie just outside the data (0.862 to 1.792)
-  return s;
-}
-
-}  // namespace
+using mrknee::testing::libraryWalk;
 
 // The foot goes where a body walking on at the nominal speed will be over it at
 // mid-stance: (1/2) v T sf ahead of the hip at the heel strike. With the phase
