@@ -32,17 +32,22 @@ double cycleSeconds(const biomech::Scenario& s) { return s.gait.cycle_s > 0 ? s.
 double gapSeconds(const biomech::Scenario& s) { return 2.5 / s.controller.rate_hz; }
 
 // The evaluated cycles (biomech/metrics.cpp: the last sim.eval_cycles of
-// sim.cycles), each from its 0 % to its 100 %, the gait percent from the time.
+// sim.cycles), each from its 0 % to its 100 %, the gait percent from the time,
+// or from the person's own gait clock when it keeps one (walk.person state:
+// folded by t, its strides of another length smeared across the figure).
 std::vector<Cycle> evaluatedCycles(const biomech::Scenario& s, const biomech::RunResult& r) {
   const double T = cycleSeconds(s), gap = gapSeconds(s), eps = 1e-9;
+  const bool own_clock = r.walk_rows.size() == r.rows.size() && !r.walk_rows.empty() && !std::isnan(r.walk_rows[0].tau_s);
   std::vector<Cycle> out;
   for (int k = s.sim.cycles - s.sim.eval_cycles; k < s.sim.cycles; ++k) {
     Cycle c;
     double last = NAN;
-    for (const auto& x : r.rows) {
-      if (x.time_s < k * T - eps || x.time_s > (k + 1) * T + eps) continue;
+    for (size_t i = 0; i < r.rows.size(); ++i) {
+      const auto& x = r.rows[i];
+      const double clock = own_clock ? r.walk_rows[i].tau_s : x.time_s;
+      if (clock < k * T - eps || clock > (k + 1) * T + eps) continue;
       if (!std::isnan(last) && x.time_s - last > gap) c.push_back({NAN, 0, 0, 0});
-      c.push_back({(x.time_s - k * T) / T * 100.0, x.knee_deg, x.knee_ref_deg, x.error_deg});
+      c.push_back({(clock - k * T) / T * 100.0, x.knee_deg, x.knee_ref_deg, x.error_deg});
       last = x.time_s;
     }
     if (c.size() >= 2) out.push_back(std::move(c));
