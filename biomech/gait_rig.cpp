@@ -107,12 +107,11 @@ Vec3 SoundLegElement::force(const State& s) const {
   const double t = s.getTime(), ph = phase(s), sf = rig_.stance_fraction;
   if (ph >= sf) return Vec3(0);
   const GrfSample g = measuredGrf(rig_.speed_mps, ph);
-  // On a slope the legs' net fore-aft impulse over a stride is W T sin(gamma) (the
-  // weight's component along the slope, against gravity): the sound leg gives its
-  // half over its stance, at the slope under its foot (walk.sound_leg_slope_impulse).
+  // The measured level reaction in the world's axes, on a slope too: a steady walk
+  // needs no net horizontal impulse on any slope, only W T vertically (the
+  // W T sin(gamma) of the ramp literature is along the slope; docs/GAIT_RIG.md).
+  const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw, g.vertical_bw, 0);
   const double slope = Value<Vec4>::downcast(forces_.getDiscreteVariable(s, anchor_dv_)).get()[kSlope];
-  const double incline_ap = rig_.p.sound_leg_slope_impulse ? 0.5 * std::sin(std::atan(slope)) / sf : 0.0;
-  const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw + incline_ap, g.vertical_bw, 0);
   // The leg's nominal length: from the foot to the nominal hip, whose height is
   // the path's over the terrain under the body (issue 21: not under the clock's v t).
   const Vec2 a = footAnchor(s);

@@ -246,10 +246,10 @@ void KneeModel::setUpRig() {
   std::function<double(const State&)> sound_power;
   if (state_person) {
     auto* person = new PersonElement(forces_, body_, thigh_, shank_, rig_, *path_, *terrain_, *foot_, *walk_thigh_,
-                                     sc.contact.friction, sc.shank.length_m, PersonParams{});
+                                     sc.contact.friction, sc.shank.length_m, sc.rig.person);
     Force::Custom(forces_, person);
     person_ = person;
-    auto* sampler = new PersonSampler(*person, PersonParams{}.sample_s);
+    auto* sampler = new PersonSampler(*person, sc.rig.person.sample_s);
     system_.addEventHandler(sampler);
     person_sampler_ = sampler;
     sound_power = [person](const State& s) { return person->soundPower(s); };

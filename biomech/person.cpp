@@ -28,6 +28,8 @@ enum Field : int {
   kWaitStart,     // when the current wait began (s), or -1
   kTimedOut,      // the last catch gave up waiting for the knee
   kStrikeTauS,    // the person's clock at the sound heel strike
+  kLastStrikeXS, kLastStrikeTS,  // the hip's x and t at the previous sound heel strike
+  kPushI, kPush,  // the speed regulator's integral and its push (BW)
   kFieldCount
 };
 
@@ -135,11 +137,16 @@ Vec3 PersonElement::soundForce(const State& s) const {
   // stance did (first peak 1.65 BW at 1.16 m/s; at tau 1.21).
   const double sigma = (tau(s) - d[kStrikeTauS]) / (rig_.stance_fraction * rig_.cycle_s);
   const GrfSample g = measuredGrf(rig_.speed_mps, std::clamp(sigma, 0.0, 1.0) * rig_.stance_fraction);
-  // Its half of a slope's net fore-aft impulse, W T sin(gamma) a stride (as the
-  // clock's sound leg, walk.sound_leg_slope_impulse), over its nominal stance.
-  const double incline_ap =
-      rig_.p.sound_leg_slope_impulse ? 0.5 * std::sin(std::atan(d[kSlope])) / rig_.stance_fraction : 0.0;
-  const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw + incline_ap, g.vertical_bw, 0);
+  // The speed regulator's push: a half-sine over the second half of the stance
+  // to push and over the first to brake. A leg can push the body forward only from
+  // behind it and hold it back only from ahead of it (pushOnly).
+  // No slope term: in the world's axes a steady walk on any slope needs no net
+  // horizontal impulse, only W T vertically. The W T sin(gamma) of the ramp
+  // literature is along the slope, a force plate's fore-aft axis on the ramp
+  // (docs/GAIT_RIG.md).
+  const double u = d[kPush] >= 0 ? (sigma - 0.5) / 0.5 : sigma / 0.5;
+  const double push = u > 0 && u < 1 ? d[kPush] * std::sin(M_PI * u) : 0.0;
+  const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw + push, g.vertical_bw, 0);
   // A spring on the hip's height alone: its rest length is the leg that would
   // put the hip at the path's height over the terrain under it, at the body's
   // actual distance from the foot.
@@ -161,8 +168,18 @@ gaits::FourierSeries::Eval PersonElement::thighTarget(const State& s) const {
   // cadence): at the entrained rate, a leg that slows would slow its target too and
   // lose the drive that keeps it going (the body stalled in its second stance).
   const Vector& d = dv(s);
-  const double rate = (d[kStanceP] != 0 && d[kReleased] == 0) ? 1.0 : tauRate(s);
+  const bool stance = d[kStanceP] != 0 && d[kReleased] == 0;
+  const double rate = stance ? 1.0 : tauRate(s);
   const gaits::FourierSeries::Eval e = pattern_.at(tau(s));
+  if (stance) {
+    // A softer hip in stance: the drive's PD at stance_hip_gain of its swing value
+    // (a target drawn that far from the thigh's state toward the pattern). At full
+    // gain the stance hip imposed the pattern's progression on the body and fought
+    // the sound leg's push (thigh -27 J, sound leg +35 J a stride at 1.2 m/s).
+    const double a = p_.stance_hip_gain;
+    const double q = thigh_.getOneQ(s, MobilizerQIndex(0)), u = thigh_.getOneU(s, MobilizerUIndex(0));
+    return {q + a * (e.value - q), u + a * (e.d1 * rate - u), e.d2 * rate * rate};
+  }
   return {e.value, e.d1 * rate, e.d2 * rate * rate};
 }
 
@@ -242,6 +259,14 @@ void PersonElement::update(State& s) const {
     d[kStrikeTimeS] = t;
     d[kStrikeTauS] = tau(s);
     d[kStrikesS] += 1;
+    const double x = body_.getBodyOriginLocation(s)[0];
+    if (d[kStrikesS] > 1 && t > d[kLastStrikeTS]) {
+      const double e = rig_.speed_mps - (x - d[kLastStrikeXS]) / (t - d[kLastStrikeTS]);
+      d[kPushI] = std::clamp(d[kPushI] + p_.push_ki_bw_per_mps * e, -p_.push_max_bw, p_.push_max_bw);
+      d[kPush] = std::clamp(d[kPushI] + p_.push_kp_bw_per_mps * e, -p_.push_max_bw, p_.push_max_bw);
+    }
+    d[kLastStrikeXS] = x;
+    d[kLastStrikeTS] = t;
     placeSoundFoot(s);
   }
   Vector& e = updDv(s);

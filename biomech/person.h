@@ -24,35 +24,10 @@
 #include <Simbody.h>
 
 #include "biomech/gait_rig.h"
+#include "biomech/person_params.h"
 #include "biomech/prosthetic_thigh.h"
 
 namespace mrknee::biomech {
-
-struct PersonParams {
-  double sample_s = 1e-3;  // the person's event detection: 1 kHz, far finer than a reflex loop (~30 ms)
-  // Entrainment of tau to the mechanical phase: tau' = 1 + gain * (phi_mech - phi(tau)),
-  // clamped; gain 3 gives a phase time constant of T / 3 (0.37 s at 1.1 s strides).
-  double entrainment_gain = 3.0, rate_min = 0.5, rate_max = 1.5;
-  // Waits (GAIT_RIG.md's sketch): the release until the sound leg carries 0.6 W
-  // and the prosthesis 0.25 W or less, or the prosthesis 0.1 W or less; the
-  // catch until the knee is below 20 deg and not flexing. Each at most 0.15 T.
-  // Where the clock waits, in its gait percent: the release at 52 % (the healthy
-  // thigh turns forward at about 50 %; at 48 % the walk at 1.16 m/s was 0.89 m/s,
-  // at 52 % 0.95), the catch at 90 %, where the reference knee is below 20 deg.
-  double release_wait_pct = 52, catch_wait_pct = 90;
-  double wait_max_fraction = 0.15, wait_rate = 0.05;
-  double catch_knee_rad = 20.0 * M_PI / 180;
-  // Events (GAIT_RIG.md's sketch): sound toe-off when F_p >= 0.5 W, at least
-  // 50 ms after the prosthetic heel strike, faded out over 50 ms; sound heel
-  // strike guarded by 0.3 T after the prosthetic heel strike.
-  double sound_toe_off_bw = 0.5, sound_toe_off_delay_s = 0.05, fade_s = 0.05;
-  double sound_strike_guard_fraction = 0.3;
-  double prosthetic_strike_bw = 0.1;
-  // Early-stance hip extension feed-forward for propulsion, N m/kg over the
-  // first 20 % (Seroussi et al. 1996: amputees' increased early-stance hip
-  // extensor work; GAIT_RIG.md: 0.3 to 0.5 N m/kg).
-  double stance_extension_nm_per_kg = 0.4, stance_extension_end_pct = 20;
-};
 
 class PersonElement : public SimTK::Force::Custom::Implementation {
  public:

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "biomech/person_params.h"
+
 namespace mrknee::biomech {
 
 struct RigParams {
@@ -31,8 +33,8 @@ struct RigParams {
   // speed; sqrt(0.95 m / 9.81 m/s^2) = 0.31 s for a 0.95 m leg. Off (0) with the
   // clock-driven thigh: at 0.31 s the default walk's first peak rose 1.29 -> 1.46 BW.
   double sound_leg_capture_s = 0.0;
-  // The sound leg's half of a slope's net fore-aft impulse, W T sin(gamma) a stride.
-  bool sound_leg_slope_impulse = false;
+  // The state-driven person (walk.person: state; keys walk.state.*).
+  PersonParams person;
 };
 
 }  // namespace mrknee::biomech

@@ -93,6 +93,8 @@ struct StrideMetrics {
   double rms_error_deg = 0, max_pos_error_deg = 0, max_neg_error_deg = 0;
   double swing_rms_error_deg = 0, swing_max_pos_error_deg = 0, swing_max_neg_error_deg = 0;
   double stance_peak_flexion_deg = 0, stance_peak_flexion_pct = 0;
+  double stride_time_s = 0;              // the stride's duration (s)
+  double speed_mps = 0;                  // the hip's forward travel over the stride by its duration: realised speed
   double stance_pct = 0;                 // contact duration, % of the stride
   double heel_strike_pct = 0;            // contact onset, % of the stride (may be late: > 100 wraps to the next)
   double grf_first_peak_bw = 0, grf_first_peak_pct = 0;

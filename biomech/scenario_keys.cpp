@@ -266,14 +266,22 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.rig.sound_leg_damping_ns_per_m; }));
   k.push_back(real("walk.sound_leg_offset_pct", "gait percent of the sound leg's heel strike", 30, 70, 1,
                    [](Scenario& s) -> double& { return s.rig.sound_leg_offset_pct; }));
-  k.push_back(text("walk.person", "who walks: clock (the gait played against time) or state (experimental: timing from the body's state; does not yet walk at speed, README Walking)",
+  k.push_back(text("walk.person", "who walks: clock (the gait played against time) or state (experimental: timing from the body's state; README Walking)",
                    {"clock", "state"}, [](Scenario& s) -> std::string& { return s.walk.person; }));
   k.push_back(text("walk.regulator", "what the hip regulator holds: height over the terrain under the hip, or the clock's path",
                    {"height", "path"}, [](Scenario& s) -> std::string& { return s.rig.regulator; }));
-  k.push_back(boolean("walk.sound_leg_slope_impulse", "sound leg: add its half of a slope's fore-aft impulse, W T sin(gamma)",
-                      [](Scenario& s) -> bool& { return s.rig.sound_leg_slope_impulse; }));
   k.push_back(real("walk.sound_leg_capture_s", "sound foot placement: capture-point gain on the body's speed error (s)", 0, 2, 1,
                    [](Scenario& s) -> double& { return s.rig.sound_leg_capture_s; }));
+  auto person = [&k](const std::string& name, const std::string& doc, double lo, double hi, double PersonParams::*f) {
+    k.push_back(real("walk.state." + name, doc, lo, hi, 1, [f](Scenario& s) -> double& { return s.rig.person.*f; }));
+  };
+  person("push_kp_bw_per_mps", "state person: speed regulator's push per m/s of speed error (body weights)", 0, 10,
+         &PersonParams::push_kp_bw_per_mps);
+  person("push_ki_bw_per_mps", "state person: speed regulator's integral gain, per stride (body weights per m/s)", 0, 10,
+         &PersonParams::push_ki_bw_per_mps);
+  person("push_max_bw", "state person: largest push of the speed regulator (body weights)", 0, 2, &PersonParams::push_max_bw);
+  person("stance_hip_gain", "state person: hip drive's gain in stance, as a fraction of its swing gain", 0, 1,
+         &PersonParams::stance_hip_gain);
   k.push_back(real("walk.regulator_time_s", "time constant of the regulator toward the nominal hip path (s)", 0.05, 1e3, 1,
                    [](Scenario& s) -> double& { return s.rig.regulator_time_s; }));
   k.push_back(vec2("foot.heel_mm", "heel sphere centre from the ankle, shank frame (mm)",
@@ -459,6 +467,10 @@ std::vector<KeyDef> makeKeys() {
       &controllers::ImpedanceCtGains::stance_damping_nms_per_rad);
   ict("load_on_bw", "impedance-ct: pylon load that starts stance (body weights)", 5, &controllers::ImpedanceCtGains::load_on_bw);
   ict("load_off_bw", "impedance-ct: pylon load that ends stance (body weights)", 5, &controllers::ImpedanceCtGains::load_off_bw);
+  k.push_back(real("controller.impedance_ct.stance_relax_deg_s",
+                   "impedance-ct: rate at which the stance spring's rest angle returns from the landing angle to "
+                   "full extension (deg/s)",
+                   0, 1e5, kDeg, [](Scenario& s) -> double& { return s.controller.impedance_ct.stance_relax_rad_s; }));
   auto fsm = [&k](const std::string& name, const std::string& doc, double lo, double hi, double scale,
                   double controllers::FsmParams::*f) {
     k.push_back(real("controller.fsm." + name, doc, lo, hi, scale, [f](Scenario& s) -> double& { return s.controller.fsm.*f; }));

@@ -47,6 +47,8 @@ const std::vector<StrideField>& strideFields() {
       {"swing_max_neg_error_deg", &StrideMetrics::swing_max_neg_error_deg},
       {"stance_peak_flexion_deg", &StrideMetrics::stance_peak_flexion_deg},
       {"stance_peak_flexion_pct", &StrideMetrics::stance_peak_flexion_pct},
+      {"stride_time_s", &StrideMetrics::stride_time_s},
+      {"speed_mps", &StrideMetrics::speed_mps},
       {"stance_pct", &StrideMetrics::stance_pct},
       {"heel_strike_pct", &StrideMetrics::heel_strike_pct},
       {"grf_first_peak_bw", &StrideMetrics::grf_first_peak_bw},
@@ -95,6 +97,8 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
     m.start_s = t0;
     m.end_s = t1;
     const size_t i0 = firstRowAtOrAfter(rows, t0), i1 = std::min(rows.size() - 1, firstRowAtOrAfter(rows, t1));
+    m.stride_time_s = rows[i1].time_s - rows[i0].time_s;
+    if (m.stride_time_s > 0) m.speed_mps = (w[i1].hip_x_m - w[i0].hip_x_m) / m.stride_time_s;
     // Tracking, over the stride and over its swing (reference clock, as the bench).
     double se = 0, ss = 0;
     int n = 0, ns = 0;

@@ -128,6 +128,10 @@ void walkJson(nlohmann::ordered_json& j, const biomech::WalkSummary& g) {
   j["stance_peak_flexion_deg"] = stride(m.stance_peak_flexion_deg);
   j["stance_peak_flexion_pct"] = stride(m.stance_peak_flexion_pct);
   j["stance_pct"] = stride(m.stance_pct);
+  // The realised speed (the hip's travel over the evaluated strides' time) and how
+  // much the strides' durations vary (the rig gate's bounds: +-5 % and 2 %).
+  j["speed_mps"] = stride(m.speed_mps);
+  j["stride_time_sd_pct"] = stride(m.stride_time_s > 0 ? 100 * g.sd.stride_time_s / m.stride_time_s : 0.0);
   j["hyperextension_deg"] = stride(max_hyper);
   j["damper_work_per_stride_J"] = stride(m.work_j[static_cast<int>(biomech::WorkChannel::Damper)]);
   j["thigh_drive_work_per_stride_J"] = stride(m.work_j[static_cast<int>(biomech::WorkChannel::ThighDrive)]);

@@ -65,6 +65,7 @@ struct LawMemory {
   int fsm_state = 0;            // FSM: the current state
   double last_gait_percent = 0.0;
   double fsm_peak_flexion_rad = 0.0;  // stance-aware FSM: the largest flexion in the current state
+  double stance_equilibrium_rad = 0.0;  // impedance-ct: the stance spring's rest angle
 };
 
 struct ControlOutput {

@@ -58,12 +58,22 @@ double PdCtLaw::torque(const Measurement& m, LawMemory&, ControlOutput&) const {
 double ImpedanceCtLaw::torque(const Measurement& m, LawMemory& mem, ControlOutput&) const {
   // Stance from the pylon load, with hysteresis (fsm_state 1 = stance).
   const double load_bw = m.body_weight_n > 0 ? m.pylon_axial_n / m.body_weight_n : 0.0;
-  if (mem.fsm_state == 0 && m.has_load && load_bw > g_.load_on_bw) mem.fsm_state = 1;
-  else if (mem.fsm_state == 1 && load_bw < g_.load_off_bw) mem.fsm_state = 0;
+  if (mem.fsm_state == 0 && m.has_load && load_bw > g_.load_on_bw) {
+    mem.fsm_state = 1;
+    mem.stance_equilibrium_rad = std::max(0.0, m.knee_rad);  // where the knee landed
+  } else if (mem.fsm_state == 1 && load_bw < g_.load_off_bw) {
+    mem.fsm_state = 0;
+  }
   if (mem.fsm_state == 1 && m.gait_percent < g_.release_pct) {
+    // The spring's rest angle starts where the knee landed and relaxes toward full
+    // extension at stance_relax_rad_s. Held at 0 from the landing, a knee that
+    // landed at 11 deg got 190 N m of extension at once: at 1.8 m/s the body
+    // bounced off the prosthesis (2.1 BW, a trip in every stride; docs/GAIT_RIG.md).
+    mem.stance_equilibrium_rad = std::max(0.0, mem.stance_equilibrium_rad - g_.stance_relax_rad_s * m.dt_s);
     // Flexion (knee > 0) turns the shank back (theta2 below theta1): the torque
     // that resists it turns the shank forward, +theta2.
-    return g_.stance_stiffness_nm_per_rad * m.knee_rad + g_.stance_damping_nms_per_rad * m.knee_d;
+    return g_.stance_stiffness_nm_per_rad * (m.knee_rad - mem.stance_equilibrium_rad) +
+           g_.stance_damping_nms_per_rad * m.knee_d;
   }
   const auto [e, e_d] = shankErrors(m);
   return inverseDynamics(nominal_, m, m.shank_ref_dd + g_.kp_per_s2 * e + g_.kd_per_s * e_d);

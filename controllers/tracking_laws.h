@@ -79,6 +79,11 @@ struct ImpedanceCtGains {
   // Gait percent (the clock's) from which a loaded knee is let flex for swing, as
   // the rig's thigh releases it (walk.thigh_release_start_pct); 100: never.
   double release_pct = 100;
+  // How fast the stance spring's rest angle returns from the landing angle to full
+  // extension (rad/s): 50 deg/s takes a knee landed at the catch's 20 deg bound
+  // straight in 0.4 s, an 11 deg landing in 0.22 s (about the loading response of
+  // a 1.1 s stride).
+  double stance_relax_rad_s = 50.0 * M_PI / 180;
 };
 class ImpedanceCtLaw : public GainedTorqueLaw<ImpedanceCtGains> {
  public:

@@ -29,7 +29,8 @@ const std::vector<std::string>& sweepMetricColumns() {
       // mode walk (stride means; falls, trips and buckling summed over the strides)
       "strides_evaluated", "body_weight_N", "falls", "strides_completed", "fall_time_s", "buckling_events", "trips", "foot_slip_mm",
       "grf_vertical_peak_bw", "grf_vertical_peak_pct", "grf_vertical_max_bw", "heel_strike_impact_bw",
-      "stance_peak_flexion_deg", "stance_peak_flexion_pct", "stance_pct", "hyperextension_deg",
+      "stance_peak_flexion_deg", "stance_peak_flexion_pct", "stance_pct", "speed_mps", "stride_time_sd_pct",
+      "hyperextension_deg",
       "damper_work_per_stride_J", "thigh_drive_work_per_stride_J", "compensation_work_j", "stride_rms_error_sd_deg",
       "stride_swing_rms_error_sd_deg",
       // `bound: true` sweeps (bound/bound.h): the condition's own cost under the

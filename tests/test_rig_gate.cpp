@@ -24,11 +24,14 @@ biomech::Scenario idealKneeWalk(double speed_mps) {
 
 }  // namespace
 
-// Stance: tau = K knee + D knee' (flexion resisted); from the release on, and in
-// swing, the computed-torque PD, whose value is PdCtLaw's with the same gains.
+// Stance: tau = K (knee - rest) + D knee' (flexion resisted), the rest angle
+// starting where the knee landed and relaxing to full extension at the law's
+// rate; from the release on, and in swing, the computed-torque PD, whose value
+// is PdCtLaw's with the same gains.
 TEST(ImpedanceCt, StiffInLoadedStanceComputedTorqueFromTheReleaseAndInSwing) {
   const controllers::NominalModel nominal;
-  const controllers::ImpedanceCtGains g{400, 40, 1000, 25, 0.10, 0.05, 50};
+  const double relax = 0.5;  // rad/s: the 0.1 rad landing is straightened in 0.2 s
+  const controllers::ImpedanceCtGains g{400, 40, 1000, 25, 0.10, 0.05, 50, relax};
   const controllers::ImpedanceCtLaw law(g, nominal);
   const controllers::PdCtLaw ct(controllers::PdCtGains{400, 40}, nominal);
   controllers::Measurement m;
@@ -38,8 +41,12 @@ TEST(ImpedanceCt, StiffInLoadedStanceComputedTorqueFromTheReleaseAndInSwing) {
   m.gait_percent = 20;
   m.knee_rad = 0.1, m.knee_d = 0.5;
   m.thigh_rad = 0.2, m.shank_ref_rad = 0.15, m.shank_ref_d = 0.3, m.shank_ref_dd = -1;
+  m.dt_s = 0.01;
   controllers::LawMemory mem;
-  EXPECT_DOUBLE_EQ(law.torque(m, mem), 1000 * 0.1 + 25 * 0.5);
+  // Landed at 0.1 rad: after one sample the rest angle is 0.1 - 0.5 * 0.01.
+  EXPECT_NEAR(law.torque(m, mem), 1000 * (relax * 0.01) + 25 * 0.5, 1e-9);
+  for (int i = 0; i < 25; ++i) law.torque(m, mem);  // 0.26 s: past the 0.2 s to full extension
+  EXPECT_NEAR(law.torque(m, mem), 1000 * 0.1 + 25 * 0.5, 1e-9);
   controllers::LawMemory ct_mem;
   const double ct_torque = ct.torque(m, ct_mem);
   m.gait_percent = 55;  // past the rig's thigh release: the loaded knee may flex
@@ -51,8 +58,9 @@ TEST(ImpedanceCt, StiffInLoadedStanceComputedTorqueFromTheReleaseAndInSwing) {
   // Between the thresholds the state holds (hysteresis): still swing at 0.08 BW.
   m.pylon_axial_n = 0.08 * 760;
   EXPECT_DOUBLE_EQ(law.torque(m, mem), ct_torque);
+  // Loaded again: a new landing at 0.1 rad, with its own rest angle.
   m.pylon_axial_n = 0.12 * 760;
-  EXPECT_DOUBLE_EQ(law.torque(m, mem), 1000 * 0.1 + 25 * 0.5);
+  EXPECT_NEAR(law.torque(m, mem), 1000 * (relax * 0.01) + 25 * 0.5, 1e-9);
 }
 
 // The ideal actuator adds energy where the damper cannot; its work is a channel
@@ -121,7 +129,9 @@ TEST(RigGate, ThePathIsReferencedToTheTerrainUnderTheHip) {
 // fall, trip or buckling, its strides repeat (stride-time SD at most 2 % of the
 // stride: the gate's bound), and the regulator, on height only, does at most 5 J
 // a stride (the gate's bound; the clock's fore-aft regulator did 26 to 39 J at
-// speed). Its realised speed is not asserted: 0.95 of 1.16 m/s (README).
+// speed). Its speed comes from its push-off, regulated stride to stride: the
+// evaluated strides realise the intended speed within the gate's +-5 % (without
+// the regulator, 0.91 of 1.16 m/s).
 TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
   biomech::Scenario s = idealKneeWalk(1.16);
   s.walk.person = "state";
@@ -131,6 +141,8 @@ TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
   EXPECT_EQ(r.gait->falls, 0);
   EXPECT_EQ(r.gait->mean.trips, 0);
   EXPECT_EQ(r.gait->mean.buckling_events, 0);
+  std::printf("  realised %.3f m/s of %.2f\n", r.gait->mean.speed_mps, s.gait.speed_mps);
+  EXPECT_NEAR(r.gait->mean.speed_mps, s.gait.speed_mps, 0.05 * s.gait.speed_mps);
   // Stride times from the prosthetic foot's contact onsets (20 N, as force plates).
   std::vector<double> onsets;
   for (size_t i = 1; i < r.walk_rows.size(); ++i)
