@@ -39,13 +39,38 @@ find_package(nlohmann_json REQUIRED)
 add_library(mrknee_warnings INTERFACE)
 target_compile_options(mrknee_warnings INTERFACE -Wall -Wextra)
 
-# STACK.md pitfall 1: Debian's Simbody was built without NDEBUG and its State
-# layout depends on it, so every translation unit that sees Simbody headers must
-# be compiled with NDEBUG undefined, whatever the build type.
+# STACK.md pitfall 1: Simbody's State layout depends on NDEBUG, so every
+# translation unit that sees Simbody headers must be compiled with NDEBUG as the
+# library was, whatever mrknee's own build type: a mismatch crashes in
+# realizeTopology(). Debian's libsimbody-dev was built without NDEBUG (CMake
+# build type None, its imported configuration NONE); the Release Simbody that
+# ./mrknee.sh builds from Debian's source (-DSimbody_DIR) with it (RELEASE).
+# CMake's Release, RelWithDebInfo and MinSizeRel add -DNDEBUG, Debug and None do
+# not, so the library's imported configuration says which it is.
+# MRKNEE_SIMBODY_NDEBUG=ON/OFF overrides that for a Simbody built otherwise.
+get_target_property(_simbody_configs SimTKcommon IMPORTED_CONFIGURATIONS)
+set(_simbody_ndebug OFF)
+if(_simbody_configs MATCHES "^(RELEASE|RELWITHDEBINFO|MINSIZEREL)(;.*)?$")
+  set(_simbody_ndebug ON)
+endif()
+set(MRKNEE_SIMBODY_NDEBUG AUTO CACHE STRING "Simbody was built with NDEBUG: AUTO (from its imported configuration), ON or OFF")
+if(NOT MRKNEE_SIMBODY_NDEBUG STREQUAL "AUTO")
+  set(_simbody_ndebug ${MRKNEE_SIMBODY_NDEBUG})
+endif()
 add_library(mrknee_simbody INTERFACE)
 target_link_libraries(mrknee_simbody INTERFACE SimTKsimbody SimTKmath SimTKcommon)
 target_include_directories(mrknee_simbody SYSTEM INTERFACE ${Simbody_INCLUDE_DIR})
-target_compile_options(mrknee_simbody INTERFACE -UNDEBUG)
+if(_simbody_ndebug)
+  target_compile_options(mrknee_simbody INTERFACE -DNDEBUG)
+  set(MRKNEE_SIMBODY_BUILD "NDEBUG")
+else()
+  target_compile_options(mrknee_simbody INTERFACE -UNDEBUG)
+  set(MRKNEE_SIMBODY_BUILD "checked (without NDEBUG)")
+endif()
+message(STATUS "Simbody ${Simbody_VERSION} from ${Simbody_DIR}: ${MRKNEE_SIMBODY_BUILD} (imported ${_simbody_configs})")
+# A Simbody outside the system's directories (the Release build in the cache) is
+# found at run time through the RPATH that CMake gives the build tree's programs
+# and the Python module; the tests run from there. Nothing is installed.
 
 # Simbody.h costs about 2 s a file; one precompiled header shared by every
 # Simbody-using target (they must all compile with the same flags).

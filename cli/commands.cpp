@@ -21,6 +21,7 @@
 #include "cli/geometry_command.h"
 #include "cli/sweep_command.h"
 #include "cli/version.h"
+#include "biomech/simbody_build.h"
 
 namespace mrknee::cli {
 
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
 
 int run(int argc, char** argv) {
   CLI::App app{"mrknee: a simulator of magnetorheological prosthetic knees"};
-  app.set_version_flag("--version", kVersion);
+  app.set_version_flag("--version", std::string(kVersion) + " (" + biomech::simbodyBuild() + ")");
   app.require_subcommand(1);
 
   SimulateOptions sim;

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "biomech/simbody_build.h"
 #include "cli/run_plots.h"
 #include "cli/scenario_yaml.h"
 #include "controllers/load_sensor.h"
@@ -282,6 +283,7 @@ std::string runJson(const biomech::RunResult& r, const std::string& start_time_u
   ::gethostname(host, sizeof host - 1);
   nlohmann::ordered_json j;
   j["mrknee_version"] = kVersion;
+  j["simbody"] = biomech::simbodyBuild();
   j["host"] = host;
   j["start_time_utc"] = start_time_utc;
   j["wall_time_s"] = r.wall_s;
