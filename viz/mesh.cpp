@@ -4,10 +4,10 @@
 #include <assimp/scene.h>
 #include <unistd.h>
 
-#include <assimp/Importer.hpp>
 #include <cstdlib>
 #include <filesystem>
 
+#include "viz/lazy_libs.h"  // assimp, opened on first use (its C API)
 #include "viz/viz.h"
 
 namespace mrknee::viz {
@@ -16,13 +16,21 @@ namespace fs = std::filesystem;
 
 TriangleMesh loadMesh(const std::string& path, const Eigen::Affine3d& transform) {
   if (!fs::is_regular_file(path)) throw BadInput(path + ": no such mesh file");
-  Assimp::Importer importer;
   // PreTransformVertices applies the node transforms of CAD assemblies; the
   // normals are smoothed below 60 deg (assimp's default crease angle is 175).
-  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices |
-                                                     aiProcess_GenSmoothNormals | aiProcess_SortByPType);
-  if (!scene || !scene->mRootNode) throw BadInput(path + ": cannot read the mesh: " + importer.GetErrorString());
+  aiPropertyStore* props = aiCreatePropertyStore();
+  aiSetImportPropertyFloat(props, AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
+  const aiScene* scene = aiImportFileExWithProperties(
+      path.c_str(), aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_GenSmoothNormals | aiProcess_SortByPType,
+      nullptr, props);
+  aiReleasePropertyStore(props);
+  struct Release {
+    const aiScene* s;
+    ~Release() {
+      if (s) aiReleaseImport(s);
+    }
+  } release{scene};
+  if (!scene || !scene->mRootNode) throw BadInput(path + ": cannot read the mesh: " + aiGetErrorString());
   TriangleMesh out;
   const Eigen::Matrix3d normal_map = transform.linear().inverse().transpose();
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

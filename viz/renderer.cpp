@@ -1,10 +1,8 @@
 // The OpenGL side: an OSMesa core-profile context (STACK.md: 4.5 core on
 // llvmpipe), every mesh in one vertex buffer, one small shader, a
 // multisampled framebuffer resolved by a small shader and read back.
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
-#include <GL/gl.h>
-#include <GL/glext.h>
+// OSMesa and its GL functions are opened on first use (viz/lazy_libs.h).
+#include "viz/lazy_libs.h"
 
 #include <algorithm>
 #include <cmath>
@@ -257,7 +255,7 @@ void Renderer::Impl::loadMeshes() {
 }
 
 void Renderer::Impl::createContext() {
-  // STACK.md pitfall 2: only libOSMesa is linked; a libGL before it would leave
+  // STACK.md pitfall 2: only libOSMesa is opened; a libGL before it would leave
   // glGetString returning NULL and nothing drawn.
   const int attributes[] = {OSMESA_FORMAT,          OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE,
                             OSMESA_CORE_PROFILE,    OSMESA_CONTEXT_MAJOR_VERSION,   3,  OSMESA_CONTEXT_MINOR_VERSION,
