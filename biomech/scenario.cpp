@@ -44,6 +44,11 @@ Scenario withModeDefaults(const Scenario& in) {
   if (s.sim.cycles == 0) s.sim.cycles = walk ? 12 : 3;
   if (s.sim.eval_cycles == 0) s.sim.eval_cycles = std::min(s.sim.cycles, walk ? 10 : 1);
   if (s.knee_stops.stiffness_nm_per_rad == 0) s.knee_stops.stiffness_nm_per_rad = walk ? 5000.0 : 500.0;
+  // The bench's fast path, where its accuracy contract holds (tests/test_fast_integrator.cpp); Bouc-Wen's
+  // stiff z needs 0.1 ms sub-steps there, no faster than RK-Merson, and walking's contact and stop 0.1 ms too.
+  if (s.sim.integrator == "default")
+    s.sim.integrator =
+        s.mode == "bench" && s.damper.model != actuators::DamperModel::BoucWen ? "fixed-rk2" : "rk-merson";
   return s;
 }
 

@@ -32,7 +32,12 @@ struct SimParams {
   int cycles = 0;
   int eval_cycles = 0;
   double accuracy = 1e-6;   // STACK.md: RK-Merson at 1e-6 met 1e-10 rad knee error
-  std::string integrator = "rk-merson";
+  // "default": the mode's. The bench: fixed-rk2, which meets the bench's
+  // statistical accuracy contract (tests/test_fast_integrator.cpp) at about 3x
+  // RK-Merson's speed (rk-merson with the Bouc-Wen damper, whose stiff z needs
+  // 0.1 ms sub-steps). Walking and swing: rk-merson, as no fast path meets the
+  // walking contract at the steps that would make it fast.
+  std::string integrator = "default";
   // The fixed-step schemes (fixed-*, biomech/fixed_step.h) split each controller
   // period into equal sub-steps of at most this.
   double fixed_step_s = 1e-3;

@@ -163,8 +163,9 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.sim.accuracy; }));
   k.push_back(text("sim.integrator",
                    "Simbody's error-controlled integrators, or a fixed-step scheme with steps on the controller's "
-                   "samples and the coil current in closed form (fixed-euler: semi-explicit Euler; fixed-rk2/3/4)",
-                   {"rk-merson", "rk3", "rk-feldberg", "verlet", "cpodes", "fixed-euler", "fixed-rk2", "fixed-rk3",
+                   "samples and the coil current in closed form (fixed-euler: semi-explicit Euler; fixed-rk2/3/4); "
+                   "default = the mode's (bench fixed-rk2, with damper.model bouc-wen rk-merson; walk and swing rk-merson)",
+                   {"default", "rk-merson", "rk3", "rk-feldberg", "verlet", "cpodes", "fixed-euler", "fixed-rk2", "fixed-rk3",
                     "fixed-rk4"},
                    [](Scenario& s) -> std::string& { return s.sim.integrator; }));
   k.push_back(real("sim.fixed_step_s", "largest sub-step of the fixed-step schemes (s; each controller period is "
