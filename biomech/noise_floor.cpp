@@ -50,6 +50,21 @@ MetricNoiseFloor metricNoiseFloor(const Scenario& base) {
       s.initial_knee_offset_rad = base.initial_knee_offset_rad + sign * off_deg * M_PI / 180;
       ens.push_back(run(s).metrics);
     }
+  return noiseFloorOf(ens);
+}
+
+MetricNoiseFloor metricNoiseFloorOfStarts(const Scenario& base) {
+  std::vector<Metrics> ens{run(base).metrics};
+  for (double off_deg : {1e-6, 1e-5, 1e-4, 1e-3})
+    for (double sign : {-1.0, 1.0}) {
+      Scenario s = base;
+      s.initial_knee_offset_rad = base.initial_knee_offset_rad + sign * off_deg * M_PI / 180;
+      ens.push_back(run(s).metrics);
+    }
+  return noiseFloorOf(ens);
+}
+
+MetricNoiseFloor noiseFloorOf(const std::vector<Metrics>& ens) {
   MetricNoiseFloor nf;
   nf.members = static_cast<int>(ens.size());
   for (const MetricField& m : metricFields()) {

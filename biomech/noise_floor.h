@@ -26,6 +26,12 @@ struct MetricNoiseFloor {
 // runs). A metric on which they all agree gets a floor of its resolution (a
 // thousandth of its unit; one sample of a percent or fraction).
 MetricNoiseFloor metricNoiseFloor(const Scenario& s);
+// A cheaper ensemble around the scenario's own integrator: started on the
+// reference knee and 1e-6, 1e-5, 1e-4 and 1e-3 deg off either side (9 runs).
+// What two builds of the same model (two Simbody libraries) must agree within.
+MetricNoiseFloor metricNoiseFloorOfStarts(const Scenario& s);
+// Mean and standard deviation of each metric over an ensemble.
+MetricNoiseFloor noiseFloorOf(const std::vector<Metrics>& ensemble);
 
 // The largest |metric - mean| / sd over the metrics, and its name.
 struct MetricZ {

@@ -1,4 +1,8 @@
 find_package(GTest REQUIRED)
+# A mrknee built against the other Simbody library (the Release build of Debian's
+# source, or Debian's packaged one): tests/test_simbody_libraries.cpp compares
+# their metrics, and is skipped without it.
+set(MRKNEE_COMPARE_PROGRAM "" CACHE FILEPATH "a mrknee built against the other Simbody library, to compare with")
 include(GoogleTest)
 
 # One lean test binary: every tests/test_*.cpp is a suite of it.
@@ -11,7 +15,8 @@ mrknee_use_pch(mrknee_tests)
 target_compile_definitions(mrknee_tests PRIVATE
   MRKNEE_GAIT_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data/gait"
   MRKNEE_BINARY="$<TARGET_FILE:mrknee>"
-  MRKNEE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  MRKNEE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  MRKNEE_OTHER_PROGRAM="${MRKNEE_COMPARE_PROGRAM}")
 add_dependencies(mrknee_tests mrknee)
 # The run plots (a gnuplot process per simulate or compare) are tested in
 # test_run_plots.cpp, which turns them back on; elsewhere they would add about a
