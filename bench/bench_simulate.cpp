@@ -8,13 +8,16 @@
 #include <cmath>
 #include <ctime>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "biomech/knee_model.h"
 #include "biomech/noise_floor.h"
 #include "biomech/run.h"
+#include "biomech/simbody_build.h"
 
 using namespace mrknee;
 
@@ -87,6 +90,10 @@ BENCHMARK_CAPTURE(Integrator, fixed_rk2, "fixed-rk2", 1e-6)->Unit(benchmark::kMi
 // run (knee_dev_deg) with the default 12-bit knee sensor and with an ideal one
 // (knee_dev_ideal_deg: without the ADC's steps the closed loop is continuous, so
 // this is the integration error alone; see tests/test_fast_integrator.cpp).
+// VsReferenceWalk does the same for the default walk. The table printed at the
+// end names the Simbody library (biomech/simbody_build.h); with MRKNEE_BENCH_ROWS
+// set, its rows are appended to that file as TSV, and bench/side_by_side.sh
+// puts the rows of two builds (two libraries) in one table.
 namespace {
 double maxKneeDeviation(const biomech::RunResult& a, const biomech::RunResult& b) {
   double d = 0;
@@ -94,20 +101,30 @@ double maxKneeDeviation(const biomech::RunResult& a, const biomech::RunResult& b
     d = std::max(d, std::abs(a.rows[i].knee_deg - b.rows[i].knee_deg));
   return a.rows.size() == b.rows.size() ? d : INFINITY;
 }
+biomech::Scenario referenceOf(biomech::Scenario s) {
+  s.sim.integrator = "rk-merson";
+  s.sim.accuracy = 1e-8;
+  return s;
+}
 const biomech::RunResult& reference(const biomech::Scenario& s) {
-  static std::map<int, biomech::RunResult> cache;  // by ADC bits
-  auto it = cache.find(s.sensor.adc_bits);
+  static std::map<std::pair<std::string, int>, biomech::RunResult> cache;  // by mode and ADC bits
+  const auto key = std::make_pair(s.mode, s.sensor.adc_bits);
+  auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  biomech::Scenario r = s;
-  r.sim.integrator = "rk-merson";
-  r.sim.accuracy = 1e-8;
-  return cache.emplace(s.sensor.adc_bits, biomech::run(r)).first->second;
+  return cache.emplace(key, biomech::run(referenceOf(s))).first->second;
 }
 // The metrics' distance from the reference's noise floor (biomech/noise_floor.h):
 // z of the worst metric; the accuracy contract of the 12-bit default is z <= 3.
-const biomech::MetricNoiseFloor& noiseFloor() {
-  static const biomech::MetricNoiseFloor floor = biomech::metricNoiseFloor(base());
-  return floor;
+// The bench's floor is the contract's (15 RK-Merson references); the walk's the
+// cheaper one of 9 starts of RK-Merson at 1e-8 (metricNoiseFloorOfStarts).
+const biomech::MetricNoiseFloor& noiseFloor(const biomech::Scenario& s) {
+  static std::map<std::string, biomech::MetricNoiseFloor> floors;
+  auto it = floors.find(s.mode);
+  if (it != floors.end()) return it->second;
+  return floors
+      .emplace(s.mode, s.mode == "bench" ? biomech::metricNoiseFloor(base())
+                                         : biomech::metricNoiseFloorOfStarts(referenceOf(s)))
+      .first->second;
 }
 struct SideBySide {
   std::string name;
@@ -115,18 +132,16 @@ struct SideBySide {
   std::string z_metric;
 };
 std::vector<SideBySide> g_rows;  // printed together after the run
-}  // namespace
-static void VsReference(benchmark::State& st, const char* name, double accuracy) {
-  auto s = base();
-  s.sim.integrator = name;
-  s.sim.accuracy = accuracy;
+
+void sideBySide(benchmark::State& st, biomech::Scenario s, const std::string& label) {
   const biomech::RunResult r = runScenario(st, s);
-  const biomech::MetricZ z = biomech::worstMetricZ(noiseFloor(), r.metrics);
+  const biomech::MetricZ z = biomech::worstMetricZ(noiseFloor(s), r.metrics);
   st.counters["knee_dev_deg"] = maxKneeDeviation(reference(s), r);
   st.counters["metric_z"] = z.z;
   s.sensor.adc_bits = 0;
+  s.load_sensor.adc_bits = 0;
   st.counters["knee_dev_ideal_deg"] = maxKneeDeviation(reference(s), biomech::run(s));
-  const SideBySide row{name, st.counters["realtime_factor_cpu"], st.counters["realtime_factor"],
+  const SideBySide row{label, st.counters["realtime_factor_cpu"], st.counters["realtime_factor"],
                        st.counters["realizations_per_sim_ms"], st.counters["knee_dev_deg"],
                        st.counters["knee_dev_ideal_deg"], z.z, z.name};
   // The harness calls a benchmark more than once while it sizes the iterations: the last call counts.
@@ -134,12 +149,27 @@ static void VsReference(benchmark::State& st, const char* name, double accuracy)
   if (it != g_rows.end()) *it = row;
   else g_rows.push_back(row);
 }
+}  // namespace
+static void VsReference(benchmark::State& st, const char* name, double accuracy) {
+  auto s = base();
+  s.sim.integrator = name;
+  s.sim.accuracy = accuracy;
+  const std::string label = std::string("bench 3 s, ") + name + (std::string(name).rfind("fixed-", 0) == 0 ? "" : " 1e-6");
+  sideBySide(st, s, label);
+}
 BENCHMARK_CAPTURE(VsReference, rk_merson_1e-6, "rk-merson", 1e-6)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VsReference, rk3_1e-6, "rk3", 1e-6)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VsReference, fixed_euler, "fixed-euler", 1e-6)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VsReference, fixed_rk2, "fixed-rk2", 1e-6)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VsReference, fixed_rk3, "fixed-rk3", 1e-6)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(VsReference, fixed_rk4, "fixed-rk4", 1e-6)->Unit(benchmark::kMillisecond);
+// The default walk (12 strides, RK-Merson 1e-6), against RK-Merson at 1e-8.
+static void VsReferenceWalk(benchmark::State& st) {
+  biomech::Scenario s;
+  s.mode = "walk";
+  sideBySide(st, s, "walk 12 strides, rk-merson 1e-6");
+}
+BENCHMARK(VsReferenceWalk)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(Integrator, verlet_1e-3, "verlet", 1e-3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Integrator, rk_merson_1e-3, "rk-merson", 1e-3)->Unit(benchmark::kMillisecond);
 
@@ -256,12 +286,20 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   if (!g_rows.empty()) {
-    std::printf("\n%-34s %9s %9s %8s %12s %12s %8s  %s\n", "integrator (default bench, 3 s)", "x rt cpu", "x rt wall",
-                "real/ms", "knee dev 12b", "knee dev id", "metric z", "(worst metric; contract z <= 3)");
+    std::printf("\n%s\n%-38s %9s %9s %8s %12s %12s %8s  %s\n", biomech::simbodyBuild(), "run, integrator", "x rt cpu",
+                "x rt wall", "real/ms", "knee dev 12b", "knee dev id", "metric z", "(worst metric; contract z <= 3)");
     for (const SideBySide& r : g_rows)
-      std::printf("%-34s %9.1f %9.1f %8.2f %12.4f %12.4f %8.2f  %s\n", r.name.c_str(), r.rtf_cpu, r.rtf_wall,
+      std::printf("%-38s %9.1f %9.1f %8.2f %12.4f %12.4f %8.2f  %s\n", r.name.c_str(), r.rtf_cpu, r.rtf_wall,
                   r.realizations_per_ms, r.knee_dev, r.knee_dev_ideal, r.z, r.z_metric.c_str());
     std::printf("knee dev: largest |knee - knee of RK-Merson 1e-8| over the run (deg), 12-bit and ideal sensor\n");
+    if (const char* path = std::getenv("MRKNEE_BENCH_ROWS")) {
+      if (FILE* f = std::fopen(path, "a")) {
+        for (const SideBySide& r : g_rows)
+          std::fprintf(f, "%s\t%s\t%.1f\t%.1f\t%.2f\t%.4f\t%.4f\t%.2f\t%s\n", r.name.c_str(), biomech::simbodyBuild(),
+                       r.rtf_cpu, r.rtf_wall, r.realizations_per_ms, r.knee_dev, r.knee_dev_ideal, r.z, r.z_metric.c_str());
+        std::fclose(f);
+      }
+    }
   }
   benchmark::Shutdown();
   return 0;
