@@ -115,16 +115,17 @@ const biomech::RunResult& reference(const biomech::Scenario& s) {
 }
 // The metrics' distance from the reference's noise floor (biomech/noise_floor.h):
 // z of the worst metric; the accuracy contract of the 12-bit default is z <= 3.
-// The bench's floor is the contract's (15 RK-Merson references); the walk's the
-// cheaper one of 9 starts of RK-Merson at 1e-8 (metricNoiseFloorOfStarts).
+// The same ensemble for both (15 RK-Merson references: accuracies 1e-6 to 1e-10
+// and microdegree starts). A walk's starts alone do not spread its metrics (9
+// starts at 1e-8 agree to 1e-3 in every one), its accuracies do.
 const biomech::MetricNoiseFloor& noiseFloor(const biomech::Scenario& s) {
   static std::map<std::string, biomech::MetricNoiseFloor> floors;
   auto it = floors.find(s.mode);
   if (it != floors.end()) return it->second;
-  return floors
-      .emplace(s.mode, s.mode == "bench" ? biomech::metricNoiseFloor(base())
-                                         : biomech::metricNoiseFloorOfStarts(referenceOf(s)))
-      .first->second;
+  biomech::Scenario f = s.mode == "bench" ? base() : s;
+  f.sensor = biomech::Scenario{}.sensor;
+  f.load_sensor = biomech::Scenario{}.load_sensor;
+  return floors.emplace(s.mode, biomech::metricNoiseFloor(f)).first->second;
 }
 struct SideBySide {
   std::string name;
