@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <future>
 #include <mutex>
 #include <thread>
 
@@ -132,7 +133,12 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
   if (fs::exists(dir / "sweep.yaml") && storedHash(dir / "sweep.yaml") != spec.hash)
     throw InputError(o.out_dir + ": holds the results of a different sweep (sweep.yaml's sweep_hash is not " + spec.hash +
                      "); choose another --out or remove it");
-  writeFileAtomically((dir / "sweep.yaml").string(), resolvedSweepYaml(spec));
+  // sweep.yaml (the resolved base scenario, about 4 % of a 16-condition one-cycle sweep's instructions) is
+  // written by the calling thread while the other workers start on their first conditions; no condition
+  // file is written before it, so a directory with results always says whose they are.
+  std::promise<void> yaml_written;
+  std::shared_future<void> yaml_ready = yaml_written.get_future().share();
+  auto write_yaml = [&] { writeFileAtomically((dir / "sweep.yaml").string(), resolvedSweepYaml(spec)); };
 
   SweepSummary sum;
   const auto done = o.resume ? readConditions(o.out_dir, spec.hash) : std::map<size_t, ConditionRecord>{};
@@ -154,6 +160,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
         biomech::Scenario s;
         biomech::RunResult r;
         const ConditionRecord c = runCondition(spec, todo[i], &s, &r);
+        yaml_ready.get();  // throws, as the writer did, if sweep.yaml could not be written
         if (o.keep_runs && c.status != "invalid")
           writeRunDirectory((dir / "runs" / std::to_string(c.id)).string(), s, r, "", false, false);
         writeFileAtomically(conditionPath(o.out_dir, c.id), conditionJson(c, spec.hash).dump(2) + "\n");
@@ -171,6 +178,15 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;
   for (int j = 1; j < std::min<int>(jobs, static_cast<int>(std::max<size_t>(limit, 1))); ++j) pool.emplace_back(worker);
+  try {
+    write_yaml();
+  } catch (...) {
+    yaml_written.set_exception(std::current_exception());
+    next = limit;
+    for (auto& t : pool) t.join();
+    throw;
+  }
+  yaml_written.set_value();
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
