@@ -15,8 +15,10 @@ mrknee_use_pch(mrknee_tests)
 target_compile_definitions(mrknee_tests PRIVATE
   MRKNEE_GAIT_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data/gait"
   MRKNEE_BINARY="$<TARGET_FILE:mrknee>"
-  MRKNEE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  MRKNEE_OTHER_PROGRAM="${MRKNEE_COMPARE_PROGRAM}")
+  MRKNEE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# On that one file, so that changing it recompiles only it.
+set_source_files_properties(test_simbody_libraries.cpp PROPERTIES
+  COMPILE_DEFINITIONS "MRKNEE_OTHER_PROGRAM=\"${MRKNEE_COMPARE_PROGRAM}\"")
 add_dependencies(mrknee_tests mrknee)
 # The run plots (a gnuplot process per simulate or compare) are tested in
 # test_run_plots.cpp, which turns them back on; elsewhere they would add about a
