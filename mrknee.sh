@@ -95,12 +95,21 @@ select_simbody() {
   prefix="$cache/simbody-$version-release"
   if [ ! -f "$prefix/mrknee-simbody.txt" ]; then
     mkdir -p "$cache"
+    # An attempt that failed is not repeated on every run (no network would cost apt's timeouts each time).
+    if [ -f "$prefix.failed" ]; then
+      echo "mrknee.sh: WARNING: using the packaged libsimbody-dev, built without NDEBUG (2 to 3 times slower):" \
+           "building Simbody from Debian's source failed before; remove $prefix.failed to try again" \
+           "(MRKNEE_SIMBODY=debian silences this)." >&2
+      return 0
+    fi
     # One build at a time (two checkouts, or CI jobs, sharing the cache).
     exec 9>"$cache/simbody.lock"
     flock 9
     if [ ! -f "$prefix/mrknee-simbody.txt" ] && ! build_release_simbody "$prefix" "$version"; then
+      date -u +%FT%TZ >"$prefix.failed"
       echo "mrknee.sh: WARNING: could not build Simbody from Debian's source; using the packaged" \
-           "libsimbody-dev, built without NDEBUG (2 to 3 times slower). MRKNEE_SIMBODY=debian silences this." >&2
+           "libsimbody-dev, built without NDEBUG (2 to 3 times slower). Remove $prefix.failed to try again;" \
+           "MRKNEE_SIMBODY=debian silences this." >&2
       exec 9>&-
       return 0
     fi
