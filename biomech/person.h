@@ -16,7 +16,9 @@
 // - places its sound foot with capture-point feedback on the body's speed
 //   (Hof 2005, J Biomech 38:1) and carries the body on it with the measured
 //   reaction, indexed by the sound leg's own stance phase, plus a spring on the
-//   hip's height alone.
+//   hip's height alone;
+// - regulates its speed stride to stride with a push-off on that leg, a PI law
+//   on the speed realised since its last heel strike (person_params.h).
 // Its thigh is the torque-driven hip (hip_drive.h) tracking the prosthetic
 // thigh's pattern (prosthetic_thigh.h) at tau.
 #pragma once
