@@ -22,27 +22,30 @@ void resolve(void* h, const char* soname, const char* name, F& f) {
 }
 }  // namespace
 
+namespace {
+// One table: open the library once, then resolve each of its functions.
+template <class Table, class Fill>
+Table load(const char* soname, Fill fill) {
+  void* h = open(soname);
+  Table t;
+  fill(h, soname, t);
+  return t;
+}
+}  // namespace
+
 #define MRKNEE_LAZY_RESOLVE(f) resolve(h, soname, #f, t.f);
 
 const OsMesa& osmesa() {
-  static const OsMesa table = [] {
-    const char* soname = MRKNEE_OSMESA_SONAME;
-    void* h = open(soname);
-    OsMesa t;
+  static const OsMesa table = load<OsMesa>(MRKNEE_OSMESA_SONAME, [](void* h, const char* soname, OsMesa& t) {
     MRKNEE_OSMESA_FUNCTIONS(MRKNEE_LAZY_RESOLVE)
-    return t;
-  }();
+  });
   return table;
 }
 
 const Assimp& assimp() {
-  static const Assimp table = [] {
-    const char* soname = MRKNEE_ASSIMP_SONAME;
-    void* h = open(soname);
-    Assimp t;
+  static const Assimp table = load<Assimp>(MRKNEE_ASSIMP_SONAME, [](void* h, const char* soname, Assimp& t) {
     MRKNEE_ASSIMP_FUNCTIONS(MRKNEE_LAZY_RESOLVE)
-    return t;
-  }();
+  });
   return table;
 }
 
