@@ -14,6 +14,8 @@
 #include <random>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "biomech/run.h"
 #include "biomech/scenario.h"
 #include "biomech/scenario_keys.h"
@@ -218,7 +220,7 @@ TEST(Bound, RaisingImaxNeverRaisesIt) {
 }
 
 TEST(BoundCli, WritesARunDirectoryAndTheOptimisersReport) {
-  const fs::path out = fs::temp_directory_path() / "mrknee-bound-cli";
+  const fs::path out = fs::temp_directory_path() / ("mrknee-bound-cli-" + std::to_string(::getpid()));
   fs::remove_all(out);
   const auto r = runProgram("bound --quiet --set sim.cycles=1 --set bound.periodic=false --set bound.starts=1 "
                             "--set bound.max_iterations=20 --out " +
@@ -235,7 +237,7 @@ TEST(BoundCli, WritesARunDirectoryAndTheOptimisersReport) {
     }
   }
   // The same files and columns as a simulate run.
-  const fs::path sim = fs::temp_directory_path() / "mrknee-bound-cli-sim";
+  const fs::path sim = fs::temp_directory_path() / ("mrknee-bound-cli-sim-" + std::to_string(::getpid()));
   fs::remove_all(sim);
   ASSERT_EQ(runProgram("simulate --quiet --set sim.cycles=1 --out " + sim.string()).status, 0);
   for (const char* f : {"timeseries.csv", "metrics.json", "run.json", "scenario.yaml"}) EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -246,7 +248,7 @@ TEST(BoundCli, WritesARunDirectoryAndTheOptimisersReport) {
 }
 
 TEST(BoundCli, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
-  const fs::path out = fs::temp_directory_path() / "mrknee-bound-bad";
+  const fs::path out = fs::temp_directory_path() / ("mrknee-bound-bad-" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::pair<const char*, const char*> cases[] = {{"--set bound.stance_weight=-1", "bound.stance_weight"},
                                                        {"--set bound.current_change_weight=-0.1", "bound.current_change_weight"},
@@ -262,7 +264,7 @@ TEST(BoundCli, BadInputExitsTwoNamingTheKeyAndWritesNothing) {
 }
 
 TEST(BoundCli, CompareGainsTheBoundsRowAndAnEfficiencyColumn) {
-  const fs::path out = fs::temp_directory_path() / "mrknee-bound-compare";
+  const fs::path out = fs::temp_directory_path() / ("mrknee-bound-compare-" + std::to_string(::getpid()));
   fs::remove_all(out);
   const auto r = runProgram("compare --quiet --bound --controllers sosmc,pd --set sim.cycles=1 --set bound.starts=1 "
                             "--set bound.periodic=false --set bound.max_iterations=20 --out " + out.string());
@@ -317,7 +319,7 @@ std::vector<std::map<std::string, std::string>> readCsv(const std::string& csv) 
 // A sweep with `bound: true`: the bound depends on the plant, not on the
 // condition's controller, so two controllers share one bound and differ in efficiency.
 TEST(BoundCli, ASweepWithBoundTrueAddsTheBoundsColumns) {
-  const fs::path dir = fs::temp_directory_path() / "mrknee-bound-sweep";
+  const fs::path dir = fs::temp_directory_path() / ("mrknee-bound-sweep-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   writeText(dir / "sweep.yaml", "bound: true\n"
                                 "set: {sim.cycles: 1, bound.periodic: false, bound.starts: 1, bound.max_iterations: 15}\n"
@@ -341,7 +343,7 @@ TEST(BoundCli, ASweepWithBoundTrueAddsTheBoundsColumns) {
 
 // `geometry --bound` ranks the variants by their bound, best first.
 TEST(BoundCli, GeometryRanksTheVariantsByTheirBound) {
-  const fs::path dir = fs::temp_directory_path() / "mrknee-bound-geometry";
+  const fs::path dir = fs::temp_directory_path() / ("mrknee-bound-geometry-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   writeText(dir / "base.yaml", "sim: {cycles: 1}\nbound: {periodic: false, starts: 1, max_iterations: 15}\n");
   writeText(dir / "variants.yaml",

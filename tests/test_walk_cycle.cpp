@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <unistd.h>
+
 #include "biomech/knee_model.h"
 #include "biomech/run.h"
 #include "biomech/terrain.h"
@@ -197,7 +199,8 @@ TEST_P(LevelWalking, NoFallNoBucklingNoTripAndClearsTheGround) {
 INSTANTIATE_TEST_SUITE_P(Controllers, LevelWalking, ::testing::Values("constant", "fsm", "sosmc"));
 
 TEST(WalkCycle, RunsRepeatByteForByte) {
-  const fs::path a = fs::temp_directory_path() / "mrknee_walk_a", b = fs::temp_directory_path() / "mrknee_walk_b";
+  const fs::path a = fs::temp_directory_path() / ("mrknee_walk_a_" + std::to_string(::getpid())),
+                 b = fs::temp_directory_path() / ("mrknee_walk_b_" + std::to_string(::getpid()));
   const std::string args = "simulate --quiet --force --set mode=walk --set sim.cycles=3 --set sim.eval_cycles=2 --out ";
   ASSERT_EQ(runProgram(args + a.string()).status, 0);
   ASSERT_EQ(runProgram(args + b.string()).status, 0);
@@ -214,7 +217,7 @@ TEST(WalkCycle, RunsRepeatByteForByte) {
 }
 
 TEST(WalkCycle, BadWalkingInputExitsTwoNamingTheKey) {
-  const fs::path out = fs::temp_directory_path() / "mrknee_walk_bad";
+  const fs::path out = fs::temp_directory_path() / ("mrknee_walk_bad_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const struct {
     const char* set;
