@@ -50,6 +50,7 @@ PersonElement::PersonElement(const GeneralForceSubsystem& forces, const Mobilize
   psi_contra_ref_ = pattern_.legLine(rig_.p.sound_leg_offset_pct / 100.0 * T).value;
   psi_hs_ref_ = pattern_.legLine(0.0).value;
   psi_to_ref_ = pattern_.legLine(rig_.stance_fraction * T).value;
+  catch_knee_rad_ = std::max(p_.catch_knee_rad, pattern_.landingKnee() + p_.catch_margin_rad);
 }
 
 void PersonElement::realizeTopology(State& s) const {
@@ -287,7 +288,7 @@ void PersonElement::update(State& s) const {
     const bool ready = e[kStateS] == 1 && ((sound_load >= 0.6 * W && load <= 0.25 * W) || load <= 0.1 * W);
     wait(ready, kReleased);
   } else if (e[kReleased] != 0 && e[kCaught] == 0 && phi >= p_.catch_wait_pct / 100.0) {
-    const bool ready = knee < p_.catch_knee_rad && knee_d <= 0;
+    const bool ready = knee < catch_knee_rad_ && knee_d <= 0;
     if (wait(ready, kCaught)) e[kTimedOut] = 1;
   }
   // The prosthetic foot off the ground after the release: its swing.

@@ -17,9 +17,15 @@ struct PersonParams {
   // Where the clock waits, in its gait percent: the release at 52 % (the healthy
   // thigh turns forward at about 50 %; at 48 % the walk at 1.16 m/s was 0.89 m/s,
   // at 52 % 0.95), the catch at 90 %, where the reference knee is below 20 deg.
+  // Uphill the pattern itself lands flexed (Embry 2018's model: 24 deg at +5 deg,
+  // 44 at +10, at 1.1 m/s), and a fixed 20 deg bound timed out in every stride
+  // (+5 deg: 3 trips and 12 bucklings a run, strides varying by 23 %): the bound is
+  // the pattern's own landing knee plus catch_margin_rad, and at least
+  // catch_knee_rad. 7.5 deg is the margin that 20 deg leaves over the level
+  // pattern's 12.6 deg landing at 1.1 m/s.
   double release_wait_pct = 52, catch_wait_pct = 90;
   double wait_max_fraction = 0.15, wait_rate = 0.05;
-  double catch_knee_rad = 20.0 * M_PI / 180;
+  double catch_knee_rad = 20.0 * M_PI / 180, catch_margin_rad = 7.5 * M_PI / 180;
   // Events (GAIT_RIG.md's sketch): sound toe-off when F_p >= 0.5 W, at least
   // 50 ms after the prosthetic heel strike, faded out over 50 ms; sound heel
   // strike guarded by 0.3 T after the prosthetic heel strike.

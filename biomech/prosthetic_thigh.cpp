@@ -19,7 +19,7 @@ Eval smoothstep(double u) {
 ProstheticThigh::ProstheticThigh(const Scenario& sc, const gaits::GaitReference& reference)
     : ref_(reference), lt_(sc.thigh.length_m), ls_(sc.shank.length_m), enabled_(sc.walk.stance_thigh == "leg-line"),
       release0_(sc.walk.thigh_release_start_pct / 100), release1_(sc.walk.thigh_release_end_pct / 100),
-      catch0_(sc.walk.thigh_catch_start_pct / 100) {}
+      catch0_(withModeDefaults(sc).walk.thigh_catch_start_pct / 100) {}
 
 Eval ProstheticThigh::weight(double p) const {
   // 1 from heel strike to the release, down to 0 by its end, up again from the

@@ -29,6 +29,8 @@ class ProstheticThigh {
   gaits::FourierSeries::Eval at(double t) const;
   // The healthy reference's leg line, hip to ankle, from the downward vertical (forward +).
   gaits::FourierSeries::Eval legLine(double t) const;
+  // The reference's knee flexion at heel strike (rad): where its swing lands.
+  double landingKnee() const { return ref_.at(0.0).knee; }
   // How much of the leg line the thigh takes, 0 (healthy thigh) to 1, at gait phase p in [0, 1).
   gaits::FourierSeries::Eval weight(double p) const;
 

@@ -44,6 +44,7 @@ Scenario withModeDefaults(const Scenario& in) {
   if (s.sim.cycles == 0) s.sim.cycles = walk ? 12 : 3;
   if (s.sim.eval_cycles == 0) s.sim.eval_cycles = std::min(s.sim.cycles, walk ? 10 : 1);
   if (s.knee_stops.stiffness_nm_per_rad == 0) s.knee_stops.stiffness_nm_per_rad = walk ? 5000.0 : 500.0;
+  if (s.walk.thigh_catch_start_pct == 0) s.walk.thigh_catch_start_pct = s.walk.person == "state" ? 96.0 : 85.0;
   // The bench's fast path, where its accuracy contract holds (tests/test_fast_integrator.cpp); Bouc-Wen's
   // stiff z needs 0.1 ms sub-steps there, no faster than RK-Merson, and walking's contact and stop 0.1 ms too.
   if (s.sim.integrator == "default")

@@ -158,8 +158,13 @@ struct WalkParams {
   // Camargo 2021) to just past toe-off (59 %), so that the knee flexes for swing
   // as the load comes off it; caught back after the swing's lowest toe point
   // (80 to 84 % in these runs), so that the retraction does not lower the toe.
+  // The catch's start 0 is the person's default (withModeDefaults): 85 % for the
+  // clock's person; 96 % for the state person, whose heel lands when the foot
+  // gets there: caught from 85 % its retraction lowered the foot 12 mm early, and
+  // the heel landed at 94 % of its clock with the knee still extending at 87 deg/s
+  // (-0.53 BW fore-aft, 24 mm of slip at 1.1 m/s; docs/GAIT_RIG.md).
   std::string stance_thigh = "leg-line";
-  double thigh_release_start_pct = 50, thigh_release_end_pct = 65, thigh_catch_start_pct = 85;
+  double thigh_release_start_pct = 50, thigh_release_end_pct = 65, thigh_catch_start_pct = 0;
   // How the person drives the prosthetic thigh toward that angle (hip_drive.h):
   // "motion" prescribes it against the clock; "torque" is a stiff PD of limited
   // strength. Gains: about 50 rad/s on the leg's ~0.35 kg m^2 about the hip;
@@ -264,6 +269,10 @@ struct Scenario {
 
 // Checks ranges and combinations; throws InputError naming the key.
 void validate(const Scenario& s);
+
+// The keys whose 0 means "the mode's default" (or the person's) filled in; the
+// gait is not read. resolveDefaults applies it too.
+Scenario withModeDefaults(const Scenario& s);
 
 // The reference gait the scenario names, and its cycle time. Throws InputError
 // for a bad source or file; *warning (when given) says what was extrapolated.

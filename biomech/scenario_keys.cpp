@@ -245,8 +245,10 @@ std::vector<KeyDef> makeKeys() {
                    1, 98, 1, [](Scenario& s) -> double& { return s.walk.thigh_release_start_pct; }));
   k.push_back(real("walk.thigh_release_end_pct", "leg-line thigh: gait percent where the release ends", 2, 99, 1,
                    [](Scenario& s) -> double& { return s.walk.thigh_release_end_pct; }));
-  k.push_back(real("walk.thigh_catch_start_pct", "leg-line thigh: gait percent where the retraction to heel strike starts",
-                   3, 99, 1, [](Scenario& s) -> double& { return s.walk.thigh_catch_start_pct; }));
+  k.push_back(real("walk.thigh_catch_start_pct",
+                   "leg-line thigh: gait percent where the retraction to heel strike starts; 0 = the person's "
+                   "default (clock 85, state 96)",
+                   0, 99, 1, [](Scenario& s) -> double& { return s.walk.thigh_catch_start_pct; }));
   k.push_back(text("walk.hip_drive", "mode walk: the thigh's drive: motion (prescribed) | torque (a hip of limited strength)",
                    {"motion", "torque"}, [](Scenario& s) -> std::string& { return s.walk.hip_drive; }));
   k.push_back(real("walk.hip_stiffness_nm_per_rad", "hip_drive torque: stiffness (N m/rad)", 1, 1e6, 1,

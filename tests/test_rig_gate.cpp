@@ -131,7 +131,10 @@ TEST(RigGate, ThePathIsReferencedToTheTerrainUnderTheHip) {
 // a stride (the gate's bound; the clock's fore-aft regulator did 26 to 39 J at
 // speed). Its speed comes from its push-off, regulated stride to stride: the
 // evaluated strides realise the intended speed within the gate's +-5 % (without
-// the regulator, 0.91 of 1.16 m/s).
+// the regulator, 0.91 of 1.16 m/s). Its heel lands when the foot gets there
+// (the catch from 96 %), so the gate's heel-strike targets hold too: slip at
+// most 5 mm a stance, fore-aft reaction within 0.3 BW, first vertical peak 0.9
+// to 1.3 BW (caught from 85 %: 24 mm, -0.53 BW at 1.1 m/s).
 TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
   biomech::Scenario s = idealKneeWalk(1.16);
   s.walk.person = "state";
@@ -155,10 +158,38 @@ TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
   for (double d : strides) var += (d - mean) * (d - mean) / (strides.size() - 1);
   std::printf("  %zu strides of %.3f s, SD %.2f %%\n", strides.size(), mean, 100 * std::sqrt(var) / mean);
   EXPECT_LE(std::sqrt(var), 0.02 * mean);
+  const double W = r.gait->body_weight_n;
+  for (size_t i = 0; i < r.walk_rows.size(); ++i) {
+    if (r.rows[i].time_s < r.metrics.eval_start_s) continue;
+    ASSERT_LE(std::abs(r.walk_rows[i].grf_x_n), 0.3 * W) << r.rows[i].time_s;
+  }
   for (const auto& st : r.gait->strides) {
+    EXPECT_LE(st.foot_slip_mm, 5.0) << "stride " << st.index;
+    EXPECT_GE(st.grf_first_peak_bw, 0.9) << "stride " << st.index;
+    EXPECT_LE(st.grf_first_peak_bw, 1.3) << "stride " << st.index;
     EXPECT_LE(std::abs(st.work_j[static_cast<int>(biomech::WorkChannel::Regulator)]), 5.0) << "stride " << st.index;
     double largest = 0;
     for (double w : st.work_j) largest = std::max(largest, std::abs(w));
     EXPECT_LT(std::abs(st.energy_residual_j), 1e-3 * largest) << "stride " << st.index;
+  }
+}
+
+// Uphill the pattern itself lands flexed (24 deg at +5 deg and 1.1 m/s, Embry
+// 2018's model), so the state person's terminal catch waits for the knee below
+// the pattern's own landing knee plus a margin, not below the level 20 deg: with
+// the fixed bound the catch gave up waiting in 10 of the 12 strides. Its strides
+// still vary (stride-time SD 14 % here): docs/GAIT_RIG.md's uphill finding.
+TEST(RigGate, UphillTheStatePersonsCatchWaitsForThePatternsOwnLanding) {
+  biomech::Scenario s = idealKneeWalk(1.1);
+  s.walk.person = "state";
+  s.terrain.type = "ramp";
+  s.terrain.incline_rad = 5.0 * M_PI / 180;
+  const biomech::RunResult r = biomech::run(s);
+  ASSERT_TRUE(r.complete) << r.failure;
+  ASSERT_TRUE(r.gait);
+  for (const auto& f : r.gait->failures) {
+    EXPECT_NE(f.kind, biomech::FailureKind::Catch) << "at " << f.time_s << " s";
+    EXPECT_NE(f.kind, biomech::FailureKind::Trip) << "at " << f.time_s << " s";
+    EXPECT_NE(f.kind, biomech::FailureKind::Buckling) << "at " << f.time_s << " s";
   }
 }

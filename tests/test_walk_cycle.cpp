@@ -182,7 +182,9 @@ TEST_P(LevelWalking, NoFallNoBucklingNoTripAndClearsTheGround) {
     EXPECT_LE(st.grf_vertical_max_bw, 2.0) << "stride " << st.index;
     std::printf("  stride %d: slip %.2f mm, heel strike %.2f %%, first peak %.3f BW\n", st.index, st.foot_slip_mm,
                 st.heel_strike_pct, st.grf_first_peak_bw);
-    if (std::string(GetParam()) != "sosmc") EXPECT_LT(st.foot_slip_mm, 5.0) << "stride " << st.index;
+    if (std::string(GetParam()) != "sosmc") {
+      EXPECT_LT(st.foot_slip_mm, 5.0) << "stride " << st.index;
+    }
   }
   // The same gait stride after stride: the heel strikes within 1.5 % of the
   // stride of its mean (about 17 ms; healthy step-to-step timing varies by 2 to 3 %
