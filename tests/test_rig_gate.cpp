@@ -138,6 +138,9 @@ TEST(RigGate, ThePathIsReferencedToTheTerrainUnderTheHip) {
 TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
   biomech::Scenario s = idealKneeWalk(1.16);
   s.walk.person = "state";
+  // The gate's accuracy (examples/sweeps/rig_gate_state.yaml): at the default
+  // 1e-6 the ledger's residual is 1.8 to 2.6e-6 J a stride, at 1e-7 under 1e-6.
+  s.sim.accuracy = 1e-7;
   const biomech::RunResult r = biomech::run(s);
   ASSERT_TRUE(r.complete) << r.failure;
   ASSERT_TRUE(r.gait);
@@ -171,6 +174,7 @@ TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
     double largest = 0;
     for (double w : st.work_j) largest = std::max(largest, std::abs(w));
     EXPECT_LT(std::abs(st.energy_residual_j), 1e-3 * largest) << "stride " << st.index;
+    EXPECT_LE(std::abs(st.energy_residual_j), 1e-6) << "stride " << st.index;  // the gate's target
   }
 }
 

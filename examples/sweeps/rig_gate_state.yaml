@@ -10,6 +10,10 @@ set:
   controller.type: impedance-ct
   controller.actuator: ideal-torque
   walk.person: state
+  # The gate's energy target, a ledger residual of at most 1e-6 J a stride, needs a
+  # tighter accuracy than the walk's 1e-6: there the residual is 1.8 to 2.6e-6 J, at
+  # 2e-7 up to 1.0e-6 and at 1e-7 under it (1.1 m/s; test RigGate.TheStatePerson...).
+  sim.accuracy: 1e-7
 grid:
   gait.speed_mps: {from: 0.8, to: 1.8, step: 0.1}
   terrain.incline_deg: {from: -10, to: 10, step: 2.5}
