@@ -171,7 +171,8 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
   // The ideal actuator replaces the damper: the knee then feels only what the law asks for.
   actuators::DamperParams damper_params = scenario.damper;
   if (scenario.damper_force_scale != 1.0) actuators::scaleDamperForces(damper_params, scenario.damper_force_scale);
-  if (scenario.controller.actuator == "ideal-torque") damper_params.enabled = false;
+  const bool ideal = scenario.controller.actuator != "mr-damper";
+  if (ideal) damper_params.enabled = false;
   // The fixed-step path takes the coil current in closed form (fixed_step.h).
   const actuators::CoilModel coil =
       fixedSchemeOf(scenario.sim.integrator) ? actuators::CoilModel::ClosedForm : actuators::CoilModel::State;
@@ -179,13 +180,15 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
   Force::Custom(forces_, damper);
   damper_ = damper;
   if (scenario.mode != "bench") setUpWalking();
-  auto* knee_torque = new KneeTorqueElement(forces_, shank_, scenario.disturbance);
+  const double max_damping =
+      scenario.controller.actuator == "ideal-damper" ? scenario.controller.ideal_damper_max_nms_per_rad : 0.0;
+  auto* knee_torque = new KneeTorqueElement(forces_, shank_, scenario.disturbance, max_damping);
   Force::Custom(forces_, knee_torque);
   knee_torque_ = knee_torque;
   auto* memory = new controllers::ControllerMemoryElement(forces_);
   Force::Custom(forces_, memory);
   memory_ = memory;
-  if (scenario.controller.actuator == "ideal-torque")
+  if (ideal)
     port_ = std::make_unique<IdealTorquePort>(*knee_torque_);
   else
     port_ = std::make_unique<DamperPort>(*damper_);

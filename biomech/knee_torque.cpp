@@ -1,5 +1,6 @@
 #include "biomech/knee_torque.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mrknee::biomech {
@@ -11,6 +12,11 @@ double disturbanceTorque(const DisturbanceParams& d, double t) {
   if (d.type == "step") return d.amplitude_nm;
   if (d.type == "pulse") return t < d.start_s + d.duration_s ? d.amplitude_nm : 0.0;
   return d.amplitude_nm * std::sin(2.0 * M_PI * d.frequency_hz * (t - d.start_s));  // sine
+}
+
+double passiveTorque(double wanted, double rate, double max_damping) {
+  if (rate == 0.0) return 0.0;
+  return -std::clamp(-wanted / rate, 0.0, max_damping) * rate;
 }
 
 void KneeTorqueElement::realizeTopology(State& s) const {
@@ -26,14 +32,19 @@ double KneeTorqueElement::heldTorque(const State& s) const {
   return Value<Real>::downcast(forces_.getDiscreteVariable(s, torque_dv_));
 }
 
+double KneeTorqueElement::appliedTorque(const State& s) const {
+  const double held = heldTorque(s);
+  return max_damping_ > 0 ? passiveTorque(held, shank_.getOneU(s, MobilizerUIndex(0)), max_damping_) : held;
+}
+
 double KneeTorqueElement::power(const State& s) const {
-  return (heldTorque(s) + disturbanceTorque(disturbance_, s.getTime())) * shank_.getOneU(s, MobilizerUIndex(0));
+  return (appliedTorque(s) + disturbanceTorque(disturbance_, s.getTime())) * shank_.getOneU(s, MobilizerUIndex(0));
 }
 
 void KneeTorqueElement::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobility_forces) const {
   // The knee pin's coordinate is theta2 - theta1: with the thigh prescribed, a
   // generalized force on it is a torque on the shank about C (MODEL.md's Q2).
-  const double tau = heldTorque(s) + disturbanceTorque(disturbance_, s.getTime());
+  const double tau = appliedTorque(s) + disturbanceTorque(disturbance_, s.getTime());
   if (tau != 0.0) shank_.applyOneMobilityForce(s, MobilizerUIndex(0), tau, mobility_forces);
 }
 

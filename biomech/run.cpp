@@ -43,7 +43,7 @@ class Recorder : public controllers::SampleObserver {
                 d.length_m * 1e3,
                 d.velocity_m_s * 1e3,
                 d.force_n,
-                d.force_n * arm + model_->kneeTorque().heldTorque(s),
+                d.force_n * arm + model_->kneeTorque().appliedTorque(s),
                 c.desired_torque_nm,
                 c.sliding_surface,
                 c.saturated};

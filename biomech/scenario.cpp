@@ -83,7 +83,7 @@ static void validateBeforeGait(const Scenario& s) {
   require(s.controller.fsm.walk.heel_strike_bw > s.controller.fsm.walk.toe_off_bw, "controller.fsm.walk.heel_strike_bw",
           "must be above controller.fsm.walk.toe_off_bw");
   require(!(s.controller.type == "fsm" || s.controller.type == "constant") || s.controller.actuator == "mr-damper",
-          "controller.actuator", "ideal-torque needs a torque law (sosmc, smc, pd, pd-ct), not " + s.controller.type);
+          "controller.actuator", s.controller.actuator + " needs a torque law (sosmc, smc, pd, pd-ct), not " + s.controller.type);
 }
 
 // A sampled controller needs the integrator to stop at every sample; far above

@@ -69,7 +69,12 @@ struct HipParams {
 struct ControllerParams {
   std::string type = "sosmc";  // sosmc | smc | pd | pd-ct | impedance-ct | fsm | constant
   std::string inverse = "exact";       // exact | bpnn (the seed's network, section 3.4)
-  std::string actuator = "mr-damper";  // mr-damper | ideal-torque (applies the wanted torque exactly)
+  // mr-damper | ideal-torque (applies the wanted torque exactly) | ideal-damper
+  // (a damper of any damping from 0 to ideal_damper_max_nms_per_rad, set at each
+  // instant to give the wanted torque where it opposes the knee's motion, and
+  // nothing where it would not: the best any passive knee can do, knee_torque.h).
+  std::string actuator = "mr-damper";
+  double ideal_damper_max_nms_per_rad = 50;
   int bpnn_hidden = 0;                 // 0: the network's default size
   long long bpnn_seed = 1;
   double rate_hz = 1000.0;     // commercial MR knees sample at about 1 kHz (MODEL.md)

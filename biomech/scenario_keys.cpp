@@ -425,8 +425,14 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> std::string& { return s.controller.type; }));
   k.push_back(text("controller.inverse", "force to current: exact closed form or the seed's BP network",
                    {"exact", "bpnn"}, [](Scenario& s) -> std::string& { return s.controller.inverse; }));
-  k.push_back(text("controller.actuator", "mr-damper, or ideal-torque (applies the wanted torque exactly; for tests)",
-                   {"mr-damper", "ideal-torque"}, [](Scenario& s) -> std::string& { return s.controller.actuator; }));
+  k.push_back(text("controller.actuator",
+                   "mr-damper, ideal-torque (applies the wanted torque exactly) or ideal-damper (the wanted torque "
+                   "where it opposes the knee's motion, none where it would not: any passive knee's best)",
+                   {"mr-damper", "ideal-torque", "ideal-damper"},
+                   [](Scenario& s) -> std::string& { return s.controller.actuator; }));
+  k.push_back(real("controller.ideal_damper.max_damping_nms_per_rad",
+                   "controller.actuator ideal-damper: its largest damping (N m s/rad)", 0, 1e6, 1,
+                   [](Scenario& s) -> double& { return s.controller.ideal_damper_max_nms_per_rad; }));
   k.push_back(integer("controller.bpnn.hidden", "neurons per hidden layer of the BP network (0 = default)", 0, 256,
                       [](Scenario& s) -> int& { return s.controller.bpnn_hidden; }));
   k.push_back(integer64("controller.bpnn.seed", "seed of the network's training", 0, 1e15,

@@ -25,6 +25,8 @@ std::string fmtCost(double v) {
 void requireBoundable(const biomech::Scenario& s) {
   if (s.mode != "bench")
     throw InputError("key mode: the bound is computed on the bench (mode bench); found " + s.mode);
+  if (s.controller.actuator == "ideal-damper")
+    throw InputError("key controller.actuator: the bound's plant is the MR damper or the ideal torque, not ideal-damper");
   if (s.damper.model == actuators::DamperModel::BoucWen && s.controller.actuator != "ideal-torque")
     throw InputError("key damper.model: the bound takes the sigmoid and Bingham laws (bouc-wen's internal states "
                      "are not in its plant)");

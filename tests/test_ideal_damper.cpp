@@ -1,0 +1,60 @@
+// The ideal damper (controller.actuator ideal-damper, biomech/knee_torque.h): the
+// wanted torque where it opposes the knee's motion, nothing where it would drive
+// it. It is the control experiment that tells what no passive knee can do from
+// what the seed's damper cannot.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "biomech/knee_torque.h"
+#include "biomech/run.h"
+#include "walk_scenarios.h"
+
+using namespace mrknee;
+
+// Against its closed form, over wanted torques and rates of both signs: never
+// positive power, the wanted torque exactly where a damper of at most c_max can
+// give it, c_max |rate| where more is wanted, and 0 where it would drive the knee.
+TEST(IdealDamper, GivesTheWantedTorqueOnlyWhereADamperCould) {
+  const double c_max = 50;
+  for (double wanted = -120; wanted <= 120; wanted += 7.5)
+    for (double rate = -10; rate <= 10; rate += 0.37) {
+      const double tau = biomech::passiveTorque(wanted, rate, c_max);
+      EXPECT_LE(tau * rate, 0.0) << wanted << " N m at " << rate << " rad/s";
+      if (wanted * rate > 0) {
+        EXPECT_EQ(tau, 0.0) << wanted << " at " << rate;
+      } else if (std::abs(wanted) <= c_max * std::abs(rate)) {
+        EXPECT_NEAR(tau, wanted, 1e-12) << wanted << " at " << rate;
+      } else {
+        EXPECT_NEAR(tau, -c_max * rate, 1e-12) << wanted << " at " << rate;
+      }
+    }
+  // Continuous through rest: the torque vanishes with the rate, at most c_max |rate|.
+  for (double rate : {1e-3, -1e-3, 1e-9, -1e-9, 0.0})
+    EXPECT_LE(std::abs(biomech::passiveTorque(80, rate, c_max)), c_max * std::abs(rate) + 1e-15) << rate;
+}
+
+// Walking with it: the knee actuator's channel of the work ledger takes energy
+// out in every stride (its power, -c rate^2, is never positive), and the ledger
+// still balances.
+TEST(IdealDamper, AWalkingKneeOnlyDissipates) {
+  biomech::Scenario s = mrknee::testing::libraryWalk(1.1);
+  s.controller.type = "sosmc";
+  s.controller.actuator = "ideal-damper";
+  s.sim.cycles = 4;
+  s.sim.eval_cycles = 3;
+  const biomech::RunResult r = biomech::run(s);
+  ASSERT_TRUE(r.complete) << r.failure;
+  ASSERT_TRUE(r.gait);
+  ASSERT_EQ(r.gait->strides.size(), 3u);
+  for (const auto& st : r.gait->strides) {
+    const double knee = st.work_j[static_cast<int>(biomech::WorkChannel::KneeActuator)];
+    std::printf("  stride %d: knee actuator %.3f J\n", st.index, knee);
+    EXPECT_LT(knee, -1.0) << "stride " << st.index;  // it does brake the swing
+    double largest = 0;
+    for (double w : st.work_j) largest = std::max(largest, std::abs(w));
+    EXPECT_LT(std::abs(st.energy_residual_j), 1e-3 * largest) << "stride " << st.index;
+  }
+}
