@@ -58,3 +58,28 @@ TEST(IdealDamper, AWalkingKneeOnlyDissipates) {
     EXPECT_LT(std::abs(st.energy_residual_j), 1e-3 * largest) << "stride " << st.index;
   }
 }
+
+// The control experiment behind the README's account of the fast falls: at
+// 1.78 m/s the SOSMC on the seed's damper falls (its damper gives at most about
+// 12 N m of the 36 it wants in swing), and on the ideal damper, which applied up
+// to 34 N m there, it walks. What fails is the seed damper's strength, not passivity.
+TEST(IdealDamper, AtFastWalkingTheSeedsDamperFallsWhereAPassiveKneeWalks) {
+  biomech::Scenario s = mrknee::testing::libraryWalk(1.78);
+  s.controller.type = "sosmc";
+  s.sim.cycles = 6;
+  s.sim.eval_cycles = 4;
+  auto swingTorque = [](const biomech::RunResult& r) {
+    double most = 0;
+    for (size_t i = 0; i < r.rows.size(); ++i)
+      if (r.walk_rows[i].grf_y_n < 1) most = std::max(most, std::abs(r.rows[i].knee_torque_nm));
+    return most;
+  };
+  const biomech::RunResult seed = biomech::run(s);
+  EXPECT_FALSE(seed.complete);
+  EXPECT_LT(swingTorque(seed), 15.0);
+  s.controller.actuator = "ideal-damper";
+  const biomech::RunResult ideal = biomech::run(s);
+  ASSERT_TRUE(ideal.complete) << ideal.failure;
+  EXPECT_EQ(ideal.gait->falls, 0);
+  EXPECT_GT(swingTorque(ideal), 25.0);
+}
