@@ -161,6 +161,17 @@ TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
   for (double d : strides) var += (d - mean) * (d - mean) / (strides.size() - 1);
   std::printf("  %zu strides of %.3f s, SD %.2f %%\n", strides.size(), mean, 100 * std::sqrt(var) / mean);
   EXPECT_LE(std::sqrt(var), 0.02 * mean);
+  // The gate's "events once per stride, in order": the knee's load sensor sees
+  // heel strike, foot flat, heel off and toe-off, each once, in this order, in
+  // every stride (the run starts in stance, so its first event is a heel strike
+  // only from the second stride on).
+  std::vector<int> events;
+  for (const auto& w : r.walk_rows)
+    if (w.gait_event != 0) events.push_back(w.gait_event);
+  size_t first = 0;
+  while (first < events.size() && events[first] != 1) ++first;
+  ASSERT_GE(events.size() - first, 40u);
+  for (size_t i = first; i < events.size(); ++i) EXPECT_EQ(events[i], 1 + static_cast<int>((i - first) % 4)) << i;
   const double W = r.gait->body_weight_n;
   for (size_t i = 0; i < r.walk_rows.size(); ++i) {
     if (r.rows[i].time_s < r.metrics.eval_start_s) continue;
