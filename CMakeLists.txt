@@ -83,6 +83,7 @@ function(mrknee_use_pch target)
   target_precompile_headers(${target} REUSE_FROM mrknee_pch)
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(geometry)
 add_subdirectory(gaits)
 add_subdirectory(actuators)

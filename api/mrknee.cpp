@@ -1,6 +1,6 @@
 #include "api/mrknee.h"
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "cli/outputs.h"
 #include "cli/scenario_yaml.h"
 

@@ -1,7 +1,7 @@
 // The library API's pictures (api/mrknee.h): the command line's still pictures
 // (cli/render_command.h renderStill) of a run held in memory.
 #include "api/mrknee.h"
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "cli/render_command.h"
 
 namespace mrknee::api {

@@ -3,7 +3,7 @@
 
 #include "actuators/damper_law.h"
 #include "api/mrknee.h"
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "cli/input_file.h"
 
 namespace mrknee::api {

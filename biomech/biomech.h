@@ -2,7 +2,7 @@
 // it, recording it, and its metrics.
 #pragma once
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/knee_model.h"
 #include "biomech/run.h"
 #include "biomech/scenario.h"

@@ -1,21 +1,4 @@
-// The two kinds of failure the program tells apart (ARCHITECTURE.md exit codes).
+// Moved to base/errors.h (issue 24); this forward keeps code written against
+// the old path (the walking rig's branch) building until it is merged.
 #pragma once
-
-#include <stdexcept>
-#include <string>
-
-namespace mrknee {
-
-// Bad input: exit status 2. The message names the file, line and key.
-class InputError : public std::runtime_error {
- public:
-  explicit InputError(const std::string& what) : std::runtime_error(what) {}
-};
-
-// The simulation itself failed (divergence, stroke limit as an error): exit status 3.
-class SimulationError : public std::runtime_error {
- public:
-  explicit SimulationError(const std::string& what) : std::runtime_error(what) {}
-};
-
-}  // namespace mrknee
+#include "base/errors.h"

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/fixed_step.h"
 #include "biomech/grf_data.h"
 

@@ -5,7 +5,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
+#include "base/units.h"
 #include "biomech/fixed_step.h"
 #include "biomech/knee_model.h"
 
@@ -14,8 +15,6 @@ namespace mrknee::biomech {
 using namespace SimTK;
 
 namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
 
 // Turns each controller sample into a row, and watches the stroke.
 class Recorder : public controllers::SampleObserver {
@@ -33,11 +32,11 @@ class Recorder : public controllers::SampleObserver {
     const double arm = geometry::damperKinematics(stations_, knee).moment_arm_m;
     SampleRow r{t,
                 model_->reference().gaitPercent(tau),
-                thigh * kDeg,
-                (thigh - knee) * kDeg,
-                knee * kDeg,
-                knee_ref * kDeg,
-                (knee - knee_ref) * kDeg,
+                thigh * kDegPerRad,
+                (thigh - knee) * kDegPerRad,
+                knee * kDegPerRad,
+                knee_ref * kDegPerRad,
+                (knee - knee_ref) * kDegPerRad,
                 c.current_cmd_a,
                 d.current_a,
                 d.length_m * 1e3,
@@ -54,7 +53,7 @@ class Recorder : public controllers::SampleObserver {
       watchFoot(s, t, r.gait_percent);
     }
     if (!std::isfinite(knee) || !std::isfinite(model_->kneeFlexionRate(s)) || !std::isfinite(d.current_a)) {
-      fail(t, "the state is not finite (knee " + std::to_string(knee * kDeg) + " deg)");
+      fail(t, "the state is not finite (knee " + std::to_string(knee * kDegPerRad) + " deg)");
       return false;
     }
     return watchStroke(t, r.gait_percent, d.length_m);
@@ -156,7 +155,7 @@ class Recorder : public controllers::SampleObserver {
       if (evaluated) {
         walk_->heel_struck = true;
         walk_->heel_strike_time_s = t;
-        walk_->heel_strike_knee_velocity_deg_s = model_->kneeFlexionRate(s) * kDeg;
+        walk_->heel_strike_knee_velocity_deg_s = model_->kneeFlexionRate(s) * kDegPerRad;
         walk_->heel_strike_x_m = f.heel_x;
         walk_->heel_strike_heel_y_m = f.heel_y;
         walk_->heel_strike_ground_y_m = model_->terrain()->height(f.heel_x);

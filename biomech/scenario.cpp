@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/grf_data.h"
 
 namespace mrknee::biomech {

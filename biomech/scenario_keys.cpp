@@ -1,4 +1,5 @@
 #include "biomech/scenario_keys.h"
+#include "base/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@ namespace mrknee::biomech {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kDeg = M_PI / 180.0;
 
 // Getters reuse the setters' reference functions on a const Scenario; they only read.
 using RealRef = std::function<double&(Scenario&)>;
@@ -171,7 +171,7 @@ std::vector<KeyDef> makeKeys() {
   k.push_back(real("sim.fixed_step_s", "largest sub-step of the fixed-step schemes (s; each controller period is "
                    "split into equal sub-steps of at most this)", 1e-6, 0.1, 1,
                    [](Scenario& s) -> double& { return s.sim.fixed_step_s; }));
-  k.push_back(real("sim.initial_knee_offset_deg", "the knee starts this far from its reference (deg)", -90, 90, kDeg,
+  k.push_back(real("sim.initial_knee_offset_deg", "the knee starts this far from its reference (deg)", -90, 90, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.initial_knee_offset_rad; }));
   // gait
   k.push_back(text("gait.source", "built-in reference gait", {}, [](Scenario& s) -> std::string& { return s.gait.source; }));
@@ -200,7 +200,7 @@ std::vector<KeyDef> makeKeys() {
   // hip
   k.push_back(text("hip.motion", "gait: thigh follows the reference; locked: thigh held still", {"gait", "locked"},
                    [](Scenario& s) -> std::string& { return s.hip.motion; }));
-  k.push_back(real("hip.locked_angle_deg", "thigh angle when locked (deg)", -90, 90, kDeg,
+  k.push_back(real("hip.locked_angle_deg", "thigh angle when locked (deg)", -90, 90, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.hip.locked_rad; }));
   // segments, seed Table 3
   auto segment = [&k](const std::string& name, SegmentParams Scenario::*seg) {
@@ -231,7 +231,7 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.walk.after_heel_strike_s; }));
   k.push_back(real("walk.start_pct", "mode walk: gait percent where the run starts (single support)", 15, 45, 1,
                    [](Scenario& s) -> double& { return s.walk.start_pct; }));
-  k.push_back(real("walk.buckling_flexion_deg", "a loaded knee flexed past this is a buckling event (deg)", 1, 90, kDeg,
+  k.push_back(real("walk.buckling_flexion_deg", "a loaded knee flexed past this is a buckling event (deg)", 1, 90, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.walk.buckling_flexion_rad; }));
   k.push_back(real("walk.buckling_load_bw", "pylon load above which the knee counts as loaded (body weights)", 0, 5, 1,
                    [](Scenario& s) -> double& { return s.walk.buckling_load_bw; }));
@@ -293,7 +293,7 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.foot.radius_m; }));
   k.push_back(text("terrain.type", "level | ramp | stairs | obstacle", {"level", "ramp", "stairs", "obstacle"},
                    [](Scenario& s) -> std::string& { return s.terrain.type; }));
-  k.push_back(real("terrain.incline_deg", "ramp incline (deg, uphill positive)", -30, 30, kDeg,
+  k.push_back(real("terrain.incline_deg", "ramp incline (deg, uphill positive)", -30, 30, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.terrain.incline_rad; }));
   k.push_back(real("terrain.stair_rise_mm", "stair rise (mm)", 1, 500, 1e-3, [](Scenario& s) -> double& { return s.terrain.stair_rise_m; }));
   k.push_back(real("terrain.stair_run_mm", "stair run (mm)", 50, 1000, 1e-3, [](Scenario& s) -> double& { return s.terrain.stair_run_m; }));
@@ -322,9 +322,9 @@ std::vector<KeyDef> makeKeys() {
   // knee end stops
   k.push_back(boolean("knee.stops_enabled", "mechanical end stops of the knee",
                       [](Scenario& s) -> bool& { return s.knee_stops.enabled; }));
-  k.push_back(real("knee.extension_stop_deg", "knee flexion at the extension stop (deg)", -30, 30, kDeg,
+  k.push_back(real("knee.extension_stop_deg", "knee flexion at the extension stop (deg)", -30, 30, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.knee_stops.extension_rad; }));
-  k.push_back(real("knee.flexion_stop_deg", "knee flexion at the flexion stop (deg)", 10, 180, kDeg,
+  k.push_back(real("knee.flexion_stop_deg", "knee flexion at the flexion stop (deg)", 10, 180, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.knee_stops.flexion_rad; }));
   k.push_back(real("knee.stop_stiffness_nm_per_rad", "end stop stiffness (N m/rad); 0 = the mode's default (bench 500, walk 5000)", 0, 1e7, 1,
                    [](Scenario& s) -> double& { return s.knee_stops.stiffness_nm_per_rad; }));
@@ -335,7 +335,7 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.linkage.l_cb_m; }));
   k.push_back(real("linkage.l_cd_mm", "|CD|, knee axis to the shell hinge (mm)", 1e-3, 2000, 1e-3,
                    [](Scenario& s) -> double& { return s.linkage.l_cd_m; }));
-  k.push_back(real("linkage.psi0_deg", "angle BCD at full extension (deg)", -180, 180, kDeg,
+  k.push_back(real("linkage.psi0_deg", "angle BCD at full extension (deg)", -180, 180, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.linkage.psi0_rad; }));
   k.push_back(station("linkage.b_mm", "[x, y] of B from C in the thigh frame (mm); [] = from l_cb and psi0",
                       [](Scenario& s) -> geometry::Vec2& { return s.linkage.b_thigh_m; }));
@@ -471,7 +471,7 @@ std::vector<KeyDef> makeKeys() {
   k.push_back(real("controller.impedance_ct.stance_relax_deg_s",
                    "impedance-ct: rate at which the stance spring's rest angle returns from the landing angle to "
                    "full extension (deg/s)",
-                   0, 1e5, kDeg, [](Scenario& s) -> double& { return s.controller.impedance_ct.stance_relax_rad_s; }));
+                   0, 1e5, kRadPerDeg, [](Scenario& s) -> double& { return s.controller.impedance_ct.stance_relax_rad_s; }));
   auto fsm = [&k](const std::string& name, const std::string& doc, double lo, double hi, double scale,
                   double controllers::FsmParams::*f) {
     k.push_back(real("controller.fsm." + name, doc, lo, hi, scale, [f](Scenario& s) -> double& { return s.controller.fsm.*f; }));
@@ -481,9 +481,9 @@ std::vector<KeyDef> makeKeys() {
   fsm("early_swing_a", "FSM current in early swing (A)", 0, 100, 1, &controllers::FsmParams::early_swing_a);
   fsm("late_swing_a", "FSM current in late swing (A)", 0, 100, 1, &controllers::FsmParams::late_swing_a);
   fsm("swing_start_pct", "FSM: gait percent where swing starts", 1, 99, 1, &controllers::FsmParams::swing_start_pct);
-  fsm("extension_rate_deg_s", "FSM: knee extension rate that ends stance flexion (deg/s)", 0, 1e4, kDeg,
+  fsm("extension_rate_deg_s", "FSM: knee extension rate that ends stance flexion (deg/s)", 0, 1e4, kRadPerDeg,
       &controllers::FsmParams::extension_rate_rad_s);
-  fsm("swing_min_flexion_deg", "FSM: flexion before late swing may start (deg)", 0, 180, kDeg,
+  fsm("swing_min_flexion_deg", "FSM: flexion before late swing may start (deg)", 0, 180, kRadPerDeg,
       &controllers::FsmParams::swing_min_flexion_rad);
   // controller.fsm.walk: the stance-aware FSM, used when walking with the pylon load sensor
   auto fsmWalk = [&k](const std::string& name, const std::string& doc, double lo, double hi, double scale,
@@ -505,16 +505,16 @@ std::vector<KeyDef> makeKeys() {
           &FW::heel_off_cop_m);
   fsmWalk("cop_min_load_bw", "walking FSM: load below which the CoP is not trusted (body weights)", 0, 10, 1,
           &FW::cop_min_load_bw);
-  fsmWalk("extension_rate_deg_s", "walking FSM: knee extension rate that ends stance flexion (deg/s)", 0, 1e4, kDeg,
+  fsmWalk("extension_rate_deg_s", "walking FSM: knee extension rate that ends stance flexion (deg/s)", 0, 1e4, kRadPerDeg,
           &FW::extension_rate_rad_s);
   fsmWalk("swing_min_flexion_deg", "walking FSM: swing flexion peak before swing extension may start (deg)", 0, 180,
-          kDeg, &FW::swing_min_flexion_rad);
+          kRadPerDeg, &FW::swing_min_flexion_rad);
   // sensor
   k.push_back(integer("sensor.adc_bits", "knee potentiometer ADC bits (0 = ideal)", 0, 32,
                       [](Scenario& s) -> int& { return s.sensor.adc_bits; }));
-  k.push_back(real("sensor.range_deg", "potentiometer full scale (deg)", 1, 3600, kDeg,
+  k.push_back(real("sensor.range_deg", "potentiometer full scale (deg)", 1, 3600, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.sensor.range_rad; }));
-  k.push_back(real("sensor.noise_deg", "knee angle noise, standard deviation (deg)", 0, 90, kDeg,
+  k.push_back(real("sensor.noise_deg", "knee angle noise, standard deviation (deg)", 0, 90, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.sensor.noise_rad; }));
   k.push_back(integer("sensor.delay_samples", "knee angle delay (samples)", 0, controllers::kMaxSensorDelay,
                       [](Scenario& s) -> int& { return s.sensor.delay_samples; }));
@@ -522,9 +522,9 @@ std::vector<KeyDef> makeKeys() {
                         [](Scenario& s) -> long long& { return s.sensor.seed; }));
   k.push_back(text("sensor.thigh_source", "reference: the rig's own trajectory; imu: angle and gyro with noise",
                    {"reference", "imu"}, [](Scenario& s) -> std::string& { return s.sensor.thigh_source; }));
-  k.push_back(real("sensor.imu_angle_noise_deg", "IMU thigh angle noise (deg)", 0, 90, kDeg,
+  k.push_back(real("sensor.imu_angle_noise_deg", "IMU thigh angle noise (deg)", 0, 90, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.sensor.imu_angle_noise_rad; }));
-  k.push_back(real("sensor.imu_rate_noise_deg_s", "IMU gyro noise (deg/s)", 0, 1e4, kDeg,
+  k.push_back(real("sensor.imu_rate_noise_deg_s", "IMU gyro noise (deg/s)", 0, 1e4, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.sensor.imu_rate_noise_rad_s; }));
   k.push_back(real("sensor.velocity_cutoff_hz", "low-pass cutoff of the knee rate (Hz)", 1e-3, 1e5, 1,
                    [](Scenario& s) -> double& { return s.sensor.velocity_cutoff_hz; }));

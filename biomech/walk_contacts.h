@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "base/units.h"
 #include "biomech/run.h"
 
 namespace mrknee::biomech::contacts {
@@ -53,11 +54,10 @@ void forEachTrip(const std::vector<Interval>& contacts, const std::vector<Sample
 template <class F>
 void forEachBuckling(const Scenario& sc, const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w, size_t i0,
                      size_t i1, double body_weight_n, F&& f) {
-  const double kDeg = 180.0 / M_PI;
   bool buckled = false;
   for (size_t i = i0; i < i1; ++i) {
     const bool b = w[i].pylon_load_n > sc.walk.buckling_load_bw * body_weight_n &&
-                   rows[i].knee_deg > sc.walk.buckling_flexion_rad * kDeg;
+                   rows[i].knee_deg > sc.walk.buckling_flexion_rad * kDegPerRad;
     if (b && !buckled) f(i);
     buckled = b;
   }

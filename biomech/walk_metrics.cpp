@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/units.h"
 #include "biomech/gait_rig.h"
 #include "biomech/knee_model.h"
 #include "biomech/run.h"
@@ -12,7 +13,6 @@ namespace mrknee::biomech {
 
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
 constexpr double kImpactWindowS = 0.050;  // the heel strike's impact: the first 50 ms of contact
 
 using contacts::firstRowAtOrAfter;
@@ -108,7 +108,7 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
       se += e * e, ++n;
       m.max_pos_error_deg = std::max(m.max_pos_error_deg, e);
       m.max_neg_error_deg = std::min(m.max_neg_error_deg, e);
-      m.hyperextension_deg = std::max(m.hyperextension_deg, sc.knee_stops.extension_rad * kDeg - rows[i].knee_deg);
+      m.hyperextension_deg = std::max(m.hyperextension_deg, sc.knee_stops.extension_rad * kDegPerRad - rows[i].knee_deg);
       if (rows[i].gait_percent >= sc.gait.toe_off_pct) {
         ss += e * e, ++ns;
         m.swing_max_pos_error_deg = std::max(m.swing_max_pos_error_deg, e);
@@ -131,7 +131,7 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
       const double on = rows[stance->begin].time_s, off = rows[stance->end - 1].time_s;
       m.heel_strike_pct = (on - t0) * pct_of;
       m.stance_pct = (off - on) * pct_of;
-      m.heel_strike_knee_velocity_deg_s = w[stance->begin].knee_rate_rad_s * kDeg;
+      m.heel_strike_knee_velocity_deg_s = w[stance->begin].knee_rate_rad_s * kDegPerRad;
       const size_t half = stance->begin + (stance->end - stance->begin) / 2;
       for (size_t i = stance->begin; i < stance->end; ++i) {
         const double fy = w[i].grf_y_n / bw, pct = (rows[i].time_s - t0) * pct_of;

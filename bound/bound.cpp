@@ -6,15 +6,14 @@
 #include <random>
 #include <sstream>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
+#include "base/units.h"
 #include "bound/plant.h"
 #include "bound/shooting.h"
 
 namespace mrknee::bound {
 
 namespace {
-constexpr double kDegPerRad = 180.0 / M_PI;
-
 std::string fmtCost(double v) {
   std::ostringstream o;
   o.precision(5);

@@ -3,8 +3,7 @@
 # geometry study) and by the program.
 add_library(mrknee_io STATIC scenario_yaml.cpp outputs.cpp input_file.cpp plot.cpp run_plots.cpp)
 target_include_directories(mrknee_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(mrknee_io PUBLIC MRKNEE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(mrknee_io PUBLIC mrknee_biomech yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE mrknee_warnings)
+target_link_libraries(mrknee_io PUBLIC mrknee_base mrknee_biomech yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE mrknee_warnings)
 mrknee_use_pch(mrknee_io)
 
 # The command line: parses, calls the library, prints.

@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "api/mrknee.h"
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "cli/outputs.h"
 #include "cli/scenario_yaml.h"
 

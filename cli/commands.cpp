@@ -9,19 +9,19 @@
 #include <filesystem>
 #include <iostream>
 
+#include "base/version.h"
 #include "biomech/biomech.h"
+#include "biomech/simbody_build.h"
 #include "cli/bound_command.h"
 #include "cli/compare.h"
 #include "cli/damper_command.h"
 #include "cli/gait_command.h"
+#include "cli/geometry_command.h"
 #include "cli/outputs.h"
 #include "cli/render_command.h"
 #include "cli/scenario_yaml.h"
 #include "cli/summary.h"
-#include "cli/geometry_command.h"
 #include "cli/sweep_command.h"
-#include "cli/version.h"
-#include "biomech/simbody_build.h"
 
 namespace mrknee::cli {
 

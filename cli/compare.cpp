@@ -7,7 +7,7 @@
 #include <iostream>
 #include <thread>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "bound/bound.h"
 #include "cli/bound_command.h"
 #include "cli/outputs.h"

@@ -9,14 +9,14 @@
 #include <memory>
 
 #include "actuators/identify.h"
-#include "biomech/errors.h"
+#include "base/errors.h"
+#include "base/version.h"
 #include "biomech/scenario.h"
 #include "biomech/scenario_keys.h"
 #include "cli/damper_data.h"
 #include "cli/outputs.h"
 #include "cli/plot.h"
 #include "cli/scenario_yaml.h"
-#include "cli/version.h"
 #include "controllers/sensor.h"
 
 namespace mrknee::cli {

@@ -9,22 +9,12 @@
 #include <map>
 #include <sstream>
 
-#include "biomech/errors.h"
+#include "base/csv.h"
+#include "base/errors.h"
 
 namespace mrknee::cli {
 
 namespace {
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) {
-    const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
 
 // Fewer rows than this cannot fix even the three-parameter Bingham law per level
 // with any redundancy.
@@ -55,7 +45,7 @@ DamperRecord parseDamperRecord(const std::string& text, const std::string& origi
   while (std::getline(in, line)) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
-    header = splitCsv(line);
+    header = splitCells(line, ',', CellSpace::Trim);
     break;
   }
   if (header.empty()) throw InputError(origin + ": no header row (time_s, displacement_mm, velocity_mm_s, current_A, force_N)");
@@ -95,7 +85,7 @@ DamperRecord parseDamperRecord(const std::string& text, const std::string& origi
     ++line_no;
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
-    const std::vector<std::string> cells = splitCsv(line);
+    const std::vector<std::string> cells = splitCells(line, ',', CellSpace::Trim);
     for (auto& [name, into] : wanted) {
       const size_t c = col.at(name);
       if (c >= cells.size())

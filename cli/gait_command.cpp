@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "api/mrknee.h"
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/scenario.h"
 #include "cli/outputs.h"
 

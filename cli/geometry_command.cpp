@@ -11,7 +11,7 @@
 #include <memory>
 
 #include "api/mrknee.h"
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "bound/bound.h"
 #include "cli/outputs.h"
 #include "geometry/study.h"

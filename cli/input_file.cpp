@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 
 namespace mrknee::cli {
 

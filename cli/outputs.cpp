@@ -11,11 +11,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "base/version.h"
 #include "biomech/simbody_build.h"
 #include "cli/run_plots.h"
 #include "cli/scenario_yaml.h"
 #include "controllers/load_sensor.h"
-#include "cli/version.h"
 
 namespace mrknee::cli {
 

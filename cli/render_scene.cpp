@@ -1,7 +1,8 @@
 // From a scenario and its recording to what viz/ draws.
 #include <cmath>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
+#include "base/units.h"
 #include "biomech/hip_path.h"
 #include "cli/render_command.h"
 
@@ -36,7 +37,6 @@ viz::SceneDesc sceneOf(const biomech::Scenario& s) {
 }
 
 std::vector<viz::Pose> posesOf(const biomech::RunResult& r) {
-  constexpr double kRad = M_PI / 180.0;
   std::vector<viz::Pose> poses;
   poses.reserve(r.rows.size());
   // Whole-cycle walking: the hip and the ground reaction as recorded (one walk row a row).
@@ -46,9 +46,9 @@ std::vector<viz::Pose> posesOf(const biomech::RunResult& r) {
     viz::Pose p;
     p.time_s = row.time_s;
     p.gait_percent = row.gait_percent;
-    p.thigh_rad = row.thigh_deg * kRad;
-    p.knee_rad = row.knee_deg * kRad;
-    p.knee_ref_rad = row.knee_ref_deg * kRad;
+    p.thigh_rad = row.thigh_deg * kRadPerDeg;
+    p.knee_rad = row.knee_deg * kRadPerDeg;
+    p.knee_ref_rad = row.knee_ref_deg * kRadPerDeg;
     p.current_a = row.current_a;
     if (walking) {
       const auto& w = r.walk_rows[i];

@@ -11,9 +11,9 @@
 #include <map>
 #include <sstream>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
+#include "base/version.h"
 #include "biomech/scenario_keys.h"
-#include "cli/version.h"
 
 namespace mrknee::cli {
 

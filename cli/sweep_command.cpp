@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "api/mrknee.h"
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "cli/sweep_progress.h"
 #include "sweeps/engine.h"
 

@@ -2,12 +2,13 @@
 
 #include <cmath>
 
+#include "base/random.h"
+
 namespace mrknee::controllers {
 
 namespace {
 // Counter-based draws: a noise sample needs no generator state in the Simbody
 // State beyond the sample counter.
-std::uint64_t splitmix(std::uint64_t x) { return splitmix64(x); }
 double unitOpen(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53; }
 
 double lowPassGain(const SensorParams& p, double dt) { return 1.0 - std::exp(-2.0 * M_PI * p.velocity_cutoff_hz * dt); }
@@ -15,17 +16,10 @@ double lowPassGain(const SensorParams& p, double dt) { return 1.0 - std::exp(-2.
 enum Stream : std::uint64_t { kKnee = 1, kThighAngle = 2, kThighRate = 3 };
 }  // namespace
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 double gaussianNoise(std::uint64_t seed, std::uint64_t stream, std::uint64_t counter) {
-  const std::uint64_t base = splitmix(splitmix(seed) ^ (stream * 0xd1b54a32d192ed03ULL)) ^ counter;
+  const std::uint64_t base = splitmix64(splitmix64(seed) ^ (stream * 0xd1b54a32d192ed03ULL)) ^ counter;
   // Box-Muller on two uniform draws in (0, 1).
-  const double u1 = unitOpen(splitmix(base * 2 + 0)), u2 = unitOpen(splitmix(base * 2 + 1));
+  const double u1 = unitOpen(splitmix64(base * 2 + 0)), u2 = unitOpen(splitmix64(base * 2 + 1));
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 

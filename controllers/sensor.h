@@ -41,9 +41,6 @@ struct ThighReading {
 };
 
 double quantise(const SensorParams& p, double angle_rad);
-// SplitMix64's finaliser (Steele, Lea, Flood 2014): turns a counter or a (seed,
-// index) pair into well-spread 64 bits; the project's counter-based randomness.
-std::uint64_t splitmix64(std::uint64_t x);
 // A standard normal draw that depends only on (seed, stream, counter): the same
 // run gives the same noise whatever else happens in the process.
 double gaussianNoise(std::uint64_t seed, std::uint64_t stream, std::uint64_t counter);

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "cli/damper_data.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

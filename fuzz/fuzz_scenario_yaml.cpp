@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/scenario.h"
 #include "cli/scenario_yaml.h"
 

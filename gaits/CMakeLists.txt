@@ -15,7 +15,7 @@ add_library(mrknee_gaits STATIC
   zuo2021_table2.cpp)
 # Headers are included as "gaits/...", from the project root.
 target_include_directories(mrknee_gaits PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(mrknee_gaits PRIVATE Eigen3::Eigen mrknee_warnings)
+target_link_libraries(mrknee_gaits PRIVATE mrknee_base Eigen3::Eigen mrknee_warnings)
 
 # Generator of builtin_gaits_data.cpp. Compiles fourier.cpp itself rather than linking
 # mrknee_gaits, so it never depends on the file it writes. Not installed.

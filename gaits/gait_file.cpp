@@ -1,6 +1,7 @@
 // loadGaitFile: columns to phase and angles, validation, Fourier fit.
 #include "gaits/gait_file.h"
 
+#include "base/units.h"
 #include "gaits/gait_file_detail.h"
 
 #include <algorithm>
@@ -14,7 +15,6 @@ namespace mrknee::gaits {
 
 namespace {
 
-constexpr double kRadToDeg = 57.295779513082320876798154814105;
 // Fewer than 20 samples cannot resolve a gait cycle's knee swing (~30 % of the cycle) even when they
 // exceed the 2N+1 unknowns of a low-order fit.
 constexpr std::size_t kMinSamples = 20;
@@ -100,7 +100,7 @@ GaitCurves loadGaitFile(const std::string& path, const GaitFileMapping& m) {
             const std::vector<double> tilt = t.numbers(m.pelvis_column);
             for (std::size_t i = 0; i < thigh.size(); ++i) thigh[i] += tilt[i];
         }
-        const double scale = t.in_degrees ? 1.0 : kRadToDeg;
+        const double scale = t.in_degrees ? 1.0 : kDegPerRad;
         for (double& x : thigh) x *= scale;
         for (double& x : knee) x *= scale;
         if (m.knee_sign == GaitFileMapping::KneeSign::kAuto && !knee.empty())

@@ -1,4 +1,5 @@
 // Tokenising gait files (CSV, OpenSim .mot/.sto) into a TextTable, with located errors.
+#include "base/csv.h"
 #include "gaits/gait_file_detail.h"
 
 #include <cerrno>
@@ -29,13 +30,6 @@ namespace detail {
 
 namespace {
 
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return "";
-    const auto e = s.find_last_not_of(" \t\r");
-    return s.substr(b, e - b + 1);
-}
-
 // The file's lines. Rejects unreadable, empty and binary files: text gait files hold no control bytes
 // other than tab / CR / LF, and any binary format (xlsx, .mat, .c3d) has NULs or others early on.
 std::vector<std::string> readLines(const std::string& path) {
@@ -63,14 +57,6 @@ std::vector<std::string> readLines(const std::string& path) {
         lines.back() += ch;
     }
     return lines;
-}
-
-std::vector<std::string> splitOn(const std::string& line, char sep) {
-    std::vector<std::string> out;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, sep);) out.push_back(trim(c));
-    if (!line.empty() && line.back() == sep) out.emplace_back();  // trailing empty cell
-    return out;
 }
 
 std::vector<std::string> splitWhite(const std::string& line) {
@@ -133,10 +119,10 @@ TextTable parseCsv(const std::string& path) {
     TextTable t;
     t.file = path;
     for (std::size_t i = 0; i < lines.size(); ++i) {
-        const std::string s = trim(lines[i]);
+        const std::string s = trimCell(lines[i]);
         if (s.empty() || s[0] == '#') continue;  // blank and comment lines
         const int line = static_cast<int>(i + 1);
-        std::vector<std::string> cells = splitOn(s, ',');
+        std::vector<std::string> cells = splitCells(s, ',', CellSpace::Trim);
         if (t.header.empty()) {
             for (auto& c : cells) c = unquote(c);
             t.header = std::move(cells);
@@ -155,11 +141,11 @@ TextTable parseOpenSim(const std::string& path) {
     t.in_degrees = false;  // OpenSim Storage::setNull(): _inDegrees = false unless the header says yes
     std::size_t i = 0;
     for (; i < lines.size(); ++i) {
-        const std::string s = trim(lines[i]);
+        const std::string s = trimCell(lines[i]);
         if (s == "endheader") break;
         const auto eq = s.find('=');
-        if (eq != std::string::npos && trim(s.substr(0, eq)) == "inDegrees") {
-            const std::string v = trim(s.substr(eq + 1));
+        if (eq != std::string::npos && trimCell(s.substr(0, eq)) == "inDegrees") {
+            const std::string v = trimCell(s.substr(eq + 1));
             if (v != "yes" && v != "no")
                 throw GaitFileError(path, static_cast<int>(i + 1), "", "inDegrees must be yes or no, got '" + v + "'");
             t.in_degrees = v == "yes";

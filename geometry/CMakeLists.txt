@@ -1,6 +1,6 @@
 add_library(mrknee_geometry STATIC linkage.cpp variants.cpp)
 target_include_directories(mrknee_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrknee_geometry PUBLIC Eigen3::Eigen PRIVATE mrknee_warnings)
+target_link_libraries(mrknee_geometry PUBLIC Eigen3::Eigen PRIVATE mrknee_base mrknee_warnings)
 
 # The geometry comparison over scenarios and their gaits (geometry/study.h):
 # variants files in, CSV and plots out. A target of its own so that

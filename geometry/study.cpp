@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "actuators/sigmoid.h"
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "cli/outputs.h"
 #include "cli/plot.h"
 #include "geometry/variants.h"

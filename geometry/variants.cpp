@@ -1,4 +1,5 @@
 #include "geometry/variants.h"
+#include "base/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,6 @@
 namespace mrknee::geometry {
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
 
 double armAt(const Stations& s, double phi) { return damperKinematics(s, phi).moment_arm_m; }
 
@@ -22,7 +22,7 @@ std::string fixed1(double x) {
 std::optional<double> toggleWithin(const Stations& s, double lo, double hi) {
   // A 0.25 deg grid finds every sign change of a linkage with links longer than
   // a few mm (the moment arm has at most two zeros per turn), then bisection.
-  const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / (0.25 * kDeg))));
+  const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / (0.25 * kRadPerDeg))));
   double a = lo, fa = armAt(s, lo);
   for (int i = 1; i <= n; ++i) {
     const double b = lo + (hi - lo) * i / n, fb = armAt(s, b);
@@ -65,8 +65,8 @@ VariantReport analyzeVariant(const VariantSpec& v, const GaitContext& g) {
     CyclePoint c;
     c.gait_pct = 100.0 * p;
     c.knee_deg = k.knee_deg;
-    c.knee_rate_rad_s = k.dknee_dphase_deg * kDeg / g.cycle_s;  // d/dt = (d/dp) / T
-    const DamperKinematics dk = damperKinematics(st, k.knee_deg * kDeg);
+    c.knee_rate_rad_s = k.dknee_dphase_deg * kRadPerDeg / g.cycle_s;  // d/dt = (d/dp) / T
+    const DamperKinematics dk = damperKinematics(st, k.knee_deg * kRadPerDeg);
     c.length_m = dk.length_m;
     c.moment_arm_m = dk.moment_arm_m;
     c.rate_m_s = dk.moment_arm_m * c.knee_rate_rad_s;  // dl/dt = (dl/dphi) dphi/dt
@@ -90,13 +90,13 @@ VariantReport analyzeVariant(const VariantSpec& v, const GaitContext& g) {
   const int n = static_cast<int>(std::ceil(arm_end_deg / g.arm_step_deg));
   for (int i = 0; i <= n; ++i) {
     const double deg = std::min(arm_end_deg, i * g.arm_step_deg);
-    const DamperKinematics dk = damperKinematics(st, deg * kDeg);
+    const DamperKinematics dk = damperKinematics(st, deg * kRadPerDeg);
     r.arm.push_back({deg, dk.length_m, dk.moment_arm_m});
   }
-  r.arm_10_m = armAt(st, 10 * kDeg);
-  r.arm_30_m = armAt(st, 30 * kDeg);
-  r.arm_60_m = armAt(st, 60 * kDeg);
-  if (const auto t = toggleWithin(st, r.knee_min_deg * kDeg, r.knee_max_deg * kDeg)) r.toggle_deg = *t / kDeg;
+  r.arm_10_m = armAt(st, 10 * kRadPerDeg);
+  r.arm_30_m = armAt(st, 30 * kRadPerDeg);
+  r.arm_60_m = armAt(st, 60 * kRadPerDeg);
+  if (const auto t = toggleWithin(st, r.knee_min_deg * kRadPerDeg, r.knee_max_deg * kRadPerDeg)) r.toggle_deg = *t / kRadPerDeg;
   return r;
 }
 

@@ -7,11 +7,11 @@
 #include <set>
 #include <sstream>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/scenario_keys.h"
-#include "geometry/study.h"
 #include "cli/input_file.h"
 #include "cli/scenario_yaml.h"
+#include "geometry/study.h"
 
 namespace fs = std::filesystem;
 

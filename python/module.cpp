@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "api/mrknee.h"
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/scenario_keys.h"
 #include "cli/outputs.h"
 #include "cli/scenario_yaml.h"

@@ -14,7 +14,7 @@
 #include <mutex>
 #include <thread>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/run.h"
 #include "cli/outputs.h"
 #include "sweeps/plots.h"

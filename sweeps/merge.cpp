@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "cli/outputs.h"
 #include "sweeps/engine.h"
 

@@ -10,14 +10,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
+#include "base/random.h"
+#include "base/version.h"
 #include "cli/scenario_yaml.h"
-#include "sweeps/random.h"
-#include "cli/version.h"
 
 namespace mrknee::sweeps {
 
-using cli::kVersion;
 using cli::loadScenario;
 using cli::readInputFile;
 using cli::scenarioToYaml;

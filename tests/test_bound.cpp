@@ -14,6 +14,7 @@
 #include <random>
 #include <sstream>
 
+#include "base/units.h"
 #include "biomech/run.h"
 #include "biomech/scenario.h"
 #include "biomech/scenario_keys.h"
@@ -30,8 +31,6 @@ using mrknee::testing::runProgram;
 using mrknee::testing::slurp;
 
 namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
 
 // One cycle of the bench (1000 samples at 1 kHz): the bound's tests stay short.
 b::Scenario shortBench(const std::vector<std::string>& sets = {}) {
@@ -82,9 +81,9 @@ TEST_P(BoundPlant, MatchesTheSimbodyPlantUnderARandomSchedule) {
   ASSERT_EQ(static_cast<int>(r.rows.size()), plant.samples());
   double worst = 0, range = 0;
   for (int k = 0; k < plant.samples(); ++k) {
-    worst = std::max(worst, std::abs(r.rows[k].knee_deg - kDeg * plant.kneeRad(x[k], k)));
+    worst = std::max(worst, std::abs(r.rows[k].knee_deg - mrknee::kDegPerRad * plant.kneeRad(x[k], k)));
     range = std::max(range, std::abs(r.rows[k].knee_deg - r.rows[0].knee_deg));
-    EXPECT_NEAR(r.rows[k].knee_ref_deg, kDeg * plant.kneeRefRad(k), 1e-9);
+    EXPECT_NEAR(r.rows[k].knee_ref_deg, mrknee::kDegPerRad * plant.kneeRefRad(k), 1e-9);
   }
   EXPECT_LT(worst, 0.05) << pc.name;
   EXPECT_GT(range, 10.0) << "the schedule should move the knee";
@@ -113,7 +112,7 @@ TEST(BoundGradient, AgreesWithFiniteDifferencesAtRandomSchedules) {
     std::vector<double> pct(plant.samples());
     for (int k = 0; k < plant.samples(); ++k) pct[k] = plant.gaitPercent(k);
     std::vector<double> w = bd::sampleWeights(s, pct);
-    for (double& x : w) x *= kDeg * kDeg;
+    for (double& x : w) x *= mrknee::kDegPerRad * mrknee::kDegPerRad;
     for (const auto& [seg, periodic] : {std::pair{50, -1}, std::pair{plant.samples(), -1}, std::pair{50, 300}}) {
       const bd::ShootingProblem p(plant, w, 1e-3, seg, periodic);
       const bool torque = plant.idealTorque();

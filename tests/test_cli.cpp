@@ -13,7 +13,7 @@
 #include <sstream>
 #include <yaml-cpp/yaml.h>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/scenario_keys.h"
 #include "cli/scenario_yaml.h"
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "base/units.h"
 #include "biomech/knee_model.h"
 #include "biomech/run.h"
 #include "controllers/fsm_law.h"
@@ -16,7 +17,6 @@
 using namespace mrknee;
 
 namespace {
-constexpr double kDeg = M_PI / 180;
 
 // The ideal test plant: the wanted torque applied exactly, an ideal angle
 // sensor, the damper and the end stops out of the way.
@@ -31,7 +31,7 @@ biomech::Scenario idealPlant(const std::string& law) {
 }
 
 double maxAbsError(const biomech::RunResult& r) {
-  return std::max(r.metrics.max_pos_error_deg, -r.metrics.max_neg_error_deg) * kDeg;
+  return std::max(r.metrics.max_pos_error_deg, -r.metrics.max_neg_error_deg) * kRadPerDeg;
 }
 
 // The torque the reference needs (MODEL.md's equation on the reference) and
@@ -119,7 +119,7 @@ TEST(ControlLaws, SosmcReachesTheSlidingSurfaceInFiniteTime) {
   // super-twisting integral grows), so it reaches 0 by the root of
   // a t^2 / 2 + b t = |S0|; after that the discrete switching holds it in a band.
   auto s = idealPlant("sosmc");
-  s.initial_knee_offset_rad = 5 * kDeg;
+  s.initial_knee_offset_rad = 5 * kRadPerDeg;
   const auto& g = s.controller.sosmc;
   const double b = g.eps_rad_s2 - residualTorque(s, m22(s) * g.lambda_per_s) / m22(s), a = g.mu1_nm_per_s / m22(s);
   const auto r = biomech::run(s);
@@ -171,11 +171,11 @@ TEST(ControlLaws, At200HzTheHeldCommandChangesOnlyEvery5ms) {
 TEST(ControlLaws, NoiseRepeatsWithItsSeedAndDiffersWithAnother) {
   biomech::Scenario s;
   s.sim.cycles = 1;
-  s.sensor.noise_rad = 0.5 * kDeg;
+  s.sensor.noise_rad = 0.5 * kRadPerDeg;
   s.sensor.delay_samples = 2;
   s.sensor.thigh_source = "imu";
-  s.sensor.imu_angle_noise_rad = 0.3 * kDeg;
-  s.sensor.imu_rate_noise_rad_s = 2 * kDeg;
+  s.sensor.imu_angle_noise_rad = 0.3 * kRadPerDeg;
+  s.sensor.imu_rate_noise_rad_s = 2 * kRadPerDeg;
   const auto a = biomech::run(s), b = biomech::run(s);
   s.sensor.seed = 2;
   const auto c = biomech::run(s);

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/run.h"
 #include "cli/damper_data.h"
 #include "cli/plot.h"

@@ -7,13 +7,13 @@
 #include <random>
 #include <vector>
 
+#include "base/units.h"
 #include "controllers/fsm_law.h"
 
 using namespace mrknee;
 using controllers::WalkFsmState;
 
 namespace {
-constexpr double kDeg = M_PI / 180;
 constexpr double kBw = 736.0;  // 75 kg
 constexpr double kDt = 1e-3;   // 1 kHz
 
@@ -70,11 +70,11 @@ controllers::Measurement cycleSample(int k, double cop_end_m = 0.16) {
   const double cop = -0.05 + (cop_end_m + 0.05) * std::min(k, 601) / 601.0;
   m.pylon_moment_nm = -cop * m.pylon_axial_n;  // positive when the CoP is behind the pylon
   Blend knee{0, 0};
-  if (k <= 190) knee = blend(0, 15 * kDeg, 0, 190, k);
-  else if (k <= 380) knee = blend(15 * kDeg, 0, 190, 380, k);
-  else if (k <= 600) knee = blend(0, 35 * kDeg, 380, 600, k);
-  else if (k <= 730) knee = blend(35 * kDeg, 60 * kDeg, 600, 730, k);
-  else knee = blend(60 * kDeg, 0, 730, 1000, k);
+  if (k <= 190) knee = blend(0, 15 * kRadPerDeg, 0, 190, k);
+  else if (k <= 380) knee = blend(15 * kRadPerDeg, 0, 190, 380, k);
+  else if (k <= 600) knee = blend(0, 35 * kRadPerDeg, 380, 600, k);
+  else if (k <= 730) knee = blend(35 * kRadPerDeg, 60 * kRadPerDeg, 600, 730, k);
+  else knee = blend(60 * kRadPerDeg, 0, 730, 1000, k);
   m.knee_rad = knee.value, m.knee_d = knee.rate;
   return m;
 }
@@ -171,13 +171,13 @@ TEST(FsmWalk, ShortSwingWaitsForTheMinimumFlexionAndLandsInStance) {
   const controllers::FsmParams p;  // 20 deg minimum swing flexion
   controllers::Measurement m;
   m.has_load = true, m.body_weight_n = kBw;
-  m.knee_rad = 15 * kDeg, m.knee_d = -1.0;  // extending after a 15 deg peak
-  EXPECT_EQ(controllers::FsmLaw::nextWalk(p.walk, WalkFsmState::SwingFlexion, m, 15 * kDeg), WalkFsmState::SwingFlexion);
-  EXPECT_EQ(controllers::FsmLaw::nextWalk(p.walk, WalkFsmState::SwingFlexion, m, 25 * kDeg), WalkFsmState::SwingExtension);
+  m.knee_rad = 15 * kRadPerDeg, m.knee_d = -1.0;  // extending after a 15 deg peak
+  EXPECT_EQ(controllers::FsmLaw::nextWalk(p.walk, WalkFsmState::SwingFlexion, m, 15 * kRadPerDeg), WalkFsmState::SwingFlexion);
+  EXPECT_EQ(controllers::FsmLaw::nextWalk(p.walk, WalkFsmState::SwingFlexion, m, 25 * kRadPerDeg), WalkFsmState::SwingExtension);
   m.knee_d = 0.5;  // still flexing past the minimum: stays
-  EXPECT_EQ(controllers::FsmLaw::nextWalk(p.walk, WalkFsmState::SwingFlexion, m, 25 * kDeg), WalkFsmState::SwingFlexion);
+  EXPECT_EQ(controllers::FsmLaw::nextWalk(p.walk, WalkFsmState::SwingFlexion, m, 25 * kRadPerDeg), WalkFsmState::SwingFlexion);
   m.pylon_axial_n = 0.5 * kBw;  // landed without the swing's extension: stance damping
-  EXPECT_EQ(controllers::FsmLaw::nextWalk(p.walk, WalkFsmState::SwingFlexion, m, 15 * kDeg), WalkFsmState::StanceFlexion);
+  EXPECT_EQ(controllers::FsmLaw::nextWalk(p.walk, WalkFsmState::SwingFlexion, m, 15 * kRadPerDeg), WalkFsmState::StanceFlexion);
   m.pylon_axial_n = 0.35 * kBw;  // below 0.4 BW: not yet
   EXPECT_EQ(controllers::FsmLaw::nextWalk(p.walk, WalkFsmState::SwingExtension, m, 0), WalkFsmState::SwingExtension);
   EXPECT_STREQ(controllers::walkFsmStateName(WalkFsmState::PreSwing), "pre_swing");

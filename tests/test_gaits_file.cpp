@@ -1,5 +1,6 @@
 // Tests of loadGaitFile: CSV (percent and time) and OpenSim .mot/.sto round trips, and rejection of
 // bad files with located messages.
+#include "base/units.h"
 #include "gaits/gaits.h"
 
 #include <gtest/gtest.h>
@@ -17,7 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kRadToDeg = 57.295779513082320876798154814105;
 
 // A synthetic gait with a known 3-harmonic series (the loader fits 8: the extra ones come out ~0).
 const g::FourierSeries kThigh{10.0, {15.0, 2.0, -1.0}, {8.0, -1.0, 0.5}};
@@ -133,8 +133,8 @@ TEST(GaitsFile, OpenSimStoRadiansLeftFlexionPositive) {
     // Rajagopal convention (knee_angle = +flexion), radians, left side only, no pelvis column.
     const fs::path p = write("ik.STO", "inDegrees=no\nendheader\ntime hip_flexion_l knee_angle_l\n" +
                                            rows(40, [&](double q) {
-                                               return num(2 + 0.9 * q) + "  " + num(kThigh.value(q) / kRadToDeg) +
-                                                      "  " + num(kKnee.value(q) / kRadToDeg);
+                                               return num(2 + 0.9 * q) + "  " + num(kThigh.value(q) / mrknee::kDegPerRad) +
+                                                      "  " + num(kKnee.value(q) / mrknee::kDegPerRad);
                                            }));
     const g::GaitCurves c = g::loadGaitFile(p.string());
     expectRoundTrip(c);

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "actuators/sigmoid.h"
+#include "base/units.h"
 #include "biomech/scenario.h"
 #include "geometry/variants.h"
 
@@ -19,7 +20,6 @@ namespace fs = std::filesystem;
 using namespace mrknee;
 
 namespace {
-constexpr double kDeg = M_PI / 180;
 
 // The default scenario's gait and damper law, as `mrknee geometry` feeds them.
 struct Fixture {
@@ -38,7 +38,7 @@ struct Fixture {
   geometry::VariantSpec spec(const std::string& name, double psi0_deg = 0.0) const {
     geometry::VariantSpec v{name, s.linkage, s.damper.length_min_m, s.damper.length_max_m, s.damper.ref_length_m,
                             s.damper.i_max_a};
-    v.linkage.psi0_rad = psi0_deg * kDeg;
+    v.linkage.psi0_rad = psi0_deg * kRadPerDeg;
     return v;
   }
 };
@@ -50,7 +50,7 @@ TEST(GeometryVariants, SeedLengthRangeAndMomentArmMatchTheClosedForm) {
   ASSERT_GE(r.cycle.size(), 100u);  // 1 % or finer
   double lmin = INFINITY, lmax = -INFINITY;
   for (const auto& c : r.cycle) {
-    const double phi = c.knee_deg * kDeg;
+    const double phi = c.knee_deg * kRadPerDeg;
     const double l = geometry::damperLengthCosineLaw(f.s.linkage, phi);
     EXPECT_NEAR(c.length_m, l, 1e-9);
     EXPECT_NEAR(c.moment_arm_m, geometry::momentArmCosineLaw(f.s.linkage, phi), 1e-9);
@@ -63,9 +63,9 @@ TEST(GeometryVariants, SeedLengthRangeAndMomentArmMatchTheClosedForm) {
   // MODEL.md: with psi0 = 0 no length is below lCD - lCB = 195 mm.
   EXPECT_GE(r.length_min_m, 0.195 - 1e-12);
   for (const auto& a : r.arm)
-    EXPECT_NEAR(a.moment_arm_m, geometry::momentArmCosineLaw(f.s.linkage, a.knee_deg * kDeg), 1e-9);
+    EXPECT_NEAR(a.moment_arm_m, geometry::momentArmCosineLaw(f.s.linkage, a.knee_deg * kRadPerDeg), 1e-9);
   EXPECT_NEAR(r.arm.back().knee_deg, r.knee_max_deg + 10, 1e-9);
-  EXPECT_NEAR(r.arm_60_m, geometry::momentArmCosineLaw(f.s.linkage, 60 * kDeg), 1e-12);
+  EXPECT_NEAR(r.arm_60_m, geometry::momentArmCosineLaw(f.s.linkage, 60 * kRadPerDeg), 1e-12);
   EXPECT_NEAR(r.arm_60_m, 0.042, 0.001);  // MODEL.md: about 42 mm at 60 deg
   EXPECT_TRUE(r.fits);  // the default damper's 190 to 235 mm leaves a margin (actuators/damper_element.h)
 }

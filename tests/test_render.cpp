@@ -12,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "base/units.h"
 #include "geometry/geometry.h"
 #include "viz/viz.h"
 
@@ -19,7 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace mrknee::viz;
-constexpr double kDeg = M_PI / 180.0;
 constexpr int kW = 640, kH = 480;
 
 SceneDesc defaultScene() {
@@ -34,7 +34,7 @@ Camera knownCamera() {
   c.view = "side";
   c.orthographic = true;
   c.fov_deg = 30;
-  c.distance_m = 0.6 / std::tan(15 * kDeg);
+  c.distance_m = 0.6 / std::tan(15 * mrknee::kRadPerDeg);
   c.target_m = Vec3(0.05, -0.5, 0);
   return c;
 }
@@ -129,7 +129,7 @@ TEST(Render, EachPartLandsWhereItsGeometryProjectsAtTwoKneeAngles) {
   const LegDims dims;
   double worst = 0;
   for (const double knee_deg : {10.0, 65.0}) {
-    const double thigh = 15 * kDeg, knee = knee_deg * kDeg;
+    const double thigh = 15 * mrknee::kRadPerDeg, knee = knee_deg * mrknee::kRadPerDeg;
     for (Part part : kAllParts) {
       if (part == Part::Terrain) continue;
       double pixels = 0, silhouette = 0;
@@ -149,8 +149,8 @@ TEST(Render, EachPartLandsWhereItsGeometryProjectsAtTwoKneeAngles) {
 TEST(Render, AWrongKneeAngleWouldBeSeen) {
   // The foot at 10 deg against the geometry of 65 deg: far apart, so the test above discriminates.
   Renderer renderer(defaultScene(), kW, kH, 1);
-  const Vec2 at10 = pixelCentroid(renderPart(renderer, Part::Foot, 15 * kDeg, 10 * kDeg));
-  const Vec2 want65 = projectedCentroid(renderer.mesh(Part::Foot), expectedPlacement(Part::Foot, LegDims{}, 15 * kDeg, 65 * kDeg));
+  const Vec2 at10 = pixelCentroid(renderPart(renderer, Part::Foot, 15 * mrknee::kRadPerDeg, 10 * mrknee::kRadPerDeg));
+  const Vec2 want65 = projectedCentroid(renderer.mesh(Part::Foot), expectedPlacement(Part::Foot, LegDims{}, 15 * mrknee::kRadPerDeg, 65 * mrknee::kRadPerDeg));
   EXPECT_GT((at10 - want65).norm(), 50.0);
 }
 
@@ -193,7 +193,7 @@ TEST(Render, TheGhostShowsWhereTheReferenceDiffers) {
     for (size_t i = 0; i < with.rgba.size(); i += 4) n += with.rgba[i] != without.rgba[i] || with.rgba[i + 1] != without.rgba[i + 1];
     return n;
   };
-  const size_t tracking = changedPixels(0.8), off_by_30deg = changedPixels(0.8 + 30 * kDeg);
+  const size_t tracking = changedPixels(0.8), off_by_30deg = changedPixels(0.8 + 30 * mrknee::kRadPerDeg);
   EXPECT_GT(off_by_30deg, 5000u);               // the ghost shank is seen beside the leg
   EXPECT_LT(tracking * 10, off_by_30deg);       // and hides behind it when the knee tracks
 }

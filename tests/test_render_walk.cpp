@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/units.h"
 #include "biomech/biomech.h"
 #include "cli/scenario_yaml.h"
 #include "program_run.h"
@@ -21,7 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace mrknee::viz;
-constexpr double kDeg = M_PI / 180.0;
 constexpr int kW = 640, kH = 480;
 
 SceneDesc sceneWith(std::vector<Vec2> terrain = {}) {
@@ -37,7 +37,7 @@ Camera sideCamera(const Vec2& target, double half_height_m) {
   c.view = "side";
   c.orthographic = true;
   c.fov_deg = 30;
-  c.distance_m = half_height_m / std::tan(15 * kDeg);
+  c.distance_m = half_height_m / std::tan(15 * mrknee::kRadPerDeg);
   c.target_m = Vec3(target.x(), target.y(), 0);
   return c;
 }
@@ -100,7 +100,7 @@ TEST(RenderWalk, TheHipDotIsWhereTheHipProjects) {
   Renderer r(sceneWith(), kW, kH, 1);
   const double px_per_m = (kH / 2.0) / 0.6;
   for (const Vec2& hip : {Vec2(0, 0), Vec2(0.21, -0.13)}) {
-    const Pose pose = walkingPose(hip, 15 * kDeg, 40 * kDeg);
+    const Pose pose = walkingPose(hip, 15 * mrknee::kRadPerDeg, 40 * mrknee::kRadPerDeg);
     Image im;
     r.render(sideCamera(target, 0.6), {LegInstance{pose}}, markersOnly(0, 0.015), im);
     const Blob dot = blobOf(im, notBlack);
@@ -166,14 +166,14 @@ TEST(RenderWalk, TheCentreOfPressureIsUnderTheSphereThatBearsTheLoad) {
   EXPECT_NEAR(pressureCentre(d, level, flat).x(), 1.0 + 0.055, 1e-9);
   EXPECT_NEAR(pressureCentre(d, level, flat).y(), 0.0, 1e-12);
   // Heel strike: the shank turned forward, the toe up: the heel bears it all.
-  const Pose heel = walkingPose(Vec2(0, 0.955), 10 * kDeg, 0);
+  const Pose heel = walkingPose(Vec2(0, 0.955), 10 * mrknee::kRadPerDeg, 0);
   const LegPoints hp = legPoints(d, heel.hip_m, heel.thigh_rad, 0);
-  const Vec2 heel_centre = hp.ankle + Eigen::Rotation2Dd(10 * kDeg) * d.heel_m;
+  const Vec2 heel_centre = hp.ankle + Eigen::Rotation2Dd(10 * mrknee::kRadPerDeg) * d.heel_m;
   EXPECT_NEAR(pressureCentre(d, level, heel).x(), heel_centre.x(), 1e-9);
   // Push-off: the shank back, the heel up: the toe.
-  const Pose toe = walkingPose(Vec2(0, 0.93), -20 * kDeg, 0);
+  const Pose toe = walkingPose(Vec2(0, 0.93), -20 * mrknee::kRadPerDeg, 0);
   const LegPoints tp = legPoints(d, toe.hip_m, toe.thigh_rad, 0);
-  EXPECT_NEAR(pressureCentre(d, level, toe).x(), (tp.ankle + Eigen::Rotation2Dd(-20 * kDeg) * d.toe_m).x(), 1e-9);
+  EXPECT_NEAR(pressureCentre(d, level, toe).x(), (tp.ankle + Eigen::Rotation2Dd(-20 * mrknee::kRadPerDeg) * d.toe_m).x(), 1e-9);
   // On a step 0.1 m up the base is on the step's surface.
   const std::vector<Vec2> step{Vec2(-5, 0.1), Vec2(5, 0.1)};
   EXPECT_NEAR(pressureCentre(d, step, walkingPose(Vec2(1.0, 1.068), 0, 0)).y(), 0.1, 1e-12);
@@ -259,7 +259,7 @@ class RenderWalkCli : public ::testing::Test {
   static std::string cameraArgs(const std::string& args, const Vec2& target, double half_height_m, int w, int h) {
     return args + " --camera side --ortho --fov 30 --samples 1 --no-overlay --no-ghost --width " + std::to_string(w) +
            " --height " + std::to_string(h) + " --target " + std::to_string(target.x()) + "," +
-           std::to_string(target.y()) + ",0 --distance " + std::to_string(half_height_m / std::tan(15 * kDeg));
+           std::to_string(target.y()) + ",0 --distance " + std::to_string(half_height_m / std::tan(15 * mrknee::kRadPerDeg));
   }
   static fs::path* dir_;
   static std::vector<Sample>* samples_;

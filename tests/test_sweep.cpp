@@ -13,13 +13,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
+#include "base/random.h"
 #include "biomech/run.h"
 #include "cli/outputs.h"
-#include "program_run.h"
 #include "cli/sweep_command.h"
+#include "program_run.h"
 #include "sweeps/engine.h"
-#include "sweeps/random.h"
 
 namespace fs = std::filesystem;
 using namespace mrknee;

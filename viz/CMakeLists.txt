@@ -29,7 +29,7 @@ target_compile_definitions(mrknee_viz PRIVATE MRKNEE_OSMESA_SONAME="${osmesa_son
 target_include_directories(mrknee_viz SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS}
                            $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(mrknee_viz PUBLIC mrknee_geometry Eigen3::Eigen
-                      PRIVATE ${CMAKE_DL_LIBS} PNG::PNG Freetype::Freetype fmt::fmt mrknee_warnings)
+                      PRIVATE mrknee_base ${CMAKE_DL_LIBS} PNG::PNG Freetype::Freetype fmt::fmt mrknee_warnings)
 # Where the built-in meshes are when the program runs from its build tree.
 target_compile_definitions(mrknee_viz PRIVATE MRKNEE_SOURCE_MESH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/meshes")
 install(DIRECTORY meshes/ DESTINATION share/mrknee/meshes)

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "base/units.h"
 #include "viz/viz.h"
 
 namespace mrknee::viz {
@@ -80,10 +81,9 @@ void drawOverlay(Image& image, const std::vector<std::string>& lines) {
 }
 
 std::vector<std::string> poseOverlay(const Pose& p) {
-  constexpr double kDeg = 180.0 / M_PI;
   return {fmt::format("t = {:.3f} s   {:.1f} % of the gait cycle", p.time_s, p.gait_percent),
-          fmt::format("knee {:.1f} deg   reference {:.1f} deg   error {:+.1f} deg", p.knee_rad * kDeg,
-                      p.knee_ref_rad * kDeg, (p.knee_rad - p.knee_ref_rad) * kDeg),
+          fmt::format("knee {:.1f} deg   reference {:.1f} deg   error {:+.1f} deg", p.knee_rad * kDegPerRad,
+                      p.knee_ref_rad * kDegPerRad, (p.knee_rad - p.knee_ref_rad) * kDegPerRad),
           fmt::format("current {:.2f} A", p.current_a)};
 }
 

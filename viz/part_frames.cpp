@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "base/units.h"
 #include "viz/viz.h"
 
 namespace mrknee::viz {
@@ -124,13 +125,12 @@ Eigen::Affine3d builtInStretch(Part part, const LegDims& dims) {
 }
 
 Eigen::Affine3d userPlacement(const MeshSource& m) {
-  constexpr double kDeg = M_PI / 180.0;
   Eigen::Affine3d t = Eigen::Affine3d::Identity();
   t.translate(m.offset_m);
   // x, then y, then z about the fixed axes: R = Rz Ry Rx.
-  t.rotate(Eigen::AngleAxisd(m.rotation_deg.z() * kDeg, Vec3::UnitZ()));
-  t.rotate(Eigen::AngleAxisd(m.rotation_deg.y() * kDeg, Vec3::UnitY()));
-  t.rotate(Eigen::AngleAxisd(m.rotation_deg.x() * kDeg, Vec3::UnitX()));
+  t.rotate(Eigen::AngleAxisd(m.rotation_deg.z() * kRadPerDeg, Vec3::UnitZ()));
+  t.rotate(Eigen::AngleAxisd(m.rotation_deg.y() * kRadPerDeg, Vec3::UnitY()));
+  t.rotate(Eigen::AngleAxisd(m.rotation_deg.x() * kRadPerDeg, Vec3::UnitX()));
   t.scale(m.scale);
   return t;
 }

@@ -5,28 +5,18 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/csv.h"
+#include "base/units.h"
 #include "viz/viz.h"
 
 namespace mrknee::viz {
-
-namespace {
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-}  // namespace
 
 std::vector<Pose> readTimeseries(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw BadInput(path + ": cannot read the run's time series");
   std::string line;
   if (!std::getline(in, line)) throw BadInput(path + ":1: empty file, expected the header of timeseries.csv");
-  const std::vector<std::string> header = splitCsv(line);
+  const std::vector<std::string> header = splitCells(line);
   // The pose's columns, then (whole-cycle walking) the hip and the ground reaction.
   const char* const names[] = {"time_s",  "gait_percent", "thigh_deg", "knee_deg", "knee_ref_deg",
                                "current_A", "hip_x_m",    "hip_y_m",   "grf_x_N",  "grf_y_N"};
@@ -40,11 +30,10 @@ std::vector<Pose> readTimeseries(const std::string& path) {
     if (it == header.end()) throw BadInput(path + ":1: no column " + names[k]);
     col[k] = static_cast<size_t>(it - header.begin());
   }
-  constexpr double kRad = M_PI / 180.0;
   std::vector<Pose> poses;
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
-    const std::vector<std::string> f = splitCsv(line);
+    const std::vector<std::string> f = splitCells(line);
     double v[kAll];
     for (int k = 0; k < wanted; ++k) {
       char* end = nullptr;
@@ -56,9 +45,9 @@ std::vector<Pose> readTimeseries(const std::string& path) {
     Pose p;
     p.time_s = v[0];
     p.gait_percent = v[1];
-    p.thigh_rad = v[2] * kRad;
-    p.knee_rad = v[3] * kRad;
-    p.knee_ref_rad = v[4] * kRad;
+    p.thigh_rad = v[2] * kRadPerDeg;
+    p.knee_rad = v[3] * kRadPerDeg;
+    p.knee_ref_rad = v[4] * kRadPerDeg;
     p.current_a = v[5];
     if (wanted == kAll) {
       p.walking = true;

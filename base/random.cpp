@@ -1,16 +1,21 @@
-#include "sweeps/random.h"
+#include "base/random.h"
 
 #include <cmath>
 
-#include "controllers/sensor.h"
-
-namespace mrknee::sweeps {
+namespace mrknee {
 
 namespace {
 // SplitMix64 spreads nearby (seed, index) pairs over the whole 64-bit state, so
 // condition 1's stream is unrelated to condition 0's.
-std::uint64_t mix(std::uint64_t x) { return controllers::splitmix64(x); }
+std::uint64_t mix(std::uint64_t x) { return splitmix64(x); }
 }  // namespace
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
 
 std::mt19937_64 conditionRng(std::uint64_t seed, std::uint64_t index) {
   return std::mt19937_64(mix(mix(seed) ^ index));
@@ -31,4 +36,4 @@ std::size_t drawChoice(std::mt19937_64& g, std::size_t n) {
   return i < n ? i : n - 1;
 }
 
-}  // namespace mrknee::sweeps
+}  // namespace mrknee

@@ -1,0 +1,5 @@
+#include "base/version.h"
+
+namespace mrknee {
+const char* const kVersion = MRKNEE_VERSION;
+}  // namespace mrknee
