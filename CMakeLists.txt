@@ -91,6 +91,8 @@ add_subdirectory(controllers)
 add_subdirectory(biomech)
 add_subdirectory(bound)
 add_subdirectory(viz)
+add_subdirectory(io)
+add_subdirectory(studies)
 add_subdirectory(sweeps)
 add_subdirectory(cli)
 

@@ -1,8 +1,8 @@
 #include "api/mrknee.h"
 
 #include "base/errors.h"
-#include "cli/outputs.h"
-#include "cli/scenario_yaml.h"
+#include "io/outputs.h"
+#include "io/scenario_yaml.h"
 
 namespace mrknee::api {
 
@@ -12,7 +12,7 @@ PreparedScenario prepareScenario(const biomech::Scenario& input, const std::stri
   p.model = biomech::describe(input);
   if (const std::string stroke = biomech::strokeCoverage(*p.model); !stroke.empty()) {
     if (input.stroke_limit == "error") throw InputError(stroke);
-    p.warnings.push_back(cli::locateKeyError(origin, stroke));
+    p.warnings.push_back(io::locateKeyError(origin, stroke));
   }
   p.scenario = p.model->scenario;
   if (!p.model->warning.empty()) p.warnings.push_back(p.model->warning);
@@ -20,13 +20,13 @@ PreparedScenario prepareScenario(const biomech::Scenario& input, const std::stri
 }
 
 Simulation simulate(const PreparedScenario& p) {
-  Simulation sim{p.scenario, {}, cli::utcNow()};
+  Simulation sim{p.scenario, {}, io::utcNow()};
   sim.result = p.model ? biomech::run(p.model) : biomech::run(p.scenario);
   return sim;
 }
 
 void saveRun(const Simulation& sim, const std::string& dir, bool overwrite, bool plots) {
-  cli::writeRunDirectory(dir, sim.scenario, sim.result, sim.start_utc, overwrite, plots);
+  io::writeRunDirectory(dir, sim.scenario, sim.result, sim.start_utc, overwrite, plots);
 }
 
 }  // namespace mrknee::api

@@ -24,7 +24,7 @@
 
 #include "biomech/run.h"
 #include "biomech/scenario.h"
-#include "geometry/study.h"
+#include "studies/geometry_study.h"
 #include "sweeps/engine.h"
 #include "viz/viz.h"
 
@@ -131,7 +131,7 @@ LinkageCurve linkageCurve(const biomech::Scenario& s, const std::vector<double>&
 // ("" = the seed's linkage alone) over their gaits. Warnings: the gaits'
 // resolution, toggles and strokes too short (geometry::toggleWarning, strokeWarning).
 struct GeometryComparison {
-  geometry::VariantsFile file;
+  io::VariantsFile file;
   std::vector<geometry::VariantReport> reports;
   std::vector<std::string> warnings;
 };

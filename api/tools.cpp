@@ -4,7 +4,7 @@
 #include "actuators/damper_law.h"
 #include "api/mrknee.h"
 #include "base/errors.h"
-#include "cli/input_file.h"
+#include "io/input_file.h"
 
 namespace mrknee::api {
 
@@ -29,7 +29,7 @@ SweepOutcome sweep(const SweepRequest& r) {
   o.resume = r.resume, o.keep_runs = r.keep_runs, o.plots = r.plots;
   o.progress = r.progress;
   out.summary = sweeps::runSweep(spec, o);
-  out.results_csv = cli::readInputFile((fs::path(out.out_dir) / "results.csv").string(), "sweep results");
+  out.results_csv = io::readInputFile((fs::path(out.out_dir) / "results.csv").string(), "sweep results");
   return out;
 }
 
@@ -97,11 +97,11 @@ LinkageCurve linkageCurve(const biomech::Scenario& s, const std::vector<double>&
 }
 
 namespace {
-GeometryComparison analyzed(geometry::VariantsFile f) {
+GeometryComparison analyzed(io::VariantsFile f) {
   GeometryComparison g{std::move(f), {}, {}};
   for (const auto& v : g.file.variants) {
     std::string warning;
-    g.reports.push_back(geometry::analyzeScenarioVariant(v, &warning));
+    g.reports.push_back(studies::analyzeScenarioVariant(v, &warning));
     if (!warning.empty()) g.warnings.push_back(warning);
   }
   for (const auto& r : g.reports)
@@ -112,9 +112,9 @@ GeometryComparison analyzed(geometry::VariantsFile f) {
 }  // namespace
 
 GeometryComparison compareGeometry(const std::string& variants_file) {
-  return analyzed(variants_file.empty() ? geometry::seedVariants() : geometry::loadVariantsFile(variants_file));
+  return analyzed(variants_file.empty() ? io::seedVariants() : io::loadVariantsFile(variants_file));
 }
 
-GeometryComparison compareGeometry(const biomech::Scenario& s) { return analyzed(geometry::scenarioVariant(s)); }
+GeometryComparison compareGeometry(const biomech::Scenario& s) { return analyzed(io::scenarioVariant(s)); }
 
 }  // namespace mrknee::api

@@ -10,10 +10,12 @@
 
 #include "api/mrknee.h"
 #include "base/errors.h"
-#include "cli/outputs.h"
-#include "cli/scenario_yaml.h"
+#include "io/outputs.h"
+#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
+
+using namespace io;
 
 namespace {
 

@@ -17,13 +17,15 @@
 #include "cli/damper_command.h"
 #include "cli/gait_command.h"
 #include "cli/geometry_command.h"
-#include "cli/outputs.h"
 #include "cli/render_command.h"
-#include "cli/scenario_yaml.h"
 #include "cli/summary.h"
 #include "cli/sweep_command.h"
+#include "io/outputs.h"
+#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
+
+using namespace io;
 
 int simulateCommand(const SimulateOptions& o) {
   biomech::Scenario s;

@@ -10,11 +10,13 @@
 #include "base/errors.h"
 #include "bound/bound.h"
 #include "cli/bound_command.h"
-#include "cli/outputs.h"
-#include "cli/run_plots.h"
-#include "cli/scenario_yaml.h"
+#include "io/outputs.h"
+#include "io/run_plots.h"
+#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
+
+using namespace io;
 
 namespace {
 struct Column {

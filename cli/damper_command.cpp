@@ -13,13 +13,15 @@
 #include "base/version.h"
 #include "biomech/scenario.h"
 #include "biomech/scenario_keys.h"
-#include "cli/damper_data.h"
-#include "cli/outputs.h"
-#include "cli/plot.h"
-#include "cli/scenario_yaml.h"
 #include "controllers/sensor.h"
+#include "io/damper_data.h"
+#include "io/outputs.h"
+#include "io/plot.h"
+#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
+
+using namespace io;
 
 namespace {
 

@@ -8,9 +8,11 @@
 #include "api/mrknee.h"
 #include "base/errors.h"
 #include "biomech/scenario.h"
-#include "cli/outputs.h"
+#include "io/outputs.h"
 
 namespace mrknee::cli {
+
+using namespace io;
 
 namespace {
 // A gait by name (built-in, zuo2021-table2, library) or file path, as a walking

@@ -1,4 +1,4 @@
-// `mrknee geometry`: the variants over their gait (geometry/study.h), as a table.
+// `mrknee geometry`: the variants over their gait (studies/geometry_study.h), as a table.
 #include "cli/geometry_command.h"
 
 #include <CLI/CLI.hpp>
@@ -13,12 +13,14 @@
 #include "api/mrknee.h"
 #include "base/errors.h"
 #include "bound/bound.h"
-#include "cli/outputs.h"
-#include "geometry/study.h"
+#include "io/outputs.h"
+#include "studies/geometry_study.h"
 
 namespace fs = std::filesystem;
 
 namespace mrknee::cli {
+
+using namespace io;
 
 namespace {
 std::string toggleText(const geometry::VariantReport& r) {
@@ -116,7 +118,7 @@ int geometryCommand(const GeometryOptions& o) {
                        : o.variants_file.empty() ? fs::path("runs/geometry-seed")
                                                  : fs::path("runs/geometry-" + fs::path(o.variants_file).stem().string());
   bool plotted = true;
-  for (const auto& w : geometry::writeGeometryStudy(dir.string(), g.file, g.reports, &plotted))
+  for (const auto& w : studies::writeGeometryStudy(dir.string(), g.file, g.reports, &plotted))
     std::cerr << "mrknee: warning: " << w << "\n";
   if (o.bound) writeFileAtomically((dir / "bound_ranking.csv").string(), rankingCsv(ranked));
   const fs::path sweep = dir / "variants_sweep.yaml";

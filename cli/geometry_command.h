@@ -1,5 +1,5 @@
 // `mrknee geometry [VARIANTS.yaml] [--out DIR]`: the options, the table and the
-// messages; the comparison itself is geometry/study.h.
+// messages; the comparison itself is studies/geometry_study.h.
 #pragma once
 
 #include <functional>

@@ -9,10 +9,12 @@
 #include <iostream>
 
 #include "biomech/biomech.h"
-#include "cli/outputs.h"
-#include "cli/scenario_yaml.h"
+#include "io/outputs.h"
+#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
+
+using namespace io;
 
 namespace fs = std::filesystem;
 

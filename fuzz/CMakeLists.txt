@@ -8,7 +8,7 @@ endif()
 
 add_executable(mrknee_fuzz_scenario fuzz_scenario_yaml.cpp)
 # mrknee_simbody: its headers come in through biomech/scenario.h, so -UNDEBUG (STACK.md pitfall 1).
-target_link_libraries(mrknee_fuzz_scenario PRIVATE mrknee_cli_lib mrknee_simbody)
+target_link_libraries(mrknee_fuzz_scenario PRIVATE mrknee_io mrknee_simbody)
 
 add_executable(mrknee_fuzz_gait_csv fuzz_gait_file.cpp)
 target_compile_definitions(mrknee_fuzz_gait_csv PRIVATE MRKNEE_FUZZ_GAIT_EXT=".csv")
@@ -19,7 +19,7 @@ target_compile_definitions(mrknee_fuzz_gait_mot PRIVATE MRKNEE_FUZZ_GAIT_EXT=".m
 target_link_libraries(mrknee_fuzz_gait_mot PRIVATE mrknee_gaits)
 
 add_executable(mrknee_fuzz_damper_record fuzz_damper_record.cpp)
-target_link_libraries(mrknee_fuzz_damper_record PRIVATE mrknee_cli_lib mrknee_simbody)
+target_link_libraries(mrknee_fuzz_damper_record PRIVATE mrknee_io mrknee_simbody)
 
 foreach(t mrknee_fuzz_scenario mrknee_fuzz_gait_csv mrknee_fuzz_gait_mot mrknee_fuzz_damper_record)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)

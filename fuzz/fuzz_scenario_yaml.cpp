@@ -1,4 +1,4 @@
-// libFuzzer target: the scenario parser. Bytes -> mrknee::cli::applyYaml over the defaults.
+// libFuzzer target: the scenario parser. Bytes -> mrknee::io::applyYaml over the defaults.
 // InputError is the documented rejection; any other exception, a crash or a sanitizer report is a finding.
 #include <cstddef>
 #include <cstdint>
@@ -6,13 +6,13 @@
 
 #include "base/errors.h"
 #include "biomech/scenario.h"
-#include "cli/scenario_yaml.h"
+#include "io/scenario_yaml.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   mrknee::biomech::Scenario scenario;
   try {
-    mrknee::cli::applyYaml(scenario, text, "fuzz");
+    mrknee::io::applyYaml(scenario, text, "fuzz");
   } catch (const mrknee::InputError&) {
     // expected: bad input
   }

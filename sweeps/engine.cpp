@@ -16,14 +16,14 @@
 
 #include "base/errors.h"
 #include "biomech/run.h"
-#include "cli/outputs.h"
+#include "io/outputs.h"
 #include "sweeps/plots.h"
 
 namespace mrknee::sweeps {
 
 namespace fs = std::filesystem;
-using cli::writeFileAtomically;
-using cli::writeRunDirectory;
+using io::writeFileAtomically;
+using io::writeRunDirectory;
 
 Shard parseShard(const std::string& text) {
   const auto slash = text.find('/');

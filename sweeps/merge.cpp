@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "base/errors.h"
-#include "cli/outputs.h"
+#include "io/outputs.h"
 #include "sweeps/engine.h"
 
 namespace mrknee::sweeps {
@@ -58,7 +58,7 @@ MergeSummary mergeShards(const std::vector<std::string>& dirs, const std::string
   fs::path first = fs::path(first_dir).lexically_normal();
   if (!first.has_filename()) first = first.parent_path();  // "out/a/" -> "out/a"
   sum.out_file = !out_file.empty() ? out_file : (fs::absolute(first).parent_path() / "results.csv").string();
-  cli::writeFileAtomically(sum.out_file, resultsCsv(keys, rows));
+  io::writeFileAtomically(sum.out_file, resultsCsv(keys, rows));
   sum.conditions = count;
   return sum;
 }

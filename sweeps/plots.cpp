@@ -13,12 +13,12 @@
 #include <vector>
 
 #include "biomech/scenario_keys.h"
-#include "cli/plot.h"
+#include "io/plot.h"
 
 namespace mrknee::sweeps {
 
-// The figures are drawn by the command line's gnuplot writer (cli/plot.h).
-using namespace cli;
+// The figures are drawn by the command line's gnuplot writer (io/plot.h).
+using namespace io;
 
 namespace {
 struct Headline {

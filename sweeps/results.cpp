@@ -6,17 +6,17 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/outputs.h"
+#include "io/outputs.h"
 
 namespace mrknee::sweeps {
 
-using cli::metricsJson;
+using io::metricsJson;
 
 namespace fs = std::filesystem;
 using biomech::KeyValue;
 
 const std::vector<std::string>& sweepMetricColumns() {
-  // metrics.json's flat numbers (cli/outputs.cpp metricsJson), in its order.
+  // metrics.json's flat numbers (io/outputs.cpp metricsJson), in its order.
   // A test checks that a run's metrics.json has no flat number missing here.
   static const std::vector<std::string> columns{
       "evaluated_cycles", "eval_start_s", "eval_end_s", "max_pos_error_deg", "max_neg_error_deg", "rms_error_deg",

@@ -1,5 +1,5 @@
 #include "sweeps/spec.h"
-#include "cli/input_file.h"
+#include "io/input_file.h"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -13,13 +13,14 @@
 #include "base/errors.h"
 #include "base/random.h"
 #include "base/version.h"
-#include "cli/scenario_yaml.h"
+#include "io/scenario_yaml.h"
+#include "io/yaml_keys.h"
 
 namespace mrknee::sweeps {
 
-using cli::loadScenario;
-using cli::readInputFile;
-using cli::scenarioToYaml;
+using io::loadScenario;
+using io::readInputFile;
+using io::scenarioToYaml;
 
 using biomech::KeyDef;
 using biomech::KeyKind;
@@ -30,41 +31,24 @@ namespace {
 struct Ctx {
   std::string origin;
   [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
-    throw InputError(origin + ":" + std::to_string(n.Mark().line + 1) + ": " + what);
+    throw InputError(io::yamlPlace(origin, n.Mark()) + ": " + what);
   }
 };
 
 const KeyDef& knownKey(const Ctx& c, const YAML::Node& name) {
   const std::string key = name.as<std::string>();
   if (const KeyDef* def = biomech::findKey(key)) return *def;
-  const std::string hint = biomech::closestKey(key);
-  c.fail(name, "key " + key + ": unknown key" + (hint.empty() ? "" : " (did you mean " + hint + "?)"));
+  io::failUnknownKey(c.origin, name, key);
 }
 
 KeyValue checked(const Ctx& c, const KeyDef& def, const YAML::Node& at, KeyValue v) {
   const std::string bad = biomech::checkValue(def, v);
-  if (!bad.empty()) c.fail(at, "key " + def.key + ": " + bad);
+  if (!bad.empty()) io::failAtKey(c.origin, at, def.key, bad);
   return v;
 }
 
-// A YAML value as the key's kind, checked against its range.
-KeyValue convert(const Ctx& c, const KeyDef& def, const YAML::Node& n) {
-  try {
-    if ((def.kind == KeyKind::Vec2 || def.kind == KeyKind::Vec3) && n.IsSequence()) return checked(c, def, n, n.as<std::vector<double>>());
-    if (n.IsScalar()) switch (def.kind) {
-        case KeyKind::Real: return checked(c, def, n, n.as<double>());
-        case KeyKind::Int: return checked(c, def, n, n.as<long long>());
-        case KeyKind::Bool: return checked(c, def, n, n.as<bool>());
-        case KeyKind::Text: return checked(c, def, n, n.as<std::string>());
-        case KeyKind::Vec2:
-        case KeyKind::Vec3: break;
-      }
-  } catch (const YAML::Exception&) {
-  }
-  const char* expected[] = {"a number", "an integer", "true or false", "a word", "a list [x, y]", "a list [x, y, z]"};
-  c.fail(n, "key " + def.key + ": expected " + expected[static_cast<int>(def.kind)] + ", found " +
-                (n.IsScalar() ? "'" + n.Scalar() + "'" : n.IsSequence() ? "a list" : "a section"));
-}
+// A YAML value as the key's kind, checked against its range (the scenario file's conversion).
+KeyValue convert(const Ctx& c, const KeyDef& def, const YAML::Node& n) { return io::keyValueOf(def, n, c.origin); }
 
 // from + i * step carries binary noise (0.8 + 0.4 = 1.2000000000000002); 12
 // significant digits give the decimal the user meant.
@@ -83,23 +67,6 @@ double number(const Ctx& c, const YAML::Node& n, const std::string& what) {
   } catch (const YAML::Exception&) {
   }
   c.fail(n ? n : YAML::Node(), what + ": expected a number");
-}
-
-// The `set` section: nested sections or dotted keys, like a scenario file.
-void applySetNode(const Ctx& c, biomech::Scenario& s, const YAML::Node& node, const std::string& prefix) {
-  for (const auto& kv : node) {
-    const std::string key = prefix + kv.first.as<std::string>();
-    const KeyDef* def = biomech::findKey(key);
-    if (!def && kv.second.IsMap()) {
-      applySetNode(c, s, kv.second, key + ".");
-      continue;
-    }
-    if (!def) {
-      const std::string hint = biomech::closestKey(key);
-      c.fail(kv.first, "key " + key + ": unknown key" + (hint.empty() ? "" : " (did you mean " + hint + "?)"));
-    }
-    def->set(s, convert(c, *def, kv.second));
-  }
 }
 
 std::vector<KeyValue> gridValues(const Ctx& c, const KeyDef& def, const YAML::Node& n) {
@@ -290,7 +257,8 @@ SweepSpec parseSweep(const std::string& text, const std::string& origin, const s
   }
   if (root["set"]) {
     if (!root["set"].IsMap()) c.fail(root["set"], "set: expected a map of key: value");
-    applySetNode(c, s.base, root["set"], "");
+    // Nested sections or dotted keys, checked as a scenario file is.
+    io::applyKeyMap(s.base, root["set"], origin);
   }
   if (s.mode == "grid") expandGrid(c, s, root["grid"]);
   else if (s.mode == "list") expandList(c, s, root["list"]);

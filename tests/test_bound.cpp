@@ -21,7 +21,7 @@
 #include "bound/bound.h"
 #include "bound/plant.h"
 #include "bound/shooting.h"
-#include "cli/scenario_yaml.h"
+#include "io/scenario_yaml.h"
 #include "program_run.h"
 
 namespace b = mrknee::biomech;
@@ -43,7 +43,7 @@ b::Scenario shortBench(const std::vector<std::string>& sets = {}) {
   // the structural comparisons below need the same terms for both (the periodic
   // orbit has its own test).
   s.bound.periodic = false;
-  for (const auto& set : sets) mrknee::cli::applySet(s, set);
+  for (const auto& set : sets) mrknee::io::applySet(s, set);
   b::validate(s);
   return b::resolveDefaults(s);
 }

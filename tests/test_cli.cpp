@@ -15,7 +15,7 @@
 
 #include "base/errors.h"
 #include "biomech/scenario_keys.h"
-#include "cli/scenario_yaml.h"
+#include "io/scenario_yaml.h"
 
 namespace fs = std::filesystem;
 using namespace mrknee;
@@ -101,9 +101,9 @@ TEST(ScenarioFormat, ResolvedYamlRoundTripsEveryKey) {
   changed.controller.rate_hz = 200;
   changed.linkage.psi0_rad = 0.1;
   changed.damper.tau_s = 0.004;
-  const std::string yaml = cli::scenarioToYaml(changed);
+  const std::string yaml = io::scenarioToYaml(changed);
   biomech::Scenario back;
-  cli::applyYaml(back, yaml, "roundtrip");
+  io::applyYaml(back, yaml, "roundtrip");
   for (const auto& k : biomech::scenarioKeys())
     EXPECT_EQ(biomech::formatValue(k.get(back)), biomech::formatValue(k.get(changed))) << k.key;
 }
@@ -111,16 +111,16 @@ TEST(ScenarioFormat, ResolvedYamlRoundTripsEveryKey) {
 TEST(ScenarioFormat, OutOfRangeAndWrongTypeNameTheKeyAndLine) {
   biomech::Scenario s;
   try {
-    cli::applyYaml(s, "damper:\n  tau_s: -1\n", "x.yaml");
+    io::applyYaml(s, "damper:\n  tau_s: -1\n", "x.yaml");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("x.yaml:2: key damper.tau_s: expected a number in"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(cli::applyYaml(s, "sim: {cycles: two}\n", "x.yaml"), InputError);
-  EXPECT_THROW(cli::applyYaml(s, "controller: {type: pid}\n", "x.yaml"), InputError);
-  EXPECT_THROW(cli::applyYaml(s, "[1, 2]\n", "x.yaml"), InputError);
-  EXPECT_THROW(cli::applyYaml(s, "a: [\n", "x.yaml"), InputError);
+  EXPECT_THROW(io::applyYaml(s, "sim: {cycles: two}\n", "x.yaml"), InputError);
+  EXPECT_THROW(io::applyYaml(s, "controller: {type: pid}\n", "x.yaml"), InputError);
+  EXPECT_THROW(io::applyYaml(s, "[1, 2]\n", "x.yaml"), InputError);
+  EXPECT_THROW(io::applyYaml(s, "a: [\n", "x.yaml"), InputError);
 }
 
 TEST(Cli, StrokeLimitIsReportedOrAnError) {
@@ -177,7 +177,7 @@ TEST(Cli, CompareWritesOneRowPerControllerAndRefusesUnknownOnes) {
 
 TEST(ScenarioFormat, EverySectionAppearsOnce) {
   // A section opened twice would make the second silently replace the first.
-  const YAML::Node root = YAML::Load(cli::scenarioToYaml(biomech::Scenario{}));
+  const YAML::Node root = YAML::Load(io::scenarioToYaml(biomech::Scenario{}));
   std::set<std::string> seen;
   for (const auto& kv : root) EXPECT_TRUE(seen.insert(kv.first.as<std::string>()).second) << kv.first.as<std::string>();
   size_t keys = 0;

@@ -10,9 +10,9 @@
 
 #include "base/errors.h"
 #include "biomech/run.h"
-#include "cli/damper_data.h"
-#include "cli/plot.h"
-#include "cli/scenario_yaml.h"
+#include "io/damper_data.h"
+#include "io/plot.h"
+#include "io/scenario_yaml.h"
 #include "program_run.h"
 
 namespace fs = std::filesystem;
@@ -33,7 +33,7 @@ using mrknee::testing::slurp;
 // The error message of parsing `text`, "" when it parses.
 std::string parseError(const std::string& text) {
   try {
-    cli::parseDamperRecord(text, "rig.csv");
+    io::parseDamperRecord(text, "rig.csv");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -67,12 +67,12 @@ TEST(DamperRecord, VelocityByDifferencesIsSecondOrder) {
   // 200 samples a cycle the error is of order A w^3 h^2 / 6 = 0.02 mm/s.
   std::vector<double> t, x;
   for (int k = 0; k < 50; ++k) t.push_back(0.01 * k + 0.003 * std::sin(k)), x.push_back(3 * t.back() * t.back() - t.back() + 2);
-  const auto v = cli::velocityByDifferences(t, x);
+  const auto v = io::velocityByDifferences(t, x);
   for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(v[k], 6 * t[k] - 1, 1e-9);
   t.clear(), x.clear();
   const double w = 2 * M_PI;
   for (int k = 0; k <= 200; ++k) t.push_back(k / 200.0), x.push_back(15 * std::sin(w * t.back()));
-  const auto vs = cli::velocityByDifferences(t, x);
+  const auto vs = io::velocityByDifferences(t, x);
   double worst = 0;
   for (size_t k = 1; k + 1 < t.size(); ++k) worst = std::max(worst, std::abs(vs[k] - 15 * w * std::cos(w * t[k])));
   std::printf("  velocity by differences, 15 mm 1 Hz at 200 samples: worst %.3g mm/s inside\n", worst);
@@ -83,7 +83,7 @@ TEST(DamperCommand, IdentifyWritesASectionThatLoadsAsAScenario) {
   const fs::path d = tempDir("identify");
   const auto gen = runProgram("damper curve --model bingham --currents 0,1,2 --noise-n 0.5 --out " + (d / "test").string());
   ASSERT_EQ(gen.status, 0) << gen.output;
-  if (cli::gnuplotAvailable()) {
+  if (io::gnuplotAvailable()) {
     for (const char* f : {"force_displacement.png", "force_displacement.svg", "force_velocity.png", "force_velocity.svg"})
       EXPECT_TRUE(fs::exists(d / "test" / f)) << f;
   }
@@ -92,7 +92,7 @@ TEST(DamperCommand, IdentifyWritesASectionThatLoadsAsAScenario) {
   ASSERT_EQ(fit.status, 0) << fit.output;
   EXPECT_NE(fit.output.find("Residual RMS"), std::string::npos);
   biomech::Scenario s;
-  cli::applyYaml(s, slurp(d / "damper.yaml"), "damper.yaml");
+  io::applyYaml(s, slurp(d / "damper.yaml"), "damper.yaml");
   EXPECT_EQ(s.damper.model, actuators::DamperModel::Bingham);
   const auto truth = actuators::seedBinghamParams();
   EXPECT_NEAR(s.damper.bingham.fc_b_n_per_a, truth.fc_b_n_per_a, 0.5);
@@ -117,7 +117,7 @@ TEST(DamperSimulation, RunsWithEveryLaw) {
   // Fig. 21); the bound, 15 deg, says "plausible", not "as good".
   for (const char* model : {"sigmoid", "bingham", "bouc-wen"}) {
     biomech::Scenario s;
-    cli::applySet(s, std::string("damper.model=") + model);
+    io::applySet(s, std::string("damper.model=") + model);
     s.sim.cycles = 1;
     const auto r = biomech::run(s);
     ASSERT_TRUE(r.complete) << model << ": " << r.failure;
@@ -133,7 +133,7 @@ TEST(DamperSimulation, RunsWithEveryLaw) {
 
 TEST(DamperSimulation, SaturatingSigmoidRuns) {
   biomech::Scenario s;
-  cli::applySet(s, "damper.sigmoid.current_dependence=saturating");
+  io::applySet(s, "damper.sigmoid.current_dependence=saturating");
   s.sim.cycles = 1;
   const auto r = biomech::run(s);
   ASSERT_TRUE(r.complete) << r.failure;

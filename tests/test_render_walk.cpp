@@ -14,7 +14,7 @@
 
 #include "base/units.h"
 #include "biomech/biomech.h"
-#include "cli/scenario_yaml.h"
+#include "io/scenario_yaml.h"
 #include "program_run.h"
 #include "viz/viz.h"
 
@@ -240,7 +240,7 @@ class RenderWalkCli : public ::testing::Test {
                               (*dir_ / "run").string());
     ASSERT_EQ(r.status, 0) << r.output;
     samples_ = new std::vector<Sample>(readSamples(*dir_ / "run" / "timeseries.csv"));
-    cycle_s_ = mrknee::cli::loadScenario((*dir_ / "run" / "scenario.yaml").string()).gait.cycle_s;
+    cycle_s_ = mrknee::io::loadScenario((*dir_ / "run" / "scenario.yaml").string()).gait.cycle_s;
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
@@ -288,7 +288,7 @@ TEST_F(RenderWalkCli, AFrameDrawsTheRecordedHipAndTheArrowOnlyInStance) {
     const Blob arrow = blobOf(im, orange);
     if (p == stance) {
       const double px_per_m = (kH / 2.0) / 0.6, bw = mrknee::biomech::bodyWeight(
-          mrknee::cli::loadScenario((*dir_ / "run" / "scenario.yaml").string()));
+          mrknee::io::loadScenario((*dir_ / "run" / "scenario.yaml").string()));
       EXPECT_NEAR(arrow.y1 + 1 - arrow.y0, 0.5 * p->grf.y() / bw * px_per_m, 4.0);
     } else {
       EXPECT_EQ(arrow.n, 0);

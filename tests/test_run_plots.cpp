@@ -12,10 +12,10 @@
 #include <set>
 #include <string>
 
-#include "cli/plot.h"
-#include "cli/run_plots.h"
-#include "sweeps/plots.h"
+#include "io/plot.h"
+#include "io/run_plots.h"
 #include "program_run.h"
+#include "sweeps/plots.h"
 
 namespace fs = std::filesystem;
 using mrknee::testing::runProgram;
@@ -48,7 +48,7 @@ PngSize pngSize(const fs::path& p) {
   return s;
 }
 
-void expectFigures(const fs::path& plots, const std::vector<cli::PlotFigure>& figures) {
+void expectFigures(const fs::path& plots, const std::vector<io::PlotFigure>& figures) {
   for (const auto& f : figures) {
     const PngSize s = pngSize(plots / (f.name + ".png"));
     EXPECT_TRUE(s.ok) << f.name << ".png is not a PNG";
@@ -63,7 +63,7 @@ void expectFigures(const fs::path& plots, const std::vector<cli::PlotFigure>& fi
 const std::string kShort = "--set sim.cycles=2 --set sim.eval_cycles=2 --quiet";
 
 #define REQUIRE_GNUPLOT() \
-  if (!cli::gnuplotAvailable()) GTEST_SKIP() << "gnuplot is not installed"
+  if (!io::gnuplotAvailable()) GTEST_SKIP() << "gnuplot is not installed"
 
 // ctest turns the run plots off for the other suites (tests/CMakeLists.txt); these want them.
 const bool kPlotsOn = [] {
@@ -79,7 +79,7 @@ TEST(RunPlots, SimulateWritesEachFigureAsAPngOfItsSizeAndAnSvg) {
   const auto r = runProgram("simulate " + kShort + " --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
-  const auto figures = cli::runPlotFigures(false);
+  const auto figures = io::runPlotFigures(false);
   ASSERT_EQ(figures.size(), 4u);
   expectFigures(d / "plots", figures);
   EXPECT_FALSE(fs::exists(d / "plots/ground_reaction.png")) << "the bench has no ground";
@@ -104,7 +104,7 @@ TEST(RunPlots, ForcedRerunRefreshesEveryFigure) {
   REQUIRE_GNUPLOT();
   const fs::path d = tempDir("rerun");
   ASSERT_EQ(runProgram("simulate " + kShort + " --out " + d.string()).status, 0);
-  const auto figures = cli::runPlotFigures(false);
+  const auto figures = io::runPlotFigures(false);
   std::map<std::string, std::string> before;
   std::map<std::string, fs::file_time_type> mtime;
   for (const auto& f : figures) {
@@ -127,7 +127,7 @@ TEST(RunPlots, WalkingAddsTheGroundReactionInBodyWeights) {
   const fs::path d = tempDir("walk");
   const auto r = runProgram("simulate --set mode=walk --set sim.cycles=2 --set sim.eval_cycles=1 --quiet --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto figures = cli::runPlotFigures(true);
+  const auto figures = io::runPlotFigures(true);
   ASSERT_EQ(figures.back().name, "ground_reaction");
   expectFigures(d / "plots", figures);
   const std::string g = slurp(d / "plots/ground_reaction.svg");
@@ -207,7 +207,7 @@ TEST(RunPlots, CompareOverlaysTheControllers) {
   const auto r = runProgram("compare --controllers pd,sosmc --set sim.cycles=1 --jobs 2 --quiet --out " + d.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
-  expectFigures(d / "plots", cli::comparePlotFigures());
+  expectFigures(d / "plots", io::comparePlotFigures());
   for (const char* f : {"knee_angle.svg", "knee_error.svg"}) {
     const std::string svg = slurp(d / "plots" / f);
     EXPECT_NE(svg.find(">pd<"), std::string::npos) << f;
@@ -218,7 +218,7 @@ TEST(RunPlots, CompareOverlaysTheControllers) {
 }
 
 TEST(PlotPalette, DistinctAndDarkEnoughOnWhite) {
-  const auto& p = cli::plotPalette();
+  const auto& p = io::plotPalette();
   EXPECT_GE(p.size(), 6u);
   EXPECT_EQ(std::set<std::string>(p.begin(), p.end()).size(), p.size());
   for (const auto& c : p) {
@@ -312,7 +312,7 @@ TEST(GeometryPlots, BrakingTorqueColoursAreDistinctAndTheDipsExplained) {
   const std::regex style("lt ([0-9]+) dt ([0-9]+)");
   for (auto it = std::sregex_iterator(gp.begin(), gp.end(), style); it != std::sregex_iterator(); ++it, ++curves) {
     styles.insert((*it)[0]);
-    EXPECT_LE(std::stoul((*it)[1]), cli::plotPalette().size());
+    EXPECT_LE(std::stoul((*it)[1]), io::plotPalette().size());
   }
   EXPECT_GE(curves, 4u);
   EXPECT_EQ(styles.size() * 2, curves) << "the PNG and the SVG draw the same curves: each style twice";

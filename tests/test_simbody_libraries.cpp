@@ -26,7 +26,7 @@
 #include "biomech/noise_floor.h"
 #include "biomech/run.h"
 #include "biomech/simbody_build.h"
-#include "cli/scenario_yaml.h"
+#include "io/scenario_yaml.h"
 #include "program_run.h"
 
 namespace b = mrknee::biomech;
@@ -70,7 +70,7 @@ void expectSameMetrics(const std::vector<std::string>& sets) {
   b::Scenario s;
   std::string args;
   for (const std::string& kv : sets) {
-    mrknee::cli::applySet(s, kv);
+    mrknee::io::applySet(s, kv);
     args += " --set " + kv;
   }
   const fs::path dir = fs::temp_directory_path() /

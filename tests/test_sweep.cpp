@@ -16,14 +16,16 @@
 #include "base/errors.h"
 #include "base/random.h"
 #include "biomech/run.h"
-#include "cli/outputs.h"
 #include "cli/sweep_command.h"
+#include "io/outputs.h"
+#include "io/scenario_yaml.h"
 #include "program_run.h"
 #include "sweeps/engine.h"
 
 namespace fs = std::filesystem;
 using namespace mrknee;
 using namespace mrknee::cli;
+using namespace mrknee::io;
 using namespace mrknee::sweeps;
 
 namespace {
@@ -91,6 +93,35 @@ TEST(SweepSpec, UnknownKeyNamesFileLineAndSuggestion) {
     EXPECT_NE(m.find("test.yaml:3"), std::string::npos) << m;
     EXPECT_NE(m.find("controller.rate_hx"), std::string::npos) << m;
     EXPECT_NE(m.find("did you mean controller.rate_hz"), std::string::npos) << m;
+  }
+}
+
+// The sweep's `set:` goes through the scenario file's conversion (io/yaml_keys.h):
+// a key given twice and a section given a value are errors there as in a
+// scenario file. Before issue 24 the later duplicate silently won, and a
+// section read as an unknown key.
+TEST(SweepSpec, SetChecksDuplicateKeysAndSectionsAsAScenarioFileDoes) {
+  const auto message = [](const std::string& text) {
+    try {
+      spec(text);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string twice = message("set:\n  sim:\n    cycles: 1\n    cycles: 2\ngrid: {controller.rate_hz: [500]}\n");
+  EXPECT_NE(twice.find("test.yaml:4: key sim.cycles: given twice (first at line 3)"), std::string::npos) << twice;
+  const std::string dotted = message("set: {sim.cycles: 1, sim.cycles: 2}\ngrid: {controller.rate_hz: [500]}\n");
+  EXPECT_NE(dotted.find("key sim.cycles: given twice"), std::string::npos) << dotted;
+  const std::string section = message("set: {damper: 3}\ngrid: {controller.rate_hz: [500]}\n");
+  EXPECT_NE(section.find("test.yaml:1: key damper: is a section"), std::string::npos) << section;
+  // And the same message as the scenario file gives for the same mistake.
+  biomech::Scenario s;
+  try {
+    io::applyYaml(s, "damper: 3\n", "test.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), section);
   }
 }
 

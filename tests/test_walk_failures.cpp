@@ -14,7 +14,7 @@
 #include "biomech/knee_model.h"
 #include "biomech/run.h"
 #include "biomech/stance_grf.h"
-#include "cli/outputs.h"
+#include "io/outputs.h"
 #include "program_run.h"
 #include "sweeps/engine.h"
 
@@ -205,7 +205,7 @@ TEST(WalkFailures, AFallKeepsItsStridesTimeAndKneeCauseInMetricsJsonAndTheSweepR
   EXPECT_NE(r.failure.find(biomech::describeFailure(*fall)), std::string::npos) << r.failure;
 
   // metrics.json: the fall, its cause, how far the walk got and its strides.
-  const auto j = nlohmann::json::parse(cli::metricsJson(model->scenario, r));
+  const auto j = nlohmann::json::parse(io::metricsJson(model->scenario, r));
   EXPECT_EQ(j["complete"], false);
   EXPECT_EQ(j["falls"], 1);
   const int completed = static_cast<int>(std::floor(fall->time_s / T));  // strides whose end the run reached

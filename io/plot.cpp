@@ -1,4 +1,4 @@
-#include "cli/plot.h"
+#include "io/plot.h"
 
 #include <fmt/format.h>
 
@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "cli/outputs.h"
+#include "io/outputs.h"
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 namespace fs = std::filesystem;
 
@@ -125,4 +125,4 @@ void plotLines(const PlotSpec& spec, const std::string& base) {
   runGnuplot(base + ".gp", script, {png, svg}, base + ".gnuplot.log");
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

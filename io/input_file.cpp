@@ -1,4 +1,4 @@
-#include "cli/input_file.h"
+#include "io/input_file.h"
 
 #include <filesystem>
 #include <fstream>
@@ -6,7 +6,7 @@
 
 #include "base/errors.h"
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 std::string readInputFile(const std::string& path, const std::string& what) {
   std::error_code ec;
@@ -18,4 +18,4 @@ std::string readInputFile(const std::string& path, const std::string& what) {
   return text.str();
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

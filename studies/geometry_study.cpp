@@ -1,5 +1,5 @@
 // The geometry comparison: the variants over their gait, as CSV files and plots.
-#include "geometry/study.h"
+#include "studies/geometry_study.h"
 
 #include <fmt/format.h>
 
@@ -7,18 +7,19 @@
 
 #include "actuators/sigmoid.h"
 #include "base/errors.h"
-#include "cli/outputs.h"
-#include "cli/plot.h"
 #include "geometry/variants.h"
+#include "io/outputs.h"
+#include "io/plot.h"
 
 namespace fs = std::filesystem;
 
-namespace mrknee::geometry {
+namespace mrknee::studies {
 
-// The files and figures are written by the command line's writers (cli/outputs.h, cli/plot.h).
-using namespace cli;
+// The files and figures are written by io/ (io/outputs.h, io/plot.h).
+using namespace geometry;
+using namespace io;
 
-VariantReport analyzeScenarioVariant(const GeometryVariant& v, std::string* warning_out) {
+VariantReport analyzeScenarioVariant(const io::GeometryVariant& v, std::string* warning_out) {
   const biomech::Scenario& s = v.scenario;
   std::string warning;
   const biomech::ResolvedGait gait = biomech::resolveGait(s, &warning);
@@ -155,4 +156,4 @@ std::vector<std::string> writeGeometryStudy(const std::string& out_dir, const Va
   return warnings;
 }
 
-}  // namespace mrknee::geometry
+}  // namespace mrknee::studies

@@ -9,7 +9,7 @@
 
 #include "biomech/run.h"
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 struct PlotFigure {
   std::string name;   // NAME.png and NAME.svg
@@ -33,4 +33,4 @@ std::string writeComparePlots(const std::string& plots_dir, const std::vector<st
 // Off when the environment variable MRKNEE_NO_PLOTS is set (not empty, not 0).
 bool runPlotsEnabled();
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

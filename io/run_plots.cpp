@@ -1,4 +1,4 @@
-#include "cli/run_plots.h"
+#include "io/run_plots.h"
 
 #include <fmt/format.h>
 
@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "cli/outputs.h"
-#include "cli/plot.h"
+#include "io/outputs.h"
+#include "io/plot.h"
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 namespace fs = std::filesystem;
 
@@ -444,4 +444,4 @@ std::string writeComparePlots(const std::string& plots_dir, const std::vector<st
   }
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

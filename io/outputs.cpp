@@ -1,4 +1,4 @@
-#include "cli/outputs.h"
+#include "io/outputs.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -13,11 +13,11 @@
 
 #include "base/version.h"
 #include "biomech/simbody_build.h"
-#include "cli/run_plots.h"
-#include "cli/scenario_yaml.h"
 #include "controllers/load_sensor.h"
+#include "io/run_plots.h"
+#include "io/scenario_yaml.h"
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 namespace fs = std::filesystem;
 
@@ -353,4 +353,4 @@ std::string utcNow() {
   return buf;
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

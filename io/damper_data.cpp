@@ -1,5 +1,5 @@
-#include "cli/damper_data.h"
-#include "cli/input_file.h"
+#include "io/damper_data.h"
+#include "io/input_file.h"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,7 @@
 #include "base/csv.h"
 #include "base/errors.h"
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 namespace {
 
@@ -122,4 +122,4 @@ std::string damperRecordCsv(const actuators::DamperMotion& m, const std::vector<
   return csv;
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 enum class PlotStyle { Lines, LinesPoints, Points };
 
@@ -68,4 +68,4 @@ inline std::string gnuplotTemp(const std::string& output) { return output + ".tm
 // is missing or fails.
 void plotLines(const PlotSpec& spec, const std::string& base_path);
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

@@ -4,9 +4,9 @@
 
 #include <string>
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 // what: "scenario file", "sweep file", ...
 std::string readInputFile(const std::string& path, const std::string& what);
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

@@ -8,7 +8,7 @@
 
 #include "biomech/run.h"
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 void writeFileAtomically(const std::string& path, const std::string& content);
 
@@ -22,7 +22,7 @@ std::string runJson(const biomech::RunResult& r, const std::string& start_time_u
 // Writes every file of the run as the directory dir, all at once (a hidden
 // sibling renamed into place). An existing dir is replaced only when overwrite
 // is set; otherwise std::runtime_error and nothing changes. With plots (and
-// runPlotsEnabled()), dir/plots/ holds the run's pictures (cli/run_plots.h); a
+// runPlotsEnabled()), dir/plots/ holds the run's pictures (io/run_plots.h); a
 // plot that cannot be made is a warning on stderr, never an error.
 // extra_files: further files of the directory (name, content), written with the rest.
 void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const biomech::RunResult& r,
@@ -33,4 +33,4 @@ std::string utcNow();
 // base, or base-2, base-3, ...: the first that does not exist (default run directories).
 std::string freshRunDirectory(const std::string& base);
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

@@ -5,7 +5,7 @@
 
 #include "biomech/scenario.h"
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 // Reads a scenario file over the defaults. Throws InputError naming the file,
 // line and key for unknown keys, wrong types and values out of range.
@@ -23,4 +23,4 @@ std::string locateKeyError(const std::string& path, const std::string& message);
 // The fully resolved scenario, every key included, with the program version.
 std::string scenarioToYaml(const biomech::Scenario& s);
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

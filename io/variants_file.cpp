@@ -1,4 +1,6 @@
 // The variants file of `mrknee geometry` and its translation to a sweep list.
+#include "io/variants_file.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -9,17 +11,12 @@
 
 #include "base/errors.h"
 #include "biomech/scenario_keys.h"
-#include "cli/input_file.h"
-#include "cli/scenario_yaml.h"
-#include "geometry/study.h"
+#include "io/input_file.h"
+#include "io/scenario_yaml.h"
 
 namespace fs = std::filesystem;
 
-namespace mrknee::geometry {
-
-using cli::applySet;
-using cli::loadScenario;
-using cli::readInputFile;
+namespace mrknee::io {
 
 namespace {
 std::string at(const std::string& path, const YAML::Node& n) { return path + ":" + std::to_string(n.Mark().line + 1); }
@@ -52,7 +49,7 @@ GeometryVariant makeVariant(const biomech::Scenario& base, std::string name,
   }
   // The station keys switch to free stations together; one alone would leave
   // the other at C, where no moment arm is possible.
-  const LinkageParams& l = v.scenario.linkage;
+  const geometry::LinkageParams& l = v.scenario.linkage;
   if (l.use_stations && (l.b_thigh_m.isZero() || l.d_shank_m.isZero()))
     throw InputError(where + ": variant " + v.name + ": key linkage.b_mm: free stations need both linkage.b_mm and linkage.d_mm");
   try {
@@ -163,4 +160,4 @@ std::string variantsAsSweepList(const VariantsFile& f) {
          "# their tracking metrics come from `mrknee sweep` on this file.\n" + e.c_str() + "\n";
 }
 
-}  // namespace mrknee::geometry
+}  // namespace mrknee::io

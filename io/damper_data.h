@@ -13,7 +13,7 @@
 
 #include "actuators/damper_response.h"
 
-namespace mrknee::cli {
+namespace mrknee::io {
 
 struct DamperRecord {
   actuators::DamperMotion motion;
@@ -33,4 +33,4 @@ std::vector<double> velocityByDifferences(const std::vector<double>& t, const st
 // The same columns, ready for readDamperRecord.
 std::string damperRecordCsv(const actuators::DamperMotion& m, const std::vector<double>& force_n);
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::io

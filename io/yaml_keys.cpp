@@ -1,0 +1,102 @@
+#include "io/yaml_keys.h"
+
+#include <map>
+
+#include "base/errors.h"
+
+namespace mrknee::io {
+
+using biomech::KeyDef;
+using biomech::KeyKind;
+using biomech::KeyValue;
+
+std::string yamlPlace(const std::string& origin, const YAML::Mark& mark) {
+  return origin + ":" + std::to_string(mark.line + 1);
+}
+
+void failAtKey(const std::string& origin, const YAML::Node& node, const std::string& key, const std::string& what) {
+  throw InputError(yamlPlace(origin, node.Mark()) + ": key " + key + ": " + what);
+}
+
+void failUnknownKey(const std::string& origin, const YAML::Node& node, const std::string& key) {
+  const std::string hint = biomech::closestKey(key);
+  failAtKey(origin, node, key, "unknown key" + (hint.empty() ? std::string() : " (did you mean " + hint + "?)"));
+}
+
+namespace {
+
+KeyValue converted(const KeyDef& def, const YAML::Node& node, const std::string& origin) {
+  const std::string found = node.IsScalar() ? "'" + node.Scalar() + "'" : node.IsSequence() ? "a list" : "a section";
+  try {
+    switch (def.kind) {
+      case KeyKind::Real:
+        if (node.IsScalar()) return node.as<double>();
+        break;
+      case KeyKind::Int:
+        if (node.IsScalar()) return node.as<long long>();
+        break;
+      case KeyKind::Bool:
+        if (node.IsScalar()) return node.as<bool>();
+        break;
+      case KeyKind::Text:
+        if (node.IsScalar()) return node.as<std::string>();
+        break;
+      case KeyKind::Vec2:
+      case KeyKind::Vec3:
+        if (node.IsSequence()) return node.as<std::vector<double>>();
+        break;
+    }
+  } catch (const YAML::Exception&) {
+  }
+  static const std::map<KeyKind, std::string> expected{{KeyKind::Real, "a number"},
+                                                       {KeyKind::Int, "an integer"},
+                                                       {KeyKind::Bool, "true or false"},
+                                                       {KeyKind::Text, "a word"},
+                                                       {KeyKind::Vec2, "a list [x, y]"},
+                                                       {KeyKind::Vec3, "a list [x, y, z]"}};
+  failAtKey(origin, node, def.key, "expected " + expected.at(def.kind) + ", found " + found);
+}
+
+// The first key of the table inside section `key` ("" when `key` is no section).
+std::string firstKeyIn(const std::string& key) {
+  for (const KeyDef& d : biomech::scenarioKeys())
+    if (d.key.compare(0, key.size() + 1, key + ".") == 0) return d.key;
+  return "";
+}
+
+}  // namespace
+
+KeyValue keyValueOf(const KeyDef& def, const YAML::Node& node, const std::string& origin) {
+  KeyValue v = converted(def, node, origin);
+  const std::string bad = biomech::checkValue(def, v);
+  if (!bad.empty()) failAtKey(origin, node, def.key, bad);
+  return v;
+}
+
+void applyKeyMap(biomech::Scenario& s, const YAML::Node& node, const std::string& origin, const std::string& prefix) {
+  // yaml-cpp keeps both entries of a repeated key and the later would silently
+  // win; YAML 1.2 (section 3.2.1.1) requires the keys of a map to be unique.
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& kv : node) {
+    const std::string name = kv.first.as<std::string>();
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (const auto [it, fresh] = seen.emplace(name, kv.first.Mark()); !fresh)
+      failAtKey(origin, kv.first, key,
+                "given twice (first at line " + std::to_string(it->second.line + 1) + "); a YAML map needs unique keys");
+    if (key == kVersionKey) continue;
+    const KeyDef* def = biomech::findKey(key);
+    if (!def && kv.second.IsMap()) {
+      applyKeyMap(s, kv.second, origin, key);
+      continue;
+    }
+    if (const std::string first = def ? "" : firstKeyIn(key); !first.empty()) {
+      const std::string found = kv.second.IsScalar() ? "'" + kv.second.Scalar() + "'"
+                                : kv.second.IsSequence() ? "a list" : "nothing";
+      failAtKey(origin, kv.second, key, "is a section (a map of keys such as " + first + "), found " + found);
+    }
+    if (!def) failUnknownKey(origin, kv.first, key);
+    def->set(s, keyValueOf(*def, kv.second, origin));
+  }
+}
+
+}  // namespace mrknee::io
