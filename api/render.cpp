@@ -1,8 +1,9 @@
-// The library API's pictures (api/mrknee.h): the command line's still pictures
-// (cli/render_command.h renderStill) of a run held in memory.
+// The library API's pictures (api/mrknee.h): render/'s still pictures (the
+// command line's) of a run held in memory.
 #include "api/mrknee.h"
 #include "base/errors.h"
-#include "cli/render_command.h"
+#include "render/picture.h"
+#include "render/scene.h"
 
 namespace mrknee::api {
 
@@ -12,7 +13,7 @@ viz::Image render(const Simulation& sim, const RenderRequest& r) {
   if (r.width < 16 || r.width > 8192 || r.height < 16 || r.height > 8192)
     throw InputError("width, height: expected 16 to 8192 pixels");
   if (r.samples < 1 || r.samples > 16) throw InputError("samples: expected 1 to 16");
-  cli::RenderOptions o;  // the command line's defaults, then the request
+  render::PictureOptions o;  // the command line's defaults, then the request
   o.at_percent = r.at_percent;
   o.strobe = r.strobe;
   o.from_percent = r.from_percent, o.to_percent = r.to_percent;
@@ -21,7 +22,7 @@ viz::Image render(const Simulation& sim, const RenderRequest& r) {
   o.view = r.view, o.background = r.background;
   o.no_overlay = !r.overlay, o.no_ghost = !r.ghost, o.no_markers = !r.markers;
   try {
-    return cli::renderStill(o, sim.scenario, cli::posesOf(sim.result));
+    return render::renderStill(o, sim.scenario, render::posesOf(sim.result));
   } catch (const viz::BadInput& e) {  // a view, a colour, a mesh: bad input all
     throw InputError(e.what());
   }

@@ -10,6 +10,8 @@
 
 #include "biomech/biomech.h"
 #include "cli/render_command.h"
+#include "render/picture.h"
+#include "render/scene.h"
 #include "program_run.h"
 #include "viz/viz.h"
 
@@ -184,14 +186,14 @@ TEST(RenderCliScenario, ASwingReplayIsDrawnWithTheSimulationsHipPath) {
   const mrknee::biomech::KneeModel model(s);
   std::vector<mrknee::viz::Pose> poses(3);
   for (int k = 0; k < 3; ++k) poses[k].time_s = 0.6 + 0.2 * k;
-  mrknee::cli::placeHip(s, poses);
+  mrknee::render::placeHip(s, poses);
   for (const auto& p : poses) {
     const auto h = model.hipPath(p.time_s);
     EXPECT_DOUBLE_EQ(p.hip_m.x(), h.x);
     EXPECT_DOUBLE_EQ(p.hip_m.y(), h.y);
   }
   EXPECT_GT(poses[2].hip_m.x() - poses[0].hip_m.x(), 0.3);  // it walks
-  EXPECT_FALSE(mrknee::cli::sceneOf(s).terrain.empty());
+  EXPECT_FALSE(mrknee::render::sceneOf(s).terrain.empty());
 }
 
 }  // namespace

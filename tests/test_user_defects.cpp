@@ -10,6 +10,8 @@
 #include <string>
 
 #include "cli/render_command.h"
+#include "render/picture.h"
+#include "render/scene.h"
 #include "program_run.h"
 
 namespace fs = std::filesystem;
@@ -188,13 +190,13 @@ TEST(UserDefects, LastFrameAtTheCycleEndIsLabelledOneHundredPercent) {
     p.gait_percent = (i % 1000) / 10.0;
     rec.push_back(p);
   }
-  const auto shown = mrknee::cli::sequencePoses(rec, 2.0, 3.0, 1.0 / 30);
+  const auto shown = mrknee::render::sequencePoses(rec, 2.0, 3.0, 1.0 / 30);
   ASSERT_EQ(shown.size(), 31u);
   EXPECT_DOUBLE_EQ(shown.front().gait_percent, 0.0);
   EXPECT_NEAR(shown.back().time_s, 3.0, 1e-9);
   EXPECT_DOUBLE_EQ(shown.back().gait_percent, 100.0);
   // A cycle boundary inside a span of two strides stays the new cycle's 0 %.
-  const auto two = mrknee::cli::sequencePoses(rec, 1.0, 3.0, 0.5);
+  const auto two = mrknee::render::sequencePoses(rec, 1.0, 3.0, 0.5);
   EXPECT_DOUBLE_EQ(two[2].gait_percent, 0.0);
 }
 

@@ -1,12 +1,13 @@
-// From a scenario and its recording to what viz/ draws.
+// From a scenario and its recording to what viz/ draws (render/scene.h).
+#include "render/scene.h"
+
 #include <cmath>
 
 #include "base/errors.h"
 #include "base/units.h"
 #include "biomech/hip_path.h"
-#include "cli/render_command.h"
 
-namespace mrknee::cli {
+namespace mrknee::render {
 
 viz::SceneDesc sceneOf(const biomech::Scenario& s) {
   viz::SceneDesc scene;
@@ -81,4 +82,4 @@ void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses, const g
   }
 }
 
-}  // namespace mrknee::cli
+}  // namespace mrknee::render
