@@ -95,6 +95,7 @@ add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(studies)
 add_subdirectory(sweeps)
+add_subdirectory(api)
 add_subdirectory(cli)
 
 if(MRKNEE_TESTS)

@@ -55,6 +55,19 @@ Simulation simulate(const PreparedScenario& p);
 // run.json, scenario.yaml, motion.mot, plots/), all at once.
 void saveRun(const Simulation& sim, const std::string& dir, bool overwrite, bool plots = true);
 
+// ---- Files (io/) ----------------------------------------------------------------
+
+// A scenario file over the defaults; InputError names the file, line and key.
+biomech::Scenario loadScenario(const std::string& path);
+// One `key=value` (the value in YAML syntax) over s, as --set applies it.
+void applySet(biomech::Scenario& s, const std::string& assignment);
+// The scenario as a scenario file: every key with its help, and the program version.
+std::string scenarioYaml(const biomech::Scenario& s);
+// The texts of a run directory's timeseries.csv, metrics.json and run.json.
+std::string timeseriesCsv(const biomech::RunResult& r);
+std::string metricsJson(const Simulation& sim);
+std::string runJson(const Simulation& sim);
+
 // ---- Sweeps (sweeps/) -----------------------------------------------------------
 
 struct SweepRequest {

@@ -28,6 +28,10 @@ SweepOutcome sweep(const SweepRequest& r) {
   o.shard = out.shard;
   o.resume = r.resume, o.keep_runs = r.keep_runs, o.plots = r.plots;
   o.progress = r.progress;
+  // Each condition is checked as simulate checks a scenario; its warnings (a
+  // stroke too short when stroke limits are reported) are the table's to show
+  // (status stroke-limit), not printed per condition.
+  o.prepare = [](const biomech::Scenario& s) { return prepareScenario(s).model; };
   out.summary = sweeps::runSweep(spec, o);
   out.results_csv = io::readInputFile((fs::path(out.out_dir) / "results.csv").string(), "sweep results");
   return out;

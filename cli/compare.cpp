@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <iostream>
 #include <thread>
 
+#include "api/mrknee.h"
 #include "base/errors.h"
 #include "bound/bound.h"
 #include "cli/bound_command.h"
@@ -95,14 +97,20 @@ int compareCommand(const CompareOptions& o) {
     dir = o.out_dir.empty() ? freshRunDirectory("runs/compare-" + base.name) : o.out_dir;
     if (!o.out_dir.empty() && !o.force && std::filesystem::exists(dir))
       throw InputError("--out " + dir + ": exists; nothing was overwritten (use --force to replace it)");
+    std::vector<std::string> warned;
     for (const auto& c : o.controllers) {
       biomech::Scenario s = base;
       applySet(s, "controller.type=" + c);
-      models.push_back(biomech::describe(s));
-      scenarios.push_back(models.back()->scenario);
+      // Checked as simulate checks it (the stroke against the gait among it).
+      const api::PreparedScenario p = api::prepareScenario(s, o.scenario_file);
+      for (const auto& w : p.warnings)
+        if (std::find(warned.begin(), warned.end(), w) == warned.end()) warned.push_back(w);
+      models.push_back(p.model);
+      scenarios.push_back(p.scenario);
     }
+    for (const auto& w : warned) std::cerr << "mrknee: warning: " << w << "\n";
   } catch (const InputError& e) {
-    std::cerr << "mrknee: " << e.what() << "\n";
+    std::cerr << "mrknee: " << locateKeyError(o.scenario_file, e.what()) << "\n";
     return 2;
   }
   // Each condition builds its own Simbody system: nothing mutable is shared.

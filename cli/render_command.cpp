@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "api/mrknee.h"
 #include "biomech/biomech.h"
 #include "io/outputs.h"
 #include "io/scenario_yaml.h"
@@ -54,9 +55,11 @@ Recording fromScenario(const RenderOptions& o) {
   rec.scenario_file = o.scenario_file;
   biomech::Scenario s = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
   for (const auto& set : o.sets) applySet(s, set);
-  rec.model = biomech::describe(s);
-  rec.scenario = rec.model->scenario;
-  if (!rec.model->warning.empty()) std::cerr << "mrknee: warning: " << rec.model->warning << "\n";
+  // Checked as simulate checks it (the stroke against the gait among it).
+  const api::PreparedScenario p = api::prepareScenario(s, o.scenario_file);
+  rec.model = p.model;
+  rec.scenario = p.scenario;
+  for (const auto& w : p.warnings) std::cerr << "mrknee: warning: " << w << "\n";
   rec.default_out = "render.png";
   return rec;  // simulated once the scene is known to be drawable
 }

@@ -5,7 +5,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
 pybind11_add_module(_mrknee MODULE module.cpp)
-target_link_libraries(_mrknee PRIVATE mrknee_cli_lib mrknee_warnings)
+# Over the library API only (no command-line code, no CLI11).
+target_link_libraries(_mrknee PRIVATE mrknee_api mrknee_warnings)
 mrknee_use_pch(_mrknee)
 # The package is build/python/mrknee: the compiled module beside its __init__.py
 # and type stubs, importable with PYTHONPATH=build/python.

@@ -12,8 +12,6 @@
 #include "api/mrknee.h"
 #include "base/errors.h"
 #include "biomech/scenario_keys.h"
-#include "io/outputs.h"
-#include "io/scenario_yaml.h"
 
 namespace py = pybind11;
 using namespace mrknee;
@@ -60,7 +58,7 @@ const char* kindName(biomech::KeyKind k) {
 // timeseries.csv as columns: numbers as float64 arrays, gait_event as a list of
 // str. Parsed from the file's own text, so the columns equal the file's.
 py::dict timeseriesColumns(const biomech::RunResult& r) {
-  std::istringstream in(io::timeseriesCsv(r));
+  std::istringstream in(api::timeseriesCsv(r));
   std::string line;
   std::getline(in, line);
   std::vector<std::string> names;
@@ -138,17 +136,17 @@ PYBIND11_MODULE(_mrknee, m) {
 
   py::class_<biomech::Scenario>(m, "Scenario", "A scenario: the built-in default (the seed's bench test) unless loaded.")
       .def(py::init<>(), "The built-in default scenario.")
-      .def_static("load", &io::loadScenario, py::arg("path"),
+      .def_static("load", &api::loadScenario, py::arg("path"),
                   "A scenario file over the defaults; InputError names the file, line and key.")
       .def("__setitem__",
            [](biomech::Scenario& s, const std::string& key, const py::handle& value) {
              keyOrThrow(key);
-             io::applySet(s, key + "=" + asSetText(value));
+             api::applySet(s, key + "=" + asSetText(value));
            },
            "Set a key (in its unit), validated as `--set key=value` is.")
       .def("__getitem__", [](const biomech::Scenario& s, const std::string& key) { return asPython(keyOrThrow(key).get(s)); },
            "A key's value, in its unit.")
-      .def("to_yaml", &io::scenarioToYaml, "The scenario as a scenario file (every key, with its help).")
+      .def("to_yaml", &api::scenarioYaml, "The scenario as a scenario file (every key, with its help).")
       .def_static(
           "keys",
           []() {
@@ -170,8 +168,8 @@ PYBIND11_MODULE(_mrknee, m) {
       .def_property_readonly("complete", [](const api::Simulation& s) { return s.result.complete; })
       .def_property_readonly("failure", [](const api::Simulation& s) { return s.result.failure; })
       .def_property_readonly("timeseries", [](const api::Simulation& s) { return timeseriesColumns(s.result); })
-      .def_property_readonly("metrics_json", [](const api::Simulation& s) { return io::metricsJson(s.scenario, s.result); })
-      .def_property_readonly("run_json", [](const api::Simulation& s) { return io::runJson(s.result, s.start_utc); })
+      .def_property_readonly("metrics_json", [](const api::Simulation& s) { return api::metricsJson(s); })
+      .def_property_readonly("run_json", [](const api::Simulation& s) { return api::runJson(s); })
       .def_property_readonly("scenario", [](const api::Simulation& s) { return s.scenario; })
       .def("save", &api::saveRun, py::arg("dir"), py::arg("overwrite") = false, py::arg("plots") = true,
            py::call_guard<py::gil_scoped_release>(), "Write the run directory the command line writes.");

@@ -77,11 +77,12 @@ void setBoundColumns(ConditionRecord& c, const biomech::Scenario& s, const biome
 }
 }  // namespace
 
-ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario* scenario, biomech::RunResult* result) {
+ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario* scenario, biomech::RunResult* result,
+                             const PrepareScenario& prepare) {
   ConditionRecord c{id, "ok", "", spec.keys, spec.conditions.at(id), {}};
   try {
     biomech::Scenario s = conditionScenario(spec, id);
-    const auto model = biomech::describe(s);  // the gait resolved once
+    const auto model = prepare ? prepare(s) : biomech::describe(s);  // the gait resolved once
     s = model->scenario;
     biomech::RunResult r = biomech::run(model);
     if (r.complete) {
@@ -159,7 +160,7 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
       for (size_t i; (i = next++) < limit;) {
         biomech::Scenario s;
         biomech::RunResult r;
-        const ConditionRecord c = runCondition(spec, todo[i], &s, &r);
+        const ConditionRecord c = runCondition(spec, todo[i], &s, &r, o.prepare);
         yaml_ready.get();  // throws, as the writer did, if sweep.yaml could not be written
         if (o.keep_runs && c.status != "invalid")
           writeRunDirectory((dir / "runs" / std::to_string(c.id)).string(), s, r, "", false, false);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,12 @@ Shard parseShard(const std::string& k_of_n);  // "K/N"; InputError when malforme
 // STEP 1 when unset), so --array=0-9 and --array=1-10 both give shards 0..9.
 std::optional<Shard> shardFromSlurm();
 
+// How a condition's scenario is checked and resolved before it runs: the
+// library API gives api::prepareScenario (so a sweep runs the checks simulate
+// runs, the stroke against the gait among them); empty: biomech::describe. An
+// InputError from it makes the condition invalid.
+using PrepareScenario = std::function<std::shared_ptr<const biomech::ModelDescription>(const biomech::Scenario&)>;
+
 struct SweepRunOptions {
   std::string out_dir;
   int jobs = 0;  // 0: std::thread::hardware_concurrency()
@@ -38,6 +45,7 @@ struct SweepRunOptions {
   // exception thrown by it stops the sweep as a failure to write would
   // (the conditions already written stay, so --resume continues).
   std::function<void(size_t done, size_t total, bool ok)> progress;
+  PrepareScenario prepare;
 };
 
 struct SweepSummary {
@@ -51,7 +59,7 @@ struct SweepSummary {
 // Runs one condition; a bad combination or a failing simulation is recorded in
 // the record, never thrown. `scenario` and `result` are filled for --keep-runs.
 ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario* scenario = nullptr,
-                             biomech::RunResult* result = nullptr);
+                             biomech::RunResult* result = nullptr, const PrepareScenario& prepare = {});
 // Writes DIR/sweep.yaml, DIR/conditions/<id>.json, DIR/results.csv (and
 // DIR/runs/, DIR/plots/). Throws InputError when DIR holds a different sweep.
 SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o);

@@ -154,6 +154,33 @@ TEST(Cli, StrokeLimitIsReportedOrAnError) {
   fs::remove_all(out);
 }
 
+// api::prepareScenario is the one place a scenario is checked (api/mrknee.h):
+// compare, render and sweep go through it as simulate does, so a stroke the
+// gait cannot fit is refused before anything runs there too. Before issue 24
+// they called biomech::describe, skipped the stroke check and simulated.
+TEST(Cli, EveryPathRefusesAStrokeTheGaitCannotFit) {
+  const fs::path out = tempDir("stroke_paths");
+  const std::string too_short = "--set damper.length_max_mm=220 --set damper.stroke_limit=error --set sim.cycles=1";
+  const Result cmp = runProgram("compare --controllers pd --quiet " + too_short + " --out " + (out / "compare").string());
+  EXPECT_EQ(cmp.status, 2) << cmp.output;
+  EXPECT_NE(cmp.output.find("the gait needs damper lengths"), std::string::npos) << cmp.output;
+  EXPECT_FALSE(fs::exists(out / "compare"));
+  const Result ren = runProgram("render --quiet " + too_short + " --out " + (out / "r.png").string());
+  EXPECT_EQ(ren.status, 2) << ren.output;
+  EXPECT_NE(ren.output.find("the gait needs damper lengths"), std::string::npos) << ren.output;
+  EXPECT_FALSE(fs::exists(out / "r.png"));
+  fs::create_directories(out);
+  {
+    std::ofstream(out / "s.yaml") << "set: {damper.length_max_mm: 220, damper.stroke_limit: error, sim.cycles: 1}\n"
+                                     "grid: {controller.type: [pd]}\n";
+  }
+  const Result swp = runProgram("sweep " + (out / "s.yaml").string() + " --quiet --no-plots --out " + (out / "sweep").string());
+  const std::string csv = slurp(out / "sweep" / "results.csv");
+  EXPECT_NE(csv.find(",invalid,"), std::string::npos) << csv << swp.output;
+  EXPECT_NE(csv.find("the gait needs damper lengths"), std::string::npos) << csv;
+  fs::remove_all(out);
+}
+
 TEST(Cli, CompareWritesOneRowPerControllerAndRefusesUnknownOnes) {
   const fs::path out = tempDir("compare");
   const Result r = runProgram("compare --controllers sosmc,fsm --jobs 2 --set sim.cycles=2 --out " + out.string());
