@@ -98,6 +98,11 @@ add_subdirectory(sweeps)
 add_subdirectory(api)
 add_subdirectory(cli)
 
+# Debian's interpreter, whose dist-packages hold Debian's numpy, scipy and pandas
+# (a python3 earlier on PATH, e.g. pyenv's, would not see them): the Python
+# module is built for it, and the test suite's scripts run on it.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+
 if(MRKNEE_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,6 +1,3 @@
-# Debian's interpreter, whose dist-packages hold Debian's numpy, scipy and pandas
-# (a python3 earlier on PATH, e.g. pyenv's, would not see them).
-set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 

@@ -24,3 +24,10 @@ add_dependencies(mrknee_tests mrknee)
 # test_run_plots.cpp, which turns them back on; elsewhere they would add about a
 # sixth to the suite's time.
 gtest_discover_tests(mrknee_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT MRKNEE_NO_PLOTS=1)
+
+# The layering (docs/ARCHITECTURE.md): no include edge between folders that
+# tools/include_edges.txt does not list; and the check itself fails on a
+# deliberately bad include in a copy of the tree.
+add_test(NAME layers.includes COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_includes.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.include_check_rejects
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/include_check_test.py ${PROJECT_SOURCE_DIR})
