@@ -3,13 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "api/mrknee.h"
 #include "base/errors.h"
+#include "base/parallel.h"
 #include "bound/bound.h"
 #include "cli/bound_command.h"
 #include "io/outputs.h"
@@ -115,14 +114,15 @@ int compareCommand(const CompareOptions& o) {
   }
   // Each condition builds its own Simbody system: nothing mutable is shared.
   std::vector<CompareRow> rows(scenarios.size());
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i; (i = next++) < scenarios.size();) rows[i] = {o.controllers[i], biomech::run(models[i])};
-  };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < std::max(1, o.jobs); ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  // A failed simulation is a row (result.complete false); an exception is not
+  // a result of the law, so it ends the command once every worker has stopped.
+  try {
+    parallelFor(scenarios.size(), std::max(1, o.jobs),
+                [&](size_t i) { rows[i] = {o.controllers[i], biomech::run(models[i])}; });
+  } catch (const std::exception& e) {
+    std::cerr << "mrknee: compare: " << e.what() << "\n";
+    return 3;
+  }
 
   // The bound: its row first, and every controller's cost and efficiency against it.
   std::vector<std::string> names = o.controllers;

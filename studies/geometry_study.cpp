@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "actuators/sigmoid.h"
+#include "actuators/damper_law.h"
 #include "base/errors.h"
 #include "geometry/variants.h"
 #include "io/outputs.h"
@@ -25,13 +25,20 @@ VariantReport analyzeScenarioVariant(const io::GeometryVariant& v, std::string* 
   const biomech::ResolvedGait gait = biomech::resolveGait(s, &warning);
   if (!warning.empty() && warning_out) *warning_out = "variant " + v.name + ": " + warning;
   const gaits::FourierSeries& knee = gait.curves.knee_deg;
-  const actuators::SigmoidParams law = s.damper.law;
+  // The scenario's damper law (damper.model) and force scale, through the one
+  // force function of every law (actuators::damperForce, as api::damperForces
+  // and the Simbody element use it); before issue 24 this was the sigmoid alone.
+  if (s.damper.model == actuators::DamperModel::BoucWen)
+    throw InputError("variant " + v.name + ": key damper.model: bouc-wen has memory, so its braking torque at a "
+                     "point of the gait is not defined; the geometry comparison takes sigmoid or bingham");
+  actuators::DamperParams damper = s.damper;
+  if (s.damper_force_scale != 1.0) actuators::scaleDamperForces(damper, s.damper_force_scale);
   GaitContext g{[&knee](double p) {
-                            const auto e = knee.eval(p);
-                            return KneeAtPhase{e.value, e.d1};
-                          },
-                          gait.cycle_s,
-                          [law](double i, double x, double vel) { return actuators::sigmoidForce(law, i, x, vel); }};
+                  const auto e = knee.eval(p);
+                  return KneeAtPhase{e.value, e.d1};
+                },
+                gait.cycle_s,
+                [damper](double i, double x, double vel) { return actuators::damperForce(damper, i, x, vel); }};
   const VariantSpec spec{v.name, s.linkage, s.damper.length_min_m, s.damper.length_max_m,
                                    s.damper.ref_length_m, s.damper.i_max_a};
   return analyzeVariant(spec, g);

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "base/errors.h"
+#include "base/parallel.h"
 #include "biomech/run.h"
 #include "io/outputs.h"
 #include "sweeps/plots.h"
@@ -151,13 +152,12 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
     else todo.push_back(id);
   }
   const size_t limit = std::min(todo.size(), o.max_conditions);
-  std::atomic<size_t> next{0};
   size_t finished = 0;
-  std::mutex error_mutex, progress_mutex;
-  std::exception_ptr error;  // a failure to write a file stops the sweep (a failing condition does not)
-  auto worker = [&] {
-    try {
-      for (size_t i; (i = next++) < limit;) {
+  std::mutex progress_mutex;
+  // A failure to write a file stops the sweep (a failing condition does not).
+  parallelFor(
+      limit, o.jobs,
+      [&](size_t i) {
         biomech::Scenario s;
         biomech::RunResult r;
         const ConditionRecord c = runCondition(spec, todo[i], &s, &r, o.prepare);
@@ -169,28 +169,16 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
           std::lock_guard<std::mutex> lock(progress_mutex);
           o.progress(++finished, limit, !failedStatus(c.status) && c.status != "invalid");
         }
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next = limit;
-    }
-  };
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int j = 1; j < std::min<int>(jobs, static_cast<int>(std::max<size_t>(limit, 1))); ++j) pool.emplace_back(worker);
-  try {
-    write_yaml();
-  } catch (...) {
-    yaml_written.set_exception(std::current_exception());
-    next = limit;
-    for (auto& t : pool) t.join();
-    throw;
-  }
-  yaml_written.set_value();
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+      },
+      [&] {
+        try {
+          write_yaml();
+        } catch (...) {
+          yaml_written.set_exception(std::current_exception());
+          throw;
+        }
+        yaml_written.set_value();
+      });
   sum.ran = limit;
 
   // The table from the files alone: the same however the work was scheduled or interrupted.

@@ -11,7 +11,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "actuators/damper_law.h"
 #include "actuators/sigmoid.h"
+#include "api/mrknee.h"
+#include "base/errors.h"
 #include "base/units.h"
 #include "biomech/scenario.h"
 #include "geometry/variants.h"
@@ -163,4 +166,46 @@ TEST(GeometryVariants, CliBadKeyNamesFileAndLine) {
   EXPECT_NE(r.output.find(f.string() + ":3"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("linkage.l_bc_mm"), std::string::npos) << r.output;
   fs::remove(f);
+}
+
+// The geometry comparison brakes with the scenario's damper: its law
+// (damper.model) and its force scale. Before issue 24 it used the sigmoid's
+// parameters whatever the model, so {damper.model: bingham} and
+// {damper.force_scale: 3} both reported the seed's 2.90 / 7.68 N m.
+TEST(GeometryVariants, BrakingTorqueFollowsTheDamperModelAndForceScale) {
+  const biomech::Scenario seed;
+  const geometry::VariantReport base = api::compareGeometry(seed).reports.at(0);
+  // The seed's figures, as `mrknee geometry` prints them (README "Geometry").
+  EXPECT_NEAR(base.max_braking0_nm, 2.90, 0.005);
+  EXPECT_NEAR(base.max_braking_imax_nm, 7.68, 0.005);
+
+  biomech::Scenario bingham = seed;
+  bingham.damper.model = actuators::DamperModel::Bingham;
+  const geometry::VariantReport b = api::compareGeometry(bingham).reports.at(0);
+  EXPECT_GT(std::abs(b.max_braking_imax_nm - base.max_braking_imax_nm), 0.05) << b.max_braking_imax_nm;
+  // Point by point, the library API's force of the same law at the same motion.
+  ASSERT_FALSE(b.cycle.empty());
+  for (const auto& c : b.cycle) {
+    const double x_mm = (c.length_m - bingham.damper.ref_length_m) * 1e3, v_mm_s = c.rate_m_s * 1e3;
+    const double f = api::damperForces(bingham, {bingham.damper.i_max_a}, {x_mm}, {v_mm_s}).at(0);
+    const double sense = c.knee_rate_rad_s >= 0 ? 1.0 : -1.0;
+    EXPECT_NEAR(c.braking_imax_nm, sense * f * c.moment_arm_m, 1e-9) << c.gait_pct;
+  }
+
+  // Every force parameter times 3, so every braking torque times 3.
+  biomech::Scenario strong = seed;
+  strong.damper_force_scale = 3;
+  const geometry::VariantReport s3 = api::compareGeometry(strong).reports.at(0);
+  EXPECT_NEAR(s3.max_braking0_nm, 3 * base.max_braking0_nm, 1e-9);
+  EXPECT_NEAR(s3.max_braking_imax_nm, 3 * base.max_braking_imax_nm, 1e-9);
+
+  // Bouc-Wen has memory: no torque at a point of the gait, a clear error instead.
+  biomech::Scenario bw = seed;
+  bw.damper.model = actuators::DamperModel::BoucWen;
+  try {
+    api::compareGeometry(bw);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key damper.model: bouc-wen has memory"), std::string::npos) << e.what();
+  }
 }
