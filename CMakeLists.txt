@@ -39,7 +39,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(mrknee_warnings INTERFACE)
 target_compile_options(mrknee_warnings INTERFACE -Wall -Wextra)
 
-# STACK.md pitfall 1: Simbody's State layout depends on NDEBUG, so every
+# docs/ARCHITECTURE.md, "Platform facts" 1: Simbody's State layout depends on NDEBUG, so every
 # translation unit that sees Simbody headers must be compiled with NDEBUG as the
 # library was, whatever mrknee's own build type: a mismatch crashes in
 # realizeTopology(). Debian's libsimbody-dev was built without NDEBUG (CMake

@@ -12,7 +12,7 @@
 //   the time series up to the failure.
 // - simulate(), sweep() and the pure functions (gaits, damper laws, geometry)
 //   may run on several threads at once: runs share no mutable state
-//   (ARCHITECTURE.md, "Style to follow"; tested from Python). render() makes
+//   (docs/ARCHITECTURE.md, "Style to follow"; tested from Python). render() makes
 //   its own OSMesa context per call; it is not tested concurrently.
 #pragma once
 

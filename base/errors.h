@@ -1,4 +1,4 @@
-// The two kinds of failure the program tells apart (ARCHITECTURE.md exit codes).
+// The two kinds of failure the program tells apart (docs/ARCHITECTURE.md exit codes).
 #pragma once
 
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // Speed of the default scenario and of its variants, to find where the time
-// goes (STACK.md baseline: about 23x real time with a 1 kHz controller).
+// goes (docs/ARCHITECTURE.md, "Platform facts" 3: about 23x real time with a 1 kHz controller).
 // VsReference/* puts every integrator side by side with RK-Merson at 1e-8.
 // Run: build/bench/mrknee_bench  (one core; reports realtime_factor).
 #include <benchmark/benchmark.h>

@@ -16,7 +16,7 @@
 
 namespace mrknee::biomech {
 
-// One controller sample, in the units of timeseries.csv (ARCHITECTURE.md).
+// One controller sample, in the units of timeseries.csv (docs/ARCHITECTURE.md).
 struct SampleRow {
   double time_s, gait_percent, thigh_deg, shank_deg, knee_deg, knee_ref_deg, error_deg;
   double current_cmd_a, current_a, damper_length_mm, damper_velocity_mm_s, damper_force_n;

@@ -31,7 +31,7 @@ struct SimParams {
   // first settles the rig from its initial state).
   int cycles = 0;
   int eval_cycles = 0;
-  double accuracy = 1e-6;   // STACK.md: RK-Merson at 1e-6 met 1e-10 rad knee error
+  double accuracy = 1e-6;   // docs/ARCHITECTURE.md, "Platform facts" 3: RK-Merson at 1e-6 met 1e-10 rad knee error
   // "default": the mode's. The bench: fixed-rk2, which meets the bench's
   // statistical accuracy contract (tests/test_fast_integrator.cpp) at about 3x
   // RK-Merson's speed (rk-merson with the Bouc-Wen damper, whose stiff z needs

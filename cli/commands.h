@@ -14,7 +14,7 @@ struct SimulateOptions {
   bool quiet = false;
 };
 
-// Exit status: 0 success, 2 bad input, 3 the simulation failed (ARCHITECTURE.md).
+// Exit status: 0 success, 2 bad input, 3 the simulation failed (docs/ARCHITECTURE.md).
 int simulateCommand(const SimulateOptions& o);
 int scenarioShowCommand();
 int scenarioKeysCommand();

@@ -24,7 +24,7 @@ struct Column {
   const char* name;
   double (*get)(const biomech::Metrics&);
 };
-// The columns of the comparison (ARCHITECTURE.md metric names).
+// The columns of the comparison (docs/ARCHITECTURE.md metric names).
 const Column kColumns[] = {
     {"max_pos_error_deg", [](const biomech::Metrics& m) { return m.max_pos_error_deg; }},
     {"max_neg_error_deg", [](const biomech::Metrics& m) { return m.max_neg_error_deg; }},

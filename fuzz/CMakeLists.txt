@@ -7,7 +7,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 add_executable(mrknee_fuzz_scenario fuzz_scenario_yaml.cpp)
-# mrknee_simbody: its headers come in through biomech/scenario.h, so -UNDEBUG (STACK.md pitfall 1).
+# mrknee_simbody: its headers come in through biomech/scenario.h, so -UNDEBUG (docs/ARCHITECTURE.md, "Platform facts" 1).
 target_link_libraries(mrknee_fuzz_scenario PRIVATE mrknee_io mrknee_simbody)
 
 add_executable(mrknee_fuzz_gait_csv fuzz_gait_file.cpp)

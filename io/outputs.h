@@ -1,4 +1,4 @@
-// The files a run writes (ARCHITECTURE.md, "What a run writes"). Each file is
+// The files a run writes (docs/ARCHITECTURE.md, "What a run writes"). Each file is
 // written to a temporary name and renamed, so a killed run leaves whole files.
 #pragma once
 

@@ -1,7 +1,7 @@
 # viz/: headless rendering (assimp meshes, OSMesa, libpng, FreeType, ffmpeg).
 # No Simbody here, so no precompiled header and no -UNDEBUG.
 find_package(PkgConfig REQUIRED)
-# STACK.md pitfall 2: link libOSMesa alone, never libGL.
+# docs/ARCHITECTURE.md, "Platform facts" 2: link libOSMesa alone, never libGL.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)

@@ -2,7 +2,7 @@
 // of linked: libOSMesa pulls in libLLVM (llvmpipe), libz3 and a dozen more, and
 // assimp its importers; loading and relocating them was most of every process's
 // start (perf: 47 % of `mrknee --version` in the dynamic loader and as much in
-// the kernel mapping them), though only rendering uses them. STACK.md pitfall 2
+// the kernel mapping them), though only rendering uses them. docs/ARCHITECTURE.md, "Platform facts" 2
 // holds: libOSMesa is the only GL library opened.
 //
 // renderer.cpp and mesh.cpp include this after the GL and assimp headers; each

@@ -1,4 +1,4 @@
-// The OpenGL side: an OSMesa core-profile context (STACK.md: 4.5 core on
+// The OpenGL side: an OSMesa core-profile context (docs/ARCHITECTURE.md, "Platform facts" 3: 4.5 core on
 // llvmpipe), every mesh in one vertex buffer, one small shader, a
 // multisampled framebuffer resolved by a small shader and read back.
 // OSMesa and its GL functions are opened on first use (viz/lazy_libs.h).
@@ -255,7 +255,7 @@ void Renderer::Impl::loadMeshes() {
 }
 
 void Renderer::Impl::createContext() {
-  // STACK.md pitfall 2: only libOSMesa is opened; a libGL before it would leave
+  // docs/ARCHITECTURE.md, "Platform facts" 2: only libOSMesa is opened; a libGL before it would leave
   // glGetString returning NULL and nothing drawn.
   const int attributes[] = {OSMESA_FORMAT,          OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE,
                             OSMESA_CORE_PROFILE,    OSMESA_CONTEXT_MAJOR_VERSION,   3,  OSMESA_CONTEXT_MINOR_VERSION,
