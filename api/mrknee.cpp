@@ -1,6 +1,7 @@
 #include "api/mrknee.h"
 
 #include "base/errors.h"
+#include "base/parallel.h"
 #include "io/outputs.h"
 #include "io/scenario_yaml.h"
 
@@ -23,6 +24,13 @@ Simulation simulate(const PreparedScenario& p) {
   Simulation sim{p.scenario, {}, io::utcNow()};
   sim.result = p.model ? biomech::run(p.model) : biomech::run(p.scenario);
   return sim;
+}
+
+std::vector<Simulation> simulateAll(const std::vector<PreparedScenario>& ps, int jobs) {
+  // Each run builds its own Simbody system: nothing mutable is shared.
+  std::vector<Simulation> sims(ps.size());
+  parallelFor(ps.size(), jobs, [&](size_t i) { sims[i] = simulate(ps[i]); });
+  return sims;
 }
 
 void saveRun(const Simulation& sim, const std::string& dir, bool overwrite, bool plots) {

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "bound/bound.h"
 #include "biomech/run.h"
 #include "biomech/scenario.h"
 #include "studies/geometry_study.h"
@@ -50,6 +51,11 @@ struct Simulation {
 };
 
 Simulation simulate(const PreparedScenario& p);
+
+// Simulates each prepared scenario on up to `jobs` threads (base/parallel.h),
+// the results in the same order (compare's controllers). A failed simulation is
+// a result; an exception stops the rest and is rethrown once all have stopped.
+std::vector<Simulation> simulateAll(const std::vector<PreparedScenario>& ps, int jobs);
 
 // The run directory the command line writes (timeseries.csv, metrics.json,
 // run.json, scenario.yaml, motion.mot, plots/), all at once.
@@ -97,6 +103,20 @@ struct SweepOutcome {
 // failing or invalid condition is a row of the table (status fell/failed/invalid),
 // not an exception; bad input (the file, a key, --shard, DIR) throws InputError.
 SweepOutcome sweep(const SweepRequest& r);
+
+// The shard directories of one sweep merged into the results.csv one unsharded
+// run would have written (sweeps::mergeShards); warnings go to `warn`.
+sweeps::MergeSummary mergeSweeps(const std::vector<std::string>& dirs, const std::string& out_file = "",
+                                 const std::function<void(const std::string&)>& warn = {});
+
+// ---- The passivity bound (bound/) ------------------------------------------------
+
+// The best any current schedule does on a resolved scenario (the
+// PreparedScenario's), replayed through the Simbody plant (README "The bound").
+// Throws InputError for a scenario the bound cannot take (e.g. walking).
+bound::BoundResult computeBound(const biomech::Scenario& resolved, const bound::BoundProgress& progress = {});
+// The bound's cost (deg^2 s) of a run of the scenario the bound was computed for.
+double boundCostOfRun(const bound::BoundResult& b, const biomech::RunResult& run);
 
 // ---- Gaits (gaits/) -------------------------------------------------------------
 
@@ -151,6 +171,12 @@ struct GeometryComparison {
 GeometryComparison compareGeometry(const std::string& variants_file);
 // The same for one scenario (one variant, named as the scenario).
 GeometryComparison compareGeometry(const biomech::Scenario& s);
+
+// Writes DIR/geometry.csv, curves.csv, variants_sweep.yaml and the plots, as
+// `mrknee geometry` does; returns warnings (no gnuplot), *plotted whether the
+// plots were made.
+std::vector<std::string> saveGeometryComparison(const std::string& dir, const GeometryComparison& g,
+                                                bool* plotted = nullptr);
 
 // ---- Rendering (viz/) -----------------------------------------------------------
 

@@ -37,6 +37,19 @@ SweepOutcome sweep(const SweepRequest& r) {
   return out;
 }
 
+sweeps::MergeSummary mergeSweeps(const std::vector<std::string>& dirs, const std::string& out_file,
+                                 const std::function<void(const std::string&)>& warn) {
+  return sweeps::mergeShards(dirs, out_file, warn);
+}
+
+bound::BoundResult computeBound(const biomech::Scenario& resolved, const bound::BoundProgress& progress) {
+  return bound::computeBound(resolved, progress);
+}
+
+double boundCostOfRun(const bound::BoundResult& b, const biomech::RunResult& run) {
+  return bound::costOfRun(b.scenario, run);
+}
+
 biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning) {
   biomech::Scenario s;
   const bool is_file = g.name.find('/') != std::string::npos || g.name.find('.') != std::string::npos;
@@ -120,5 +133,9 @@ GeometryComparison compareGeometry(const std::string& variants_file) {
 }
 
 GeometryComparison compareGeometry(const biomech::Scenario& s) { return analyzed(io::scenarioVariant(s)); }
+
+std::vector<std::string> saveGeometryComparison(const std::string& dir, const GeometryComparison& g, bool* plotted) {
+  return studies::writeGeometryStudy(dir, g.file, g.reports, plotted);
+}
 
 }  // namespace mrknee::api

@@ -52,7 +52,7 @@ int boundCommand(const BoundOptions& o) {
     if (!o.out_dir.empty() && !o.force && std::filesystem::exists(dir))
       throw InputError("--out " + dir + ": exists; nothing was overwritten (use --force to replace it)");
     const std::string start = utcNow();
-    b = bound::computeBound(prepared.scenario, [&](const std::string& line) {
+    b = api::computeBound(prepared.scenario, [&](const std::string& line) {
       if (!o.quiet) std::cerr << "mrknee bound: " << line << "\n";
     });
     writeRunDirectory(dir, b.scenario, b.replay, start, o.force, true, {{"bound.json", boundJson(b)}});

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "bound/bound.h"
+#include "api/mrknee.h"
 
 namespace CLI {
 class App;

@@ -8,8 +8,6 @@
 
 #include "api/mrknee.h"
 #include "base/errors.h"
-#include "base/parallel.h"
-#include "bound/bound.h"
 #include "cli/bound_command.h"
 #include "io/outputs.h"
 #include "io/run_plots.h"
@@ -87,8 +85,8 @@ std::string compareTable(const std::vector<CompareRow>& rows) {
 }
 
 int compareCommand(const CompareOptions& o) {
+  std::vector<api::PreparedScenario> prepared;
   std::vector<biomech::Scenario> scenarios;
-  std::vector<std::shared_ptr<const biomech::ModelDescription>> models;
   std::string dir;
   try {
     biomech::Scenario base = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
@@ -104,7 +102,7 @@ int compareCommand(const CompareOptions& o) {
       const api::PreparedScenario p = api::prepareScenario(s, o.scenario_file);
       for (const auto& w : p.warnings)
         if (std::find(warned.begin(), warned.end(), w) == warned.end()) warned.push_back(w);
-      models.push_back(p.model);
+      prepared.push_back(p);
       scenarios.push_back(p.scenario);
     }
     for (const auto& w : warned) std::cerr << "mrknee: warning: " << w << "\n";
@@ -112,13 +110,12 @@ int compareCommand(const CompareOptions& o) {
     std::cerr << "mrknee: " << locateKeyError(o.scenario_file, e.what()) << "\n";
     return 2;
   }
-  // Each condition builds its own Simbody system: nothing mutable is shared.
-  std::vector<CompareRow> rows(scenarios.size());
+  std::vector<CompareRow> rows;
   // A failed simulation is a row (result.complete false); an exception is not
   // a result of the law, so it ends the command once every worker has stopped.
   try {
-    parallelFor(scenarios.size(), std::max(1, o.jobs),
-                [&](size_t i) { rows[i] = {o.controllers[i], biomech::run(models[i])}; });
+    const std::vector<api::Simulation> sims = api::simulateAll(prepared, std::max(1, o.jobs));
+    for (size_t i = 0; i < sims.size(); ++i) rows.push_back({o.controllers[i], sims[i].result});
   } catch (const std::exception& e) {
     std::cerr << "mrknee: compare: " << e.what() << "\n";
     return 3;
@@ -130,11 +127,11 @@ int compareCommand(const CompareOptions& o) {
   if (o.bound) {
     try {
       biomech::Scenario b = scenarios.empty() ? biomech::Scenario{} : scenarios.front();
-      const bound::BoundResult res = bound::computeBound(b, [&](const std::string& line) {
+      const bound::BoundResult res = api::computeBound(b, [&](const std::string& line) {
         if (!o.quiet) std::cerr << "mrknee bound: " << line << "\n";
       });
       for (CompareRow& r : rows) {
-        r.cost_deg2_s = r.result.complete ? bound::costOfRun(res.scenario, r.result) : NAN;
+        r.cost_deg2_s = r.result.complete ? api::boundCostOfRun(res, r.result) : NAN;
         r.efficiency = efficiency(res.replay_cost, r.cost_deg2_s);
       }
       rows.insert(rows.begin(), CompareRow{"bound", res.replay, res.replay_cost, 1.0});

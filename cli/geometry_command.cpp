@@ -12,9 +12,7 @@
 
 #include "api/mrknee.h"
 #include "base/errors.h"
-#include "bound/bound.h"
 #include "io/outputs.h"
-#include "studies/geometry_study.h"
 
 namespace fs = std::filesystem;
 
@@ -105,7 +103,7 @@ int geometryCommand(const GeometryOptions& o) {
       for (const auto& v : g.file.variants) {
         const api::PreparedScenario p = api::prepareScenario(v.scenario, g.file.path);
         if (!o.quiet) std::cerr << "mrknee geometry: the bound of " << v.name << "\n";
-        ranked.push_back({v.name, bound::computeBound(p.scenario)});
+        ranked.push_back({v.name, api::computeBound(p.scenario)});
       }
     } catch (const InputError& e) {
       std::cerr << "mrknee: --bound: " << e.what() << "\n";
@@ -118,7 +116,7 @@ int geometryCommand(const GeometryOptions& o) {
                        : o.variants_file.empty() ? fs::path("runs/geometry-seed")
                                                  : fs::path("runs/geometry-" + fs::path(o.variants_file).stem().string());
   bool plotted = true;
-  for (const auto& w : studies::writeGeometryStudy(dir.string(), g.file, g.reports, &plotted))
+  for (const auto& w : api::saveGeometryComparison(dir.string(), g, &plotted))
     std::cerr << "mrknee: warning: " << w << "\n";
   if (o.bound) writeFileAtomically((dir / "bound_ranking.csv").string(), rankingCsv(ranked));
   const fs::path sweep = dir / "variants_sweep.yaml";

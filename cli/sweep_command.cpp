@@ -7,7 +7,6 @@
 #include "api/mrknee.h"
 #include "base/errors.h"
 #include "cli/sweep_progress.h"
-#include "sweeps/engine.h"
 
 namespace mrknee::cli {
 
@@ -44,7 +43,7 @@ int sweepCommand(const SweepOptions& o) {
 
 int mergeCommand(const MergeOptions& o) {
   try {
-    const sweeps::MergeSummary m = sweeps::mergeShards(o.dirs, o.out_file, [&o](const std::string& w) {
+    const sweeps::MergeSummary m = api::mergeSweeps(o.dirs, o.out_file, [&o](const std::string& w) {
       if (!o.quiet) std::cerr << "mrknee: warning: " << w << "\n";
     });
     if (!o.quiet) std::cout << fmt::format("{} conditions merged into {}\n", m.conditions, m.out_file);
