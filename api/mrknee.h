@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "bound/bound.h"
+#include "actuators/identify.h"
 #include "biomech/run.h"
 #include "biomech/scenario.h"
 #include "studies/geometry_study.h"
@@ -150,6 +151,32 @@ struct DamperCurrents {
 };
 DamperCurrents damperCurrents(const biomech::Scenario& s, const std::vector<double>& force_n,
                               const std::vector<double>& x_mm, const std::vector<double>& v_mm_s);
+
+// The seed's damper test (Fig. 9 and 12): sinusoidal strokes, one test per
+// current, one after the other, and the force of a law along them.
+struct DamperTestRequest {
+  double amplitude_mm = 15, frequency_hz = 1;                 // the seed's test (Fig. 9)
+  std::vector<double> currents{0, 0.4, 0.8, 1.2, 1.6, 2.0};  // Table 4's
+  int cycles = 3, samples_per_cycle = 200;
+  bool table4 = false;  // each current with its own Table 4 row (sigmoid)
+  double noise_n = 0;   // Gaussian noise on the force (synthetic test data)
+  long long seed = 1;
+};
+struct DamperTest {
+  actuators::DamperMotion motion;
+  std::vector<double> force_n;
+  std::vector<size_t> starts;  // the first sample of each current's test
+};
+// The test of damper d (its law, any model; Bouc-Wen integrated along the
+// motion). InputError for a --table4 current without a Table 4 row.
+DamperTest damperTest(const actuators::DamperParams& d, const DamperTestRequest& r);
+// The largest and smallest force of one test (simulate's summary table).
+actuators::ForceExtremes damperTestExtremes(const actuators::DamperParams& d, double current_a, double amplitude_mm,
+                                            double frequency_hz);
+// A law fitted to a test record (`mrknee damper identify`); std::invalid_argument
+// for a record the fit cannot use.
+actuators::IdentifyResult identifyDamper(const actuators::DamperMotion& m, const std::vector<double>& force_n,
+                                         const actuators::IdentifyOptions& o);
 
 // ---- Geometry (geometry/) -------------------------------------------------------
 

@@ -8,12 +8,11 @@
 #include <iostream>
 #include <memory>
 
-#include "actuators/identify.h"
+#include "api/mrknee.h"
 #include "base/errors.h"
 #include "base/version.h"
 #include "biomech/scenario.h"
 #include "biomech/scenario_keys.h"
-#include "controllers/sensor.h"
 #include "io/damper_data.h"
 #include "io/outputs.h"
 #include "io/plot.h"
@@ -39,36 +38,7 @@ actuators::DamperModel modelNamed(const std::string& name, const std::string& op
   }
 }
 
-// The test record of the curve command: one test per current, one after the other.
-struct CurveRecord {
-  actuators::DamperMotion motion;
-  std::vector<double> force_n;
-  std::vector<size_t> starts;
-};
-
-CurveRecord curveRecord(const DamperCurveOptions& o, const actuators::DamperParams& d) {
-  CurveRecord r;
-  r.motion = actuators::sinusoidalTests(o.amplitude_mm, o.frequency_hz, o.currents, o.cycles, o.samples_per_cycle);
-  // Every test starts its own segment, even when two currents are equal.
-  for (size_t c = 0; c < o.currents.size(); ++c) r.starts.push_back(c * o.cycles * o.samples_per_cycle);
-  if (o.table4) {
-    for (size_t k = 0; k < r.motion.size(); ++k) {
-      const actuators::Table4Row* row = nullptr;
-      for (const auto& t : actuators::seedTable4())
-        if (std::abs(t.current_a - r.motion.current_a[k]) < 1e-9) row = &t;
-      if (!row)
-        throw InputError(fmt::format("--table4: no Table 4 row at {} A (rows: 0, 0.4, ..., 2 A)", r.motion.current_a[k]));
-      r.force_n.push_back(actuators::sigmoidForceRow(*row, r.motion.x_mm[k], r.motion.v_mm_s[k]));
-    }
-  } else {
-    r.force_n = actuators::forcesAlong(d, r.motion, r.starts);
-  }
-  for (size_t k = 0; k < r.force_n.size(); ++k)
-    if (o.noise_n > 0) r.force_n[k] += o.noise_n * controllers::gaussianNoise(o.seed, 7, k);  // stream 7: the damper test
-  return r;
-}
-
-void plotCurves(const DamperCurveOptions& o, const CurveRecord& r, const std::string& model, const std::string& dir) {
+void plotCurves(const DamperCurveOptions& o, const api::DamperTest& r, const std::string& model, const std::string& dir) {
   PlotSpec fx{fmt::format("{} damper, {} mm, {} Hz: force against displacement (last cycle)", model, o.amplitude_mm,
                           o.frequency_hz),
               "displacement (mm)", "force (N, + resists lengthening)", {}};
@@ -177,7 +147,7 @@ int damperCurveCommand(const DamperCurveOptions& o) {
     for (double i : o.currents)
       if (!(i >= 0 && i <= s.damper.i_max_a))
         throw InputError(fmt::format("--currents: {} A is outside [0, damper.i_max_a = {}]", i, s.damper.i_max_a));
-    const CurveRecord r = curveRecord(o, s.damper);
+    const api::DamperTest r = api::damperTest(s.damper, o);
     const std::string csv = damperRecordCsv(r.motion, r.force_n);
     if (o.out_dir.empty()) {
       std::cout << csv;
@@ -232,7 +202,7 @@ int damperIdentifyCommand(const DamperIdentifyOptions& o) {
   }
   actuators::IdentifyResult r;
   try {
-    r = actuators::identifyDamper(rec.motion, rec.force_n, opt);
+    r = api::identifyDamper(rec.motion, rec.force_n, opt);
   } catch (const std::invalid_argument& e) {
     std::cerr << "mrknee: " << o.data_file << ": " << e.what() << "\n";
     return 2;

@@ -6,22 +6,20 @@
 #include <string>
 #include <vector>
 
+#include "api/mrknee.h"
+
 namespace CLI {
 class App;
 }
 
 namespace mrknee::cli {
 
-struct DamperCurveOptions {
+// The test itself (amplitude, frequency, currents, Table 4, noise) is the
+// library API's request.
+struct DamperCurveOptions : api::DamperTestRequest {
   std::string scenario_file;  // the damper keys of a scenario ("" = defaults)
   std::vector<std::string> sets;
   std::string model;          // "" = the scenario's damper.model
-  double amplitude_mm = 15, frequency_hz = 1;  // the seed's test (Fig. 9)
-  std::vector<double> currents{0, 0.4, 0.8, 1.2, 1.6, 2.0};  // Table 4's
-  int cycles = 3, samples_per_cycle = 200;
-  bool table4 = false;        // each current with its own Table 4 row (sigmoid)
-  double noise_n = 0;         // Gaussian noise on the force (synthetic test data)
-  long long seed = 1;
   std::string out_dir;        // "" = the CSV on stdout
   bool force = false;
 };

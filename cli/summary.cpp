@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "actuators/damper_response.h"
+#include "api/mrknee.h"
 #include "biomech/scenario.h"
 
 #include <cmath>
@@ -71,7 +71,7 @@ std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r
   row("saturated fraction", fmt::format("{:.3f}", m.saturated_fraction), "-");
   row("stroke limit events", fmt::format("{}", r.stroke_events.size()), "-");
   auto test = [&s](double i) {
-    const auto e = actuators::sinusoidalTestExtremes(s.damper, i, 15, 1);
+    const auto e = api::damperTestExtremes(s.damper, i, 15, 1);
     return fmt::format("{:+.1f}/{:+.1f}", e.max_n, e.min_n);
   };
   row("damper test 15 mm, 1 Hz, 0 A (N)", test(0.0),
