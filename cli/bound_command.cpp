@@ -10,6 +10,7 @@
 
 #include "api/mrknee.h"
 #include "base/errors.h"
+#include "io/metric_fields.h"
 #include "io/outputs.h"
 #include "io/scenario_yaml.h"
 
@@ -31,13 +32,13 @@ const char* kStatement =
     "controller on this damper and geometry can beat it under this cost unless a better local optimum exists "
     "(the best of the starts listed; the spread of their results shows how local it is).";
 
+// The bound's tracking figures, from the one table of metrics (io/metric_fields.h).
 nlohmann::json metricsOf(const biomech::Metrics& m) {
-  return {{"rms_error_deg", m.rms_error_deg},
-          {"max_pos_error_deg", m.max_pos_error_deg},
-          {"max_neg_error_deg", m.max_neg_error_deg},
-          {"swing_rms_error_deg", m.swing_rms_error_deg},
-          {"swing_max_pos_error_deg", m.swing_max_pos_error_deg},
-          {"swing_max_neg_error_deg", m.swing_max_neg_error_deg}};
+  nlohmann::json j;
+  for (const char* name : {"rms_error_deg", "max_pos_error_deg", "max_neg_error_deg", "swing_rms_error_deg",
+                           "swing_max_pos_error_deg", "swing_max_neg_error_deg"})
+    j[name] = m.*io::metricField(name).member;
+  return j;
 }
 
 int boundCommand(const BoundOptions& o) {

@@ -9,6 +9,7 @@
 #include "api/mrknee.h"
 #include "base/errors.h"
 #include "cli/bound_command.h"
+#include "io/metric_fields.h"
 #include "io/outputs.h"
 #include "io/run_plots.h"
 #include "io/scenario_yaml.h"
@@ -18,36 +19,23 @@ namespace mrknee::cli {
 using namespace io;
 
 namespace {
-struct Column {
-  const char* name;
-  double (*get)(const biomech::Metrics&);
-};
-// The columns of the comparison (docs/ARCHITECTURE.md metric names).
-const Column kColumns[] = {
-    {"max_pos_error_deg", [](const biomech::Metrics& m) { return m.max_pos_error_deg; }},
-    {"max_neg_error_deg", [](const biomech::Metrics& m) { return m.max_neg_error_deg; }},
-    {"rms_error_deg", [](const biomech::Metrics& m) { return m.rms_error_deg; }},
-    {"swing_max_pos_error_deg", [](const biomech::Metrics& m) { return m.swing_max_pos_error_deg; }},
-    {"swing_max_neg_error_deg", [](const biomech::Metrics& m) { return m.swing_max_neg_error_deg; }},
-    {"swing_rms_error_deg", [](const biomech::Metrics& m) { return m.swing_rms_error_deg; }},
-    {"error_at_14pct_deg", [](const biomech::Metrics& m) { return m.error_at_14pct_deg; }},
-    {"error_at_62pct_deg", [](const biomech::Metrics& m) { return m.error_at_62pct_deg; }},
-    {"error_at_77pct_deg", [](const biomech::Metrics& m) { return m.error_at_77pct_deg; }},
-    {"saturated_fraction", [](const biomech::Metrics& m) { return m.saturated_fraction; }},
-    {"electrical_energy_per_cycle_J", [](const biomech::Metrics& m) { return m.electrical_energy_per_cycle_j; }},
-    {"current_cmd_tv_per_cycle_A", [](const biomech::Metrics& m) { return m.current_cmd_tv_per_cycle_a; }},
-    {"desired_torque_tv_per_cycle_Nm", [](const biomech::Metrics& m) { return m.desired_torque_tv_per_cycle_nm; }},
-};
+// The columns of the comparison: metrics of the one table (io/metric_fields.h).
+const char* const kColumns[] = {"max_pos_error_deg", "max_neg_error_deg", "rms_error_deg", "swing_max_pos_error_deg",
+                                "swing_max_neg_error_deg", "swing_rms_error_deg", "error_at_14pct_deg",
+                                "error_at_62pct_deg", "error_at_77pct_deg", "saturated_fraction",
+                                "electrical_energy_per_cycle_J", "current_cmd_tv_per_cycle_A",
+                                "desired_torque_tv_per_cycle_Nm"};
 }  // namespace
 
 std::string compareCsv(const std::vector<CompareRow>& rows) {
   std::string s = "controller,status";
-  for (const auto& c : kColumns) s += std::string(",") + c.name;
+  for (const char* c : kColumns) s += std::string(",") + c;
   s += ",bound_cost_deg2_s,efficiency\n";
   auto number = [](double v) { return std::isfinite(v) ? fmt::format(",{:.6g}", v) : std::string(","); };
   for (const auto& r : rows) {
     s += r.controller + (r.result.complete ? ",ok" : ",failed");
-    for (const auto& c : kColumns) s += r.result.complete ? fmt::format(",{:.6g}", c.get(r.result.metrics)) : ",";
+    for (const char* c : kColumns)
+      s += r.result.complete ? fmt::format(",{:.6g}", r.result.metrics.*metricField(c).member) : ",";
     s += number(r.cost_deg2_s) + number(r.efficiency) + "\n";
   }
   return s;

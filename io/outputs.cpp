@@ -15,6 +15,7 @@
 #include "biomech/simbody_build.h"
 #include "controllers/load_sensor.h"
 #include "io/run_plots.h"
+#include "io/metric_fields.h"
 #include "io/scenario_yaml.h"
 
 namespace mrknee::io {
@@ -229,27 +230,7 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
     return j.dump(2) + "\n";
   }
   j["evaluated_cycles"] = s.sim.eval_cycles;
-  j["eval_start_s"] = m.eval_start_s;
-  j["eval_end_s"] = m.eval_end_s;
-  j["max_pos_error_deg"] = m.max_pos_error_deg;
-  j["max_neg_error_deg"] = m.max_neg_error_deg;
-  j["rms_error_deg"] = m.rms_error_deg;
-  j["swing_max_pos_error_deg"] = m.swing_max_pos_error_deg;
-  j["swing_max_neg_error_deg"] = m.swing_max_neg_error_deg;
-  j["swing_rms_error_deg"] = m.swing_rms_error_deg;
-  j["error_at_14pct_deg"] = m.error_at_14pct_deg;
-  j["error_at_62pct_deg"] = m.error_at_62pct_deg;
-  j["error_at_77pct_deg"] = m.error_at_77pct_deg;
-  j["peak_knee_flexion_deg"] = m.peak_knee_flexion_deg;
-  j["peak_knee_flexion_pct"] = m.peak_knee_flexion_pct;
-  j["damper_length_min_mm"] = m.damper_length_min_mm;
-  j["damper_length_max_mm"] = m.damper_length_max_mm;
-  j["peak_damper_force_N"] = m.peak_damper_force_n;
-  j["electrical_energy_J"] = m.electrical_energy_j;
-  j["electrical_energy_per_cycle_J"] = m.electrical_energy_per_cycle_j;
-  j["saturated_fraction"] = m.saturated_fraction;
-  j["current_cmd_tv_per_cycle_A"] = m.current_cmd_tv_per_cycle_a;
-  j["desired_torque_tv_per_cycle_Nm"] = m.desired_torque_tv_per_cycle_nm;
+  for (const MetricField& f : metricFields()) j[f.name] = m.*f.member;
   if (r.walk) {
     const auto& w = *r.walk;
     auto finite = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };

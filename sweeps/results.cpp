@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/metric_fields.h"
 #include "io/outputs.h"
 
 namespace mrknee::sweeps {
@@ -18,13 +19,12 @@ using biomech::KeyValue;
 const std::vector<std::string>& sweepMetricColumns() {
   // metrics.json's flat numbers (io/outputs.cpp metricsJson), in its order.
   // A test checks that a run's metrics.json has no flat number missing here.
-  static const std::vector<std::string> columns{
-      "evaluated_cycles", "eval_start_s", "eval_end_s", "max_pos_error_deg", "max_neg_error_deg", "rms_error_deg",
-      "swing_max_pos_error_deg", "swing_max_neg_error_deg", "swing_rms_error_deg", "error_at_14pct_deg",
-      "error_at_62pct_deg", "error_at_77pct_deg", "peak_knee_flexion_deg", "peak_knee_flexion_pct",
-      "damper_length_min_mm", "damper_length_max_mm", "peak_damper_force_N", "electrical_energy_J",
-      "electrical_energy_per_cycle_J", "saturated_fraction", "current_cmd_tv_per_cycle_A",
-      "desired_torque_tv_per_cycle_Nm", "min_toe_clearance_mm", "min_toe_clearance_pct", "min_heel_clearance_mm",
+  // The run's scalar metrics come from their one table (io/metric_fields.h).
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c{"evaluated_cycles"};
+    for (const io::MetricField& f : io::metricFields()) c.push_back(f.name);
+    c.insert(c.end(), {
+      "min_toe_clearance_mm", "min_toe_clearance_pct", "min_heel_clearance_mm",
       "heel_strike_knee_velocity_deg_s", "peak_contact_force_N",
       // mode walk (stride means; falls, trips and buckling summed over the strides)
       "strides_evaluated", "body_weight_N", "falls", "strides_completed", "fall_time_s", "buckling_events", "trips", "foot_slip_mm",
@@ -40,7 +40,9 @@ const std::vector<std::string>& sweepMetricColumns() {
       "bound_max_pos_error_deg", "bound_max_neg_error_deg", "efficiency",
       // The count of metrics.json's list (walking's trips are above): what makes a
       // condition's status stroke-limit or trips (issue 13), beside the status.
-      "stroke_limit_events"};
+      "stroke_limit_events"});
+    return c;
+  }();
   return columns;
 }
 

@@ -4,6 +4,7 @@
 #include "program_run.h"
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,8 @@
 
 #include "base/errors.h"
 #include "biomech/scenario_keys.h"
+#include "io/metric_fields.h"
+#include "io/outputs.h"
 #include "io/scenario_yaml.h"
 
 namespace fs = std::filesystem;
@@ -275,4 +278,27 @@ TEST(Cli, NoisyRunsRepeatWithTheirSeed) {
   EXPECT_NE(slurp(a / "timeseries.csv"), slurp(c / "timeseries.csv"));
   EXPECT_NE(slurp(a / "scenario.yaml").find("seed: 7"), std::string::npos);
   for (const auto& d : {a, b, c}) fs::remove_all(d);
+}
+
+// metrics.json's scalar metrics are the one table's (io/metric_fields.h), in
+// its order, each from its own member; the table has no name twice.
+TEST(Cli, MetricsJsonWritesTheTableOfMetricsInItsOrder) {
+  biomech::Scenario s;
+  s.mode = "swing";  // no per-cycle section, which would need recorded samples
+  biomech::RunResult r;
+  r.complete = true;
+  const auto& fields = io::metricFields();
+  for (size_t i = 0; i < fields.size(); ++i) r.metrics.*fields[i].member = 0.5 + static_cast<double>(i);
+  const auto j = nlohmann::ordered_json::parse(io::metricsJson(s, r));
+  std::vector<std::string> keys;
+  for (const auto& kv : j.items()) keys.push_back(kv.key());
+  const auto at = std::find(keys.begin(), keys.end(), "evaluated_cycles");
+  ASSERT_NE(at, keys.end());
+  for (size_t i = 0; i < fields.size(); ++i) {
+    ASSERT_LT(static_cast<size_t>(at - keys.begin()) + 1 + i, keys.size());
+    EXPECT_EQ(*(at + 1 + static_cast<long>(i)), fields[i].name);
+    EXPECT_EQ(j[fields[i].name].get<double>(), 0.5 + static_cast<double>(i)) << fields[i].name;
+    EXPECT_EQ(&io::metricField(fields[i].name), &fields[i]) << fields[i].name << " is in the table twice";
+  }
+  EXPECT_THROW(io::metricField("no_such_metric"), std::logic_error);
 }
