@@ -2,6 +2,7 @@
 #include "api/mrknee.h"
 #include "io/outputs.h"
 #include "io/scenario_yaml.h"
+#include "io/timeseries_columns.h"
 
 namespace mrknee::api {
 
@@ -9,6 +10,11 @@ biomech::Scenario loadScenario(const std::string& path) { return io::loadScenari
 void applySet(biomech::Scenario& s, const std::string& assignment) { io::applySet(s, assignment); }
 std::string scenarioYaml(const biomech::Scenario& s) { return io::scenarioToYaml(s); }
 std::string timeseriesCsv(const biomech::RunResult& r) { return io::timeseriesCsv(r); }
+
+Timeseries timeseries(const biomech::RunResult& r) {
+  io::TimeseriesTable t = io::timeseriesTable(r);
+  return {std::move(t.names), std::move(t.numbers), std::move(t.gait_event)};
+}
 std::string metricsJson(const Simulation& sim) { return io::metricsJson(sim.scenario, sim.result); }
 std::string runJson(const Simulation& sim) { return io::runJson(sim.result, sim.start_utc); }
 

@@ -72,6 +72,14 @@ void applySet(biomech::Scenario& s, const std::string& assignment);
 std::string scenarioYaml(const biomech::Scenario& s);
 // The texts of a run directory's timeseries.csv, metrics.json and run.json.
 std::string timeseriesCsv(const biomech::RunResult& r);
+// timeseries.csv's columns as the run's doubles (not the file's rounded text),
+// under the file's names; gait_event (whole-cycle walking) as text.
+struct Timeseries {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> numbers;  // per name; empty for gait_event
+  std::vector<std::string> gait_event;
+};
+Timeseries timeseries(const biomech::RunResult& r);
 std::string metricsJson(const Simulation& sim);
 std::string runJson(const Simulation& sim);
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <string_view>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -16,6 +17,7 @@
 #include "controllers/load_sensor.h"
 #include "io/run_plots.h"
 #include "io/metric_fields.h"
+#include "io/timeseries_columns.h"
 #include "io/scenario_yaml.h"
 
 namespace mrknee::io {
@@ -36,27 +38,26 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 
 std::string timeseriesCsv(const biomech::RunResult& r) {
   const bool walk = !r.walk_rows.empty();
-  std::string s =
-      "time_s,gait_percent,thigh_deg,shank_deg,knee_deg,knee_ref_deg,error_deg,current_cmd_A,current_A,"
-      "damper_length_mm,damper_velocity_mm_s,damper_force_N,knee_torque_Nm,desired_torque_Nm";
+  const auto& columns = timeseriesColumns();
+  std::string s;
+  for (const TimeseriesColumn& c : columns)
+    if (!c.walking_only || walk) (s += s.empty() ? "" : ",") += c.name;
   // Whole-cycle walking: the hip, the ground reaction and the load sensor's truth.
-  if (walk) s += ",hip_x_m,hip_y_m,hip_path_y_m,grf_x_N,grf_y_N,pylon_load_N,pylon_moment_Nm,toe_clearance_mm,gait_event";
+  if (walk) s += ",gait_event";
   s += "\n";
   auto back = std::back_inserter(s);
   for (size_t i = 0; i < r.rows.size(); ++i) {
-    const auto& x = r.rows[i];
-    // NaN desired torque (a law that asks for no torque) is written empty.
-    const std::string desired = std::isnan(x.desired_torque_nm) ? "" : fmt::format("{:.6f}", x.desired_torque_nm);
-    fmt::format_to(back, "{:.6f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}",
-                   x.time_s, x.gait_percent, x.thigh_deg, x.shank_deg, x.knee_deg, x.knee_ref_deg, x.error_deg,
-                   x.current_cmd_a, x.current_a, x.damper_length_mm, x.damper_velocity_mm_s, x.damper_force_n,
-                   x.knee_torque_nm, desired);
-    if (walk && i < r.walk_rows.size()) {
-      const auto& w = r.walk_rows[i];
-      fmt::format_to(back, ",{:.6f},{:.6f},{:.6f},{:.3f},{:.3f},{:.3f},{:.4f},{:.3f},{}", w.hip_x_m, w.hip_y_m, w.hip_nominal_y_m, w.grf_x_n,
-                     w.grf_y_n, w.pylon_load_n, w.pylon_moment_nm, w.toe_gap_m * 1e3,
-                     controllers::gaitEventName(static_cast<controllers::GaitEvent>(w.gait_event)));
+    const biomech::WalkRow* w = walk && i < r.walk_rows.size() ? &r.walk_rows[i] : nullptr;
+    bool first = true;
+    for (const TimeseriesColumn& c : columns) {
+      if (c.walking_only && !w) continue;
+      if (!first) s += ',';
+      first = false;
+      const double v = c.value(r.rows[i], w);
+      // NaN desired torque (a law that asks for no torque) is written empty.
+      if (!std::isnan(v) || std::string_view(c.name) != "desired_torque_Nm") fmt::format_to(back, "{:.{}f}", v, c.decimals);
     }
+    if (w) s += "," + gaitEventText(*w);
     s += '\n';
   }
   return s;

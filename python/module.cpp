@@ -55,27 +55,15 @@ const char* kindName(biomech::KeyKind k) {
   return "";
 }
 
-// timeseries.csv as columns: numbers as float64 arrays, gait_event as a list of
-// str. Parsed from the file's own text, so the columns equal the file's.
+// timeseries.csv's columns (the one table, io/timeseries_columns.h): the run's
+// doubles as float64 arrays, gait_event as a list of str.
 py::dict timeseriesColumns(const biomech::RunResult& r) {
-  std::istringstream in(api::timeseriesCsv(r));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::stringstream h(line); std::getline(h, line, ',');) names.push_back(line);
-  std::vector<std::vector<double>> num(names.size());
-  std::vector<std::vector<std::string>> text(names.size());
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (size_t c = 0; c < names.size() && std::getline(row, cell, ','); ++c) {
-      if (names[c] == "gait_event") text[c].push_back(cell);
-      else num[c].push_back(std::stod(cell));
-    }
-  }
+  const api::Timeseries t = api::timeseries(r);
+  const std::vector<std::string>& names = t.names;
+  const std::vector<std::vector<double>>& num = t.numbers;
   py::dict out;
   for (size_t c = 0; c < names.size(); ++c) {
-    if (names[c] == "gait_event") out[py::str(names[c])] = py::cast(text[c]);
+    if (names[c] == "gait_event") out[py::str(names[c])] = py::cast(t.gait_event);
     else out[py::str(names[c])] = py::array_t<double>(static_cast<py::ssize_t>(num[c].size()), num[c].data());
   }
   return out;

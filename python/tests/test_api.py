@@ -33,10 +33,15 @@ def test_default_scenario_equals_the_command_line_bit_for_bit():
 
     rows = list(csv.DictReader(open(d + "/timeseries.csv")))
     assert list(r.timeseries.keys()) == list(rows[0].keys())
+    # The run's doubles (issue 24), which the file rounds to 3 to 6 decimals:
+    # equal to the file within half its last digit, and not all of them round.
+    unrounded = 0
     for name, col in r.timeseries.items():
         assert len(col) == len(rows)
         expected = numpy.array([float(x[name]) for x in rows])
-        assert numpy.array_equal(col, expected), name
+        assert numpy.allclose(col, expected, rtol=0, atol=5.01e-4), name
+        unrounded += int(numpy.any(numpy.abs(col - numpy.round(col, 6)) > 0))
+    assert unrounded > 0
     assert r.run["simulated_s"] > 0
 
 
