@@ -39,7 +39,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(mrknee_warnings INTERFACE)
 target_compile_options(mrknee_warnings INTERFACE -Wall -Wextra)
 
-# STACK.md pitfall 1: Simbody's State layout depends on NDEBUG, so every
+# docs/ARCHITECTURE.md, "Platform facts" 1: Simbody's State layout depends on NDEBUG, so every
 # translation unit that sees Simbody headers must be compiled with NDEBUG as the
 # library was, whatever mrknee's own build type: a mismatch crashes in
 # realizeTopology(). Debian's libsimbody-dev was built without NDEBUG (CMake
@@ -83,6 +83,7 @@ function(mrknee_use_pch target)
   target_precompile_headers(${target} REUSE_FROM mrknee_pch)
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(geometry)
 add_subdirectory(gaits)
 add_subdirectory(actuators)
@@ -90,8 +91,17 @@ add_subdirectory(controllers)
 add_subdirectory(biomech)
 add_subdirectory(bound)
 add_subdirectory(viz)
+add_subdirectory(io)
+add_subdirectory(render)
+add_subdirectory(studies)
 add_subdirectory(sweeps)
+add_subdirectory(api)
 add_subdirectory(cli)
+
+# Debian's interpreter, whose dist-packages hold Debian's numpy, scipy and pandas
+# (a python3 earlier on PATH, e.g. pyenv's, would not see them): the Python
+# module is built for it, and the test suite's scripts run on it.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 
 if(MRKNEE_TESTS)
   enable_testing()

@@ -12,7 +12,7 @@
 //   the time series up to the failure.
 // - simulate(), sweep() and the pure functions (gaits, damper laws, geometry)
 //   may run on several threads at once: runs share no mutable state
-//   (ARCHITECTURE.md, "Style to follow"; tested from Python). render() makes
+//   (docs/ARCHITECTURE.md, "Style to follow"; tested from Python). render() makes
 //   its own OSMesa context per call; it is not tested concurrently.
 #pragma once
 
@@ -22,9 +22,11 @@
 #include <string>
 #include <vector>
 
+#include "bound/bound.h"
+#include "actuators/identify.h"
 #include "biomech/run.h"
 #include "biomech/scenario.h"
-#include "geometry/study.h"
+#include "studies/geometry_study.h"
 #include "sweeps/engine.h"
 #include "viz/viz.h"
 
@@ -51,9 +53,35 @@ struct Simulation {
 
 Simulation simulate(const PreparedScenario& p);
 
+// Simulates each prepared scenario on up to `jobs` threads (base/parallel.h),
+// the results in the same order (compare's controllers). A failed simulation is
+// a result; an exception stops the rest and is rethrown once all have stopped.
+std::vector<Simulation> simulateAll(const std::vector<PreparedScenario>& ps, int jobs);
+
 // The run directory the command line writes (timeseries.csv, metrics.json,
 // run.json, scenario.yaml, motion.mot, plots/), all at once.
 void saveRun(const Simulation& sim, const std::string& dir, bool overwrite, bool plots = true);
+
+// ---- Files (io/) ----------------------------------------------------------------
+
+// A scenario file over the defaults; InputError names the file, line and key.
+biomech::Scenario loadScenario(const std::string& path);
+// One `key=value` (the value in YAML syntax) over s, as --set applies it.
+void applySet(biomech::Scenario& s, const std::string& assignment);
+// The scenario as a scenario file: every key with its help, and the program version.
+std::string scenarioYaml(const biomech::Scenario& s);
+// The texts of a run directory's timeseries.csv, metrics.json and run.json.
+std::string timeseriesCsv(const biomech::RunResult& r);
+// timeseries.csv's columns as the run's doubles (not the file's rounded text),
+// under the file's names; gait_event (whole-cycle walking) as text.
+struct Timeseries {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> numbers;  // per name; empty for gait_event
+  std::vector<std::string> gait_event;
+};
+Timeseries timeseries(const biomech::RunResult& r);
+std::string metricsJson(const Simulation& sim);
+std::string runJson(const Simulation& sim);
 
 // ---- Sweeps (sweeps/) -----------------------------------------------------------
 
@@ -84,6 +112,20 @@ struct SweepOutcome {
 // failing or invalid condition is a row of the table (status fell/failed/invalid),
 // not an exception; bad input (the file, a key, --shard, DIR) throws InputError.
 SweepOutcome sweep(const SweepRequest& r);
+
+// The shard directories of one sweep merged into the results.csv one unsharded
+// run would have written (sweeps::mergeShards); warnings go to `warn`.
+sweeps::MergeSummary mergeSweeps(const std::vector<std::string>& dirs, const std::string& out_file = "",
+                                 const std::function<void(const std::string&)>& warn = {});
+
+// ---- The passivity bound (bound/) ------------------------------------------------
+
+// The best any current schedule does on a resolved scenario (the
+// PreparedScenario's), replayed through the Simbody plant (README "The bound").
+// Throws InputError for a scenario the bound cannot take (e.g. walking).
+bound::BoundResult computeBound(const biomech::Scenario& resolved, const bound::BoundProgress& progress = {});
+// The bound's cost (deg^2 s) of a run of the scenario the bound was computed for.
+double boundCostOfRun(const bound::BoundResult& b, const biomech::RunResult& run);
 
 // ---- Gaits (gaits/) -------------------------------------------------------------
 
@@ -118,6 +160,32 @@ struct DamperCurrents {
 DamperCurrents damperCurrents(const biomech::Scenario& s, const std::vector<double>& force_n,
                               const std::vector<double>& x_mm, const std::vector<double>& v_mm_s);
 
+// The seed's damper test (Fig. 9 and 12): sinusoidal strokes, one test per
+// current, one after the other, and the force of a law along them.
+struct DamperTestRequest {
+  double amplitude_mm = 15, frequency_hz = 1;                 // the seed's test (Fig. 9)
+  std::vector<double> currents{0, 0.4, 0.8, 1.2, 1.6, 2.0};  // Table 4's
+  int cycles = 3, samples_per_cycle = 200;
+  bool table4 = false;  // each current with its own Table 4 row (sigmoid)
+  double noise_n = 0;   // Gaussian noise on the force (synthetic test data)
+  long long seed = 1;
+};
+struct DamperTest {
+  actuators::DamperMotion motion;
+  std::vector<double> force_n;
+  std::vector<size_t> starts;  // the first sample of each current's test
+};
+// The test of damper d (its law, any model; Bouc-Wen integrated along the
+// motion). InputError for a --table4 current without a Table 4 row.
+DamperTest damperTest(const actuators::DamperParams& d, const DamperTestRequest& r);
+// The largest and smallest force of one test (simulate's summary table).
+actuators::ForceExtremes damperTestExtremes(const actuators::DamperParams& d, double current_a, double amplitude_mm,
+                                            double frequency_hz);
+// A law fitted to a test record (`mrknee damper identify`); std::invalid_argument
+// for a record the fit cannot use.
+actuators::IdentifyResult identifyDamper(const actuators::DamperMotion& m, const std::vector<double>& force_n,
+                                         const actuators::IdentifyOptions& o);
+
 // ---- Geometry (geometry/) -------------------------------------------------------
 
 // The scenario's linkage at each knee flexion (deg): damper length |BD| and the
@@ -131,13 +199,19 @@ LinkageCurve linkageCurve(const biomech::Scenario& s, const std::vector<double>&
 // ("" = the seed's linkage alone) over their gaits. Warnings: the gaits'
 // resolution, toggles and strokes too short (geometry::toggleWarning, strokeWarning).
 struct GeometryComparison {
-  geometry::VariantsFile file;
+  io::VariantsFile file;
   std::vector<geometry::VariantReport> reports;
   std::vector<std::string> warnings;
 };
 GeometryComparison compareGeometry(const std::string& variants_file);
 // The same for one scenario (one variant, named as the scenario).
 GeometryComparison compareGeometry(const biomech::Scenario& s);
+
+// Writes DIR/geometry.csv, curves.csv, variants_sweep.yaml and the plots, as
+// `mrknee geometry` does; returns warnings (no gnuplot), *plotted whether the
+// plots were made.
+std::vector<std::string> saveGeometryComparison(const std::string& dir, const GeometryComparison& g,
+                                                bool* plotted = nullptr);
 
 // ---- Rendering (viz/) -----------------------------------------------------------
 

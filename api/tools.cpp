@@ -3,8 +3,8 @@
 
 #include "actuators/damper_law.h"
 #include "api/mrknee.h"
-#include "biomech/errors.h"
-#include "cli/input_file.h"
+#include "base/errors.h"
+#include "io/input_file.h"
 
 namespace mrknee::api {
 
@@ -28,9 +28,26 @@ SweepOutcome sweep(const SweepRequest& r) {
   o.shard = out.shard;
   o.resume = r.resume, o.keep_runs = r.keep_runs, o.plots = r.plots;
   o.progress = r.progress;
+  // Each condition is checked as simulate checks a scenario; its warnings (a
+  // stroke too short when stroke limits are reported) are the table's to show
+  // (status stroke-limit), not printed per condition.
+  o.prepare = [](const biomech::Scenario& s) { return prepareScenario(s).model; };
   out.summary = sweeps::runSweep(spec, o);
-  out.results_csv = cli::readInputFile((fs::path(out.out_dir) / "results.csv").string(), "sweep results");
+  out.results_csv = io::readInputFile((fs::path(out.out_dir) / "results.csv").string(), "sweep results");
   return out;
+}
+
+sweeps::MergeSummary mergeSweeps(const std::vector<std::string>& dirs, const std::string& out_file,
+                                 const std::function<void(const std::string&)>& warn) {
+  return sweeps::mergeShards(dirs, out_file, warn);
+}
+
+bound::BoundResult computeBound(const biomech::Scenario& resolved, const bound::BoundProgress& progress) {
+  return bound::computeBound(resolved, progress);
+}
+
+double boundCostOfRun(const bound::BoundResult& b, const biomech::RunResult& run) {
+  return bound::costOfRun(b.scenario, run);
 }
 
 biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning) {
@@ -97,11 +114,11 @@ LinkageCurve linkageCurve(const biomech::Scenario& s, const std::vector<double>&
 }
 
 namespace {
-GeometryComparison analyzed(geometry::VariantsFile f) {
+GeometryComparison analyzed(io::VariantsFile f) {
   GeometryComparison g{std::move(f), {}, {}};
   for (const auto& v : g.file.variants) {
     std::string warning;
-    g.reports.push_back(geometry::analyzeScenarioVariant(v, &warning));
+    g.reports.push_back(studies::analyzeScenarioVariant(v, &warning));
     if (!warning.empty()) g.warnings.push_back(warning);
   }
   for (const auto& r : g.reports)
@@ -112,9 +129,13 @@ GeometryComparison analyzed(geometry::VariantsFile f) {
 }  // namespace
 
 GeometryComparison compareGeometry(const std::string& variants_file) {
-  return analyzed(variants_file.empty() ? geometry::seedVariants() : geometry::loadVariantsFile(variants_file));
+  return analyzed(variants_file.empty() ? io::seedVariants() : io::loadVariantsFile(variants_file));
 }
 
-GeometryComparison compareGeometry(const biomech::Scenario& s) { return analyzed(geometry::scenarioVariant(s)); }
+GeometryComparison compareGeometry(const biomech::Scenario& s) { return analyzed(io::scenarioVariant(s)); }
+
+std::vector<std::string> saveGeometryComparison(const std::string& dir, const GeometryComparison& g, bool* plotted) {
+  return studies::writeGeometryStudy(dir, g.file, g.reports, plotted);
+}
 
 }  // namespace mrknee::api

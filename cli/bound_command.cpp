@@ -9,11 +9,14 @@
 #include <memory>
 
 #include "api/mrknee.h"
-#include "biomech/errors.h"
-#include "cli/outputs.h"
-#include "cli/scenario_yaml.h"
+#include "base/errors.h"
+#include "io/metric_fields.h"
+#include "io/outputs.h"
+#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
+
+using namespace io;
 
 namespace {
 
@@ -29,13 +32,13 @@ const char* kStatement =
     "controller on this damper and geometry can beat it under this cost unless a better local optimum exists "
     "(the best of the starts listed; the spread of their results shows how local it is).";
 
+// The bound's tracking figures, from the one table of metrics (io/metric_fields.h).
 nlohmann::json metricsOf(const biomech::Metrics& m) {
-  return {{"rms_error_deg", m.rms_error_deg},
-          {"max_pos_error_deg", m.max_pos_error_deg},
-          {"max_neg_error_deg", m.max_neg_error_deg},
-          {"swing_rms_error_deg", m.swing_rms_error_deg},
-          {"swing_max_pos_error_deg", m.swing_max_pos_error_deg},
-          {"swing_max_neg_error_deg", m.swing_max_neg_error_deg}};
+  nlohmann::json j;
+  for (const char* name : {"rms_error_deg", "max_pos_error_deg", "max_neg_error_deg", "swing_rms_error_deg",
+                           "swing_max_pos_error_deg", "swing_max_neg_error_deg"})
+    j[name] = m.*io::metricField(name).member;
+  return j;
 }
 
 int boundCommand(const BoundOptions& o) {
@@ -50,7 +53,7 @@ int boundCommand(const BoundOptions& o) {
     if (!o.out_dir.empty() && !o.force && std::filesystem::exists(dir))
       throw InputError("--out " + dir + ": exists; nothing was overwritten (use --force to replace it)");
     const std::string start = utcNow();
-    b = bound::computeBound(prepared.scenario, [&](const std::string& line) {
+    b = api::computeBound(prepared.scenario, [&](const std::string& line) {
       if (!o.quiet) std::cerr << "mrknee bound: " << line << "\n";
     });
     writeRunDirectory(dir, b.scenario, b.replay, start, o.force, true, {{"bound.json", boundJson(b)}});

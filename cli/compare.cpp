@@ -2,51 +2,40 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
-#include "biomech/errors.h"
-#include "bound/bound.h"
+#include "api/mrknee.h"
+#include "base/errors.h"
 #include "cli/bound_command.h"
-#include "cli/outputs.h"
-#include "cli/run_plots.h"
-#include "cli/scenario_yaml.h"
+#include "io/metric_fields.h"
+#include "io/outputs.h"
+#include "io/run_plots.h"
+#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
 
+using namespace io;
+
 namespace {
-struct Column {
-  const char* name;
-  double (*get)(const biomech::Metrics&);
-};
-// The columns of the comparison (ARCHITECTURE.md metric names).
-const Column kColumns[] = {
-    {"max_pos_error_deg", [](const biomech::Metrics& m) { return m.max_pos_error_deg; }},
-    {"max_neg_error_deg", [](const biomech::Metrics& m) { return m.max_neg_error_deg; }},
-    {"rms_error_deg", [](const biomech::Metrics& m) { return m.rms_error_deg; }},
-    {"swing_max_pos_error_deg", [](const biomech::Metrics& m) { return m.swing_max_pos_error_deg; }},
-    {"swing_max_neg_error_deg", [](const biomech::Metrics& m) { return m.swing_max_neg_error_deg; }},
-    {"swing_rms_error_deg", [](const biomech::Metrics& m) { return m.swing_rms_error_deg; }},
-    {"error_at_14pct_deg", [](const biomech::Metrics& m) { return m.error_at_14pct_deg; }},
-    {"error_at_62pct_deg", [](const biomech::Metrics& m) { return m.error_at_62pct_deg; }},
-    {"error_at_77pct_deg", [](const biomech::Metrics& m) { return m.error_at_77pct_deg; }},
-    {"saturated_fraction", [](const biomech::Metrics& m) { return m.saturated_fraction; }},
-    {"electrical_energy_per_cycle_J", [](const biomech::Metrics& m) { return m.electrical_energy_per_cycle_j; }},
-    {"current_cmd_tv_per_cycle_A", [](const biomech::Metrics& m) { return m.current_cmd_tv_per_cycle_a; }},
-    {"desired_torque_tv_per_cycle_Nm", [](const biomech::Metrics& m) { return m.desired_torque_tv_per_cycle_nm; }},
-};
+// The columns of the comparison: metrics of the one table (io/metric_fields.h).
+const char* const kColumns[] = {"max_pos_error_deg", "max_neg_error_deg", "rms_error_deg", "swing_max_pos_error_deg",
+                                "swing_max_neg_error_deg", "swing_rms_error_deg", "error_at_14pct_deg",
+                                "error_at_62pct_deg", "error_at_77pct_deg", "saturated_fraction",
+                                "electrical_energy_per_cycle_J", "current_cmd_tv_per_cycle_A",
+                                "desired_torque_tv_per_cycle_Nm"};
 }  // namespace
 
 std::string compareCsv(const std::vector<CompareRow>& rows) {
   std::string s = "controller,status";
-  for (const auto& c : kColumns) s += std::string(",") + c.name;
+  for (const char* c : kColumns) s += std::string(",") + c;
   s += ",bound_cost_deg2_s,efficiency\n";
   auto number = [](double v) { return std::isfinite(v) ? fmt::format(",{:.6g}", v) : std::string(","); };
   for (const auto& r : rows) {
     s += r.controller + (r.result.complete ? ",ok" : ",failed");
-    for (const auto& c : kColumns) s += r.result.complete ? fmt::format(",{:.6g}", c.get(r.result.metrics)) : ",";
+    for (const char* c : kColumns)
+      s += r.result.complete ? fmt::format(",{:.6g}", r.result.metrics.*metricField(c).member) : ",";
     s += number(r.cost_deg2_s) + number(r.efficiency) + "\n";
   }
   return s;
@@ -84,8 +73,8 @@ std::string compareTable(const std::vector<CompareRow>& rows) {
 }
 
 int compareCommand(const CompareOptions& o) {
+  std::vector<api::PreparedScenario> prepared;
   std::vector<biomech::Scenario> scenarios;
-  std::vector<std::shared_ptr<const biomech::ModelDescription>> models;
   std::string dir;
   try {
     biomech::Scenario base = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
@@ -93,26 +82,32 @@ int compareCommand(const CompareOptions& o) {
     dir = o.out_dir.empty() ? freshRunDirectory("runs/compare-" + base.name) : o.out_dir;
     if (!o.out_dir.empty() && !o.force && std::filesystem::exists(dir))
       throw InputError("--out " + dir + ": exists; nothing was overwritten (use --force to replace it)");
+    std::vector<std::string> warned;
     for (const auto& c : o.controllers) {
       biomech::Scenario s = base;
       applySet(s, "controller.type=" + c);
-      models.push_back(biomech::describe(s));
-      scenarios.push_back(models.back()->scenario);
+      // Checked as simulate checks it (the stroke against the gait among it).
+      const api::PreparedScenario p = api::prepareScenario(s, o.scenario_file);
+      for (const auto& w : p.warnings)
+        if (std::find(warned.begin(), warned.end(), w) == warned.end()) warned.push_back(w);
+      prepared.push_back(p);
+      scenarios.push_back(p.scenario);
     }
+    for (const auto& w : warned) std::cerr << "mrknee: warning: " << w << "\n";
   } catch (const InputError& e) {
-    std::cerr << "mrknee: " << e.what() << "\n";
+    std::cerr << "mrknee: " << locateKeyError(o.scenario_file, e.what()) << "\n";
     return 2;
   }
-  // Each condition builds its own Simbody system: nothing mutable is shared.
-  std::vector<CompareRow> rows(scenarios.size());
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i; (i = next++) < scenarios.size();) rows[i] = {o.controllers[i], biomech::run(models[i])};
-  };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < std::max(1, o.jobs); ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  std::vector<CompareRow> rows;
+  // A failed simulation is a row (result.complete false); an exception is not
+  // a result of the law, so it ends the command once every worker has stopped.
+  try {
+    const std::vector<api::Simulation> sims = api::simulateAll(prepared, std::max(1, o.jobs));
+    for (size_t i = 0; i < sims.size(); ++i) rows.push_back({o.controllers[i], sims[i].result});
+  } catch (const std::exception& e) {
+    std::cerr << "mrknee: compare: " << e.what() << "\n";
+    return 3;
+  }
 
   // The bound: its row first, and every controller's cost and efficiency against it.
   std::vector<std::string> names = o.controllers;
@@ -120,11 +115,11 @@ int compareCommand(const CompareOptions& o) {
   if (o.bound) {
     try {
       biomech::Scenario b = scenarios.empty() ? biomech::Scenario{} : scenarios.front();
-      const bound::BoundResult res = bound::computeBound(b, [&](const std::string& line) {
+      const bound::BoundResult res = api::computeBound(b, [&](const std::string& line) {
         if (!o.quiet) std::cerr << "mrknee bound: " << line << "\n";
       });
       for (CompareRow& r : rows) {
-        r.cost_deg2_s = r.result.complete ? bound::costOfRun(res.scenario, r.result) : NAN;
+        r.cost_deg2_s = r.result.complete ? api::boundCostOfRun(res, r.result) : NAN;
         r.efficiency = efficiency(res.replay_cost, r.cost_deg2_s);
       }
       rows.insert(rows.begin(), CompareRow{"bound", res.replay, res.replay_cost, 1.0});

@@ -1,4 +1,4 @@
-// `mrknee geometry`: the variants over their gait (geometry/study.h), as a table.
+// `mrknee geometry`: the variants over their gait (studies/geometry_study.h), as a table.
 #include "cli/geometry_command.h"
 
 #include <CLI/CLI.hpp>
@@ -11,14 +11,14 @@
 #include <memory>
 
 #include "api/mrknee.h"
-#include "biomech/errors.h"
-#include "bound/bound.h"
-#include "cli/outputs.h"
-#include "geometry/study.h"
+#include "base/errors.h"
+#include "io/outputs.h"
 
 namespace fs = std::filesystem;
 
 namespace mrknee::cli {
+
+using namespace io;
 
 namespace {
 std::string toggleText(const geometry::VariantReport& r) {
@@ -103,7 +103,7 @@ int geometryCommand(const GeometryOptions& o) {
       for (const auto& v : g.file.variants) {
         const api::PreparedScenario p = api::prepareScenario(v.scenario, g.file.path);
         if (!o.quiet) std::cerr << "mrknee geometry: the bound of " << v.name << "\n";
-        ranked.push_back({v.name, bound::computeBound(p.scenario)});
+        ranked.push_back({v.name, api::computeBound(p.scenario)});
       }
     } catch (const InputError& e) {
       std::cerr << "mrknee: --bound: " << e.what() << "\n";
@@ -116,7 +116,7 @@ int geometryCommand(const GeometryOptions& o) {
                        : o.variants_file.empty() ? fs::path("runs/geometry-seed")
                                                  : fs::path("runs/geometry-" + fs::path(o.variants_file).stem().string());
   bool plotted = true;
-  for (const auto& w : geometry::writeGeometryStudy(dir.string(), g.file, g.reports, &plotted))
+  for (const auto& w : api::saveGeometryComparison(dir.string(), g, &plotted))
     std::cerr << "mrknee: warning: " << w << "\n";
   if (o.bound) writeFileAtomically((dir / "bound_ranking.csv").string(), rankingCsv(ranked));
   const fs::path sweep = dir / "variants_sweep.yaml";

@@ -1,11 +1,9 @@
-# Debian's interpreter, whose dist-packages hold Debian's numpy, scipy and pandas
-# (a python3 earlier on PATH, e.g. pyenv's, would not see them).
-set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
 pybind11_add_module(_mrknee MODULE module.cpp)
-target_link_libraries(_mrknee PRIVATE mrknee_cli_lib mrknee_warnings)
+# Over the library API only (no command-line code, no CLI11).
+target_link_libraries(_mrknee PRIVATE mrknee_api mrknee_warnings)
 mrknee_use_pch(_mrknee)
 # The package is build/python/mrknee: the compiled module beside its __init__.py
 # and type stubs, importable with PYTHONPATH=build/python.

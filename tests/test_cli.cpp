@@ -4,6 +4,7 @@
 #include "program_run.h"
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,9 +14,11 @@
 #include <sstream>
 #include <yaml-cpp/yaml.h>
 
-#include "biomech/errors.h"
+#include "base/errors.h"
 #include "biomech/scenario_keys.h"
-#include "cli/scenario_yaml.h"
+#include "io/metric_fields.h"
+#include "io/outputs.h"
+#include "io/scenario_yaml.h"
 
 namespace fs = std::filesystem;
 using namespace mrknee;
@@ -101,9 +104,9 @@ TEST(ScenarioFormat, ResolvedYamlRoundTripsEveryKey) {
   changed.controller.rate_hz = 200;
   changed.linkage.psi0_rad = 0.1;
   changed.damper.tau_s = 0.004;
-  const std::string yaml = cli::scenarioToYaml(changed);
+  const std::string yaml = io::scenarioToYaml(changed);
   biomech::Scenario back;
-  cli::applyYaml(back, yaml, "roundtrip");
+  io::applyYaml(back, yaml, "roundtrip");
   for (const auto& k : biomech::scenarioKeys())
     EXPECT_EQ(biomech::formatValue(k.get(back)), biomech::formatValue(k.get(changed))) << k.key;
 }
@@ -111,16 +114,16 @@ TEST(ScenarioFormat, ResolvedYamlRoundTripsEveryKey) {
 TEST(ScenarioFormat, OutOfRangeAndWrongTypeNameTheKeyAndLine) {
   biomech::Scenario s;
   try {
-    cli::applyYaml(s, "damper:\n  tau_s: -1\n", "x.yaml");
+    io::applyYaml(s, "damper:\n  tau_s: -1\n", "x.yaml");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("x.yaml:2: key damper.tau_s: expected a number in"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(cli::applyYaml(s, "sim: {cycles: two}\n", "x.yaml"), InputError);
-  EXPECT_THROW(cli::applyYaml(s, "controller: {type: pid}\n", "x.yaml"), InputError);
-  EXPECT_THROW(cli::applyYaml(s, "[1, 2]\n", "x.yaml"), InputError);
-  EXPECT_THROW(cli::applyYaml(s, "a: [\n", "x.yaml"), InputError);
+  EXPECT_THROW(io::applyYaml(s, "sim: {cycles: two}\n", "x.yaml"), InputError);
+  EXPECT_THROW(io::applyYaml(s, "controller: {type: pid}\n", "x.yaml"), InputError);
+  EXPECT_THROW(io::applyYaml(s, "[1, 2]\n", "x.yaml"), InputError);
+  EXPECT_THROW(io::applyYaml(s, "a: [\n", "x.yaml"), InputError);
 }
 
 TEST(Cli, StrokeLimitIsReportedOrAnError) {
@@ -154,6 +157,33 @@ TEST(Cli, StrokeLimitIsReportedOrAnError) {
   fs::remove_all(out);
 }
 
+// api::prepareScenario is the one place a scenario is checked (api/mrknee.h):
+// compare, render and sweep go through it as simulate does, so a stroke the
+// gait cannot fit is refused before anything runs there too. Before issue 24
+// they called biomech::describe, skipped the stroke check and simulated.
+TEST(Cli, EveryPathRefusesAStrokeTheGaitCannotFit) {
+  const fs::path out = tempDir("stroke_paths");
+  const std::string too_short = "--set damper.length_max_mm=220 --set damper.stroke_limit=error --set sim.cycles=1";
+  const Result cmp = runProgram("compare --controllers pd --quiet " + too_short + " --out " + (out / "compare").string());
+  EXPECT_EQ(cmp.status, 2) << cmp.output;
+  EXPECT_NE(cmp.output.find("the gait needs damper lengths"), std::string::npos) << cmp.output;
+  EXPECT_FALSE(fs::exists(out / "compare"));
+  const Result ren = runProgram("render --quiet " + too_short + " --out " + (out / "r.png").string());
+  EXPECT_EQ(ren.status, 2) << ren.output;
+  EXPECT_NE(ren.output.find("the gait needs damper lengths"), std::string::npos) << ren.output;
+  EXPECT_FALSE(fs::exists(out / "r.png"));
+  fs::create_directories(out);
+  {
+    std::ofstream(out / "s.yaml") << "set: {damper.length_max_mm: 220, damper.stroke_limit: error, sim.cycles: 1}\n"
+                                     "grid: {controller.type: [pd]}\n";
+  }
+  const Result swp = runProgram("sweep " + (out / "s.yaml").string() + " --quiet --no-plots --out " + (out / "sweep").string());
+  const std::string csv = slurp(out / "sweep" / "results.csv");
+  EXPECT_NE(csv.find(",invalid,"), std::string::npos) << csv << swp.output;
+  EXPECT_NE(csv.find("the gait needs damper lengths"), std::string::npos) << csv;
+  fs::remove_all(out);
+}
+
 TEST(Cli, CompareWritesOneRowPerControllerAndRefusesUnknownOnes) {
   const fs::path out = tempDir("compare");
   const Result r = runProgram("compare --controllers sosmc,fsm --jobs 2 --set sim.cycles=2 --out " + out.string());
@@ -177,7 +207,7 @@ TEST(Cli, CompareWritesOneRowPerControllerAndRefusesUnknownOnes) {
 
 TEST(ScenarioFormat, EverySectionAppearsOnce) {
   // A section opened twice would make the second silently replace the first.
-  const YAML::Node root = YAML::Load(cli::scenarioToYaml(biomech::Scenario{}));
+  const YAML::Node root = YAML::Load(io::scenarioToYaml(biomech::Scenario{}));
   std::set<std::string> seen;
   for (const auto& kv : root) EXPECT_TRUE(seen.insert(kv.first.as<std::string>()).second) << kv.first.as<std::string>();
   size_t keys = 0;
@@ -248,4 +278,27 @@ TEST(Cli, NoisyRunsRepeatWithTheirSeed) {
   EXPECT_NE(slurp(a / "timeseries.csv"), slurp(c / "timeseries.csv"));
   EXPECT_NE(slurp(a / "scenario.yaml").find("seed: 7"), std::string::npos);
   for (const auto& d : {a, b, c}) fs::remove_all(d);
+}
+
+// metrics.json's scalar metrics are the one table's (io/metric_fields.h), in
+// its order, each from its own member; the table has no name twice.
+TEST(Cli, MetricsJsonWritesTheTableOfMetricsInItsOrder) {
+  biomech::Scenario s;
+  s.mode = "swing";  // no per-cycle section, which would need recorded samples
+  biomech::RunResult r;
+  r.complete = true;
+  const auto& fields = io::metricFields();
+  for (size_t i = 0; i < fields.size(); ++i) r.metrics.*fields[i].member = 0.5 + static_cast<double>(i);
+  const auto j = nlohmann::ordered_json::parse(io::metricsJson(s, r));
+  std::vector<std::string> keys;
+  for (const auto& kv : j.items()) keys.push_back(kv.key());
+  const auto at = std::find(keys.begin(), keys.end(), "evaluated_cycles");
+  ASSERT_NE(at, keys.end());
+  for (size_t i = 0; i < fields.size(); ++i) {
+    ASSERT_LT(static_cast<size_t>(at - keys.begin()) + 1 + i, keys.size());
+    EXPECT_EQ(*(at + 1 + static_cast<long>(i)), fields[i].name);
+    EXPECT_EQ(j[fields[i].name].get<double>(), 0.5 + static_cast<double>(i)) << fields[i].name;
+    EXPECT_EQ(&io::metricField(fields[i].name), &fields[i]) << fields[i].name << " is in the table twice";
+  }
+  EXPECT_THROW(io::metricField("no_such_metric"), std::logic_error);
 }

@@ -1,7 +1,7 @@
 # viz/: headless rendering (assimp meshes, OSMesa, libpng, FreeType, ffmpeg).
 # No Simbody here, so no precompiled header and no -UNDEBUG.
 find_package(PkgConfig REQUIRED)
-# STACK.md pitfall 2: link libOSMesa alone, never libGL.
+# docs/ARCHITECTURE.md, "Platform facts" 2: link libOSMesa alone, never libGL.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
@@ -29,7 +29,7 @@ target_compile_definitions(mrknee_viz PRIVATE MRKNEE_OSMESA_SONAME="${osmesa_son
 target_include_directories(mrknee_viz SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS}
                            $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(mrknee_viz PUBLIC mrknee_geometry Eigen3::Eigen
-                      PRIVATE ${CMAKE_DL_LIBS} PNG::PNG Freetype::Freetype fmt::fmt mrknee_warnings)
+                      PRIVATE mrknee_base ${CMAKE_DL_LIBS} PNG::PNG Freetype::Freetype fmt::fmt mrknee_warnings)
 # Where the built-in meshes are when the program runs from its build tree.
 target_compile_definitions(mrknee_viz PRIVATE MRKNEE_SOURCE_MESH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/meshes")
 install(DIRECTORY meshes/ DESTINATION share/mrknee/meshes)

@@ -1,0 +1,338 @@
+#include "io/outputs.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string_view>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "base/version.h"
+#include "biomech/simbody_build.h"
+#include "controllers/load_sensor.h"
+#include "io/run_plots.h"
+#include "io/metric_fields.h"
+#include "io/timeseries_columns.h"
+#include "io/scenario_yaml.h"
+
+namespace mrknee::io {
+
+namespace fs = std::filesystem;
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+  }
+  fs::rename(tmp, path);
+}
+
+
+std::string timeseriesCsv(const biomech::RunResult& r) {
+  const bool walk = !r.walk_rows.empty();
+  const auto& columns = timeseriesColumns();
+  std::string s;
+  for (const TimeseriesColumn& c : columns)
+    if (!c.walking_only || walk) (s += s.empty() ? "" : ",") += c.name;
+  // Whole-cycle walking: the hip, the ground reaction and the load sensor's truth.
+  if (walk) s += ",gait_event";
+  s += "\n";
+  auto back = std::back_inserter(s);
+  for (size_t i = 0; i < r.rows.size(); ++i) {
+    const biomech::WalkRow* w = walk && i < r.walk_rows.size() ? &r.walk_rows[i] : nullptr;
+    bool first = true;
+    for (const TimeseriesColumn& c : columns) {
+      if (c.walking_only && !w) continue;
+      if (!first) s += ',';
+      first = false;
+      const double v = c.value(r.rows[i], w);
+      // NaN desired torque (a law that asks for no torque) is written empty.
+      if (!std::isnan(v) || std::string_view(c.name) != "desired_torque_Nm") fmt::format_to(back, "{:.{}f}", v, c.decimals);
+    }
+    if (w) s += "," + gaitEventText(*w);
+    s += '\n';
+  }
+  return s;
+}
+
+namespace {
+nlohmann::ordered_json strideJson(const biomech::StrideMetrics& m, bool with_counts) {
+  nlohmann::ordered_json j;
+  if (with_counts) {
+    j["stride"] = m.index;
+    j["start_s"] = m.start_s;
+  }
+  for (const auto& f : biomech::strideFields()) j[f.name] = m.*(f.field);
+  if (with_counts) {
+    j["buckling_events"] = m.buckling_events;
+    j["trips"] = m.trips;
+  }
+  nlohmann::ordered_json w;
+  for (int c = 0; c < static_cast<int>(biomech::WorkChannel::Count); ++c) w[biomech::kWorkChannelNames[c]] = m.work_j[c];
+  j["work_J"] = w;
+  return j;
+}
+
+nlohmann::ordered_json failureJson(const biomech::FailureEvent& e) {
+  auto finite = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
+  nlohmann::ordered_json j{{"kind", biomech::failureKindName(e.kind)},
+                           {"cause", biomech::kneeCauseName(e.cause)},
+                           {"time_s", e.time_s},
+                           {"stride", e.stride},
+                           {"gait_percent", e.gait_percent},
+                           {"knee_deg", e.knee_deg}};
+  if (e.kind == biomech::FailureKind::Fall) {
+    // The knee event the fall is traced to (null when unknown).
+    j["cause_time_s"] = finite(e.cause_time_s);
+    j["cause_knee_deg"] = finite(e.cause_knee_deg);
+  }
+  return j;
+}
+
+// Whole-cycle walking: the headline figures at the top level (sweeps read them by
+// name), then each stride, and the mean and SD over the evaluated strides. A walk
+// that fell has figures only of the strides it completed (none evaluated: null).
+void walkJson(nlohmann::ordered_json& j, const biomech::WalkSummary& g) {
+  const auto& m = g.mean;
+  const bool any = !g.strides.empty();
+  double worst_slip = 0, min_clear = INFINITY, max_grf = 0, max_hyper = 0;
+  for (const auto& s : g.strides) {
+    worst_slip = std::max(worst_slip, s.foot_slip_mm);
+    min_clear = std::min(min_clear, s.min_toe_clearance_mm);
+    max_grf = std::max(max_grf, s.grf_vertical_max_bw);
+    max_hyper = std::max(max_hyper, s.hyperextension_deg);
+  }
+  auto stride = [any](double x) { return any ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
+  j["strides_evaluated"] = g.strides.size();
+  j["body_weight_N"] = g.body_weight_n;
+  j["falls"] = g.falls;
+  j["strides_completed"] = g.strides_completed;
+  if (const biomech::FailureEvent* f = g.fall()) {
+    j["fall_time_s"] = f->time_s;
+    j["fall_cause"] = biomech::kneeCauseName(f->cause);
+  }
+  j["buckling_events"] = m.buckling_events;
+  j["trips"] = m.trips;
+  j["min_toe_clearance_mm"] = std::isfinite(min_clear) ? nlohmann::ordered_json(min_clear) : nlohmann::ordered_json();
+  j["foot_slip_mm"] = stride(worst_slip);
+  j["grf_vertical_peak_bw"] = stride(m.grf_first_peak_bw);
+  j["grf_vertical_peak_pct"] = stride(m.grf_first_peak_pct);
+  j["grf_vertical_max_bw"] = stride(max_grf);
+  j["heel_strike_impact_bw"] = stride(m.heel_strike_impact_bw);
+  j["heel_strike_knee_velocity_deg_s"] = stride(m.heel_strike_knee_velocity_deg_s);
+  j["stance_peak_flexion_deg"] = stride(m.stance_peak_flexion_deg);
+  j["stance_peak_flexion_pct"] = stride(m.stance_peak_flexion_pct);
+  j["stance_pct"] = stride(m.stance_pct);
+  // The realised speed (the hip's travel over the evaluated strides' time) and how
+  // much the strides' durations vary (the rig gate's bounds: +-5 % and 2 %).
+  j["speed_mps"] = stride(m.speed_mps);
+  j["stride_time_sd_pct"] = stride(m.stride_time_s > 0 ? 100 * g.sd.stride_time_s / m.stride_time_s : 0.0);
+  j["hyperextension_deg"] = stride(max_hyper);
+  j["damper_work_per_stride_J"] = stride(m.work_j[static_cast<int>(biomech::WorkChannel::Damper)]);
+  j["thigh_drive_work_per_stride_J"] = stride(m.work_j[static_cast<int>(biomech::WorkChannel::ThighDrive)]);
+  j["compensation_work_j"] = stride(m.compensation_work_j);
+  j["stride_rms_error_sd_deg"] = stride(g.sd.rms_error_deg);
+  j["stride_swing_rms_error_sd_deg"] = stride(g.sd.swing_rms_error_deg);
+  // Every stride's (warm-up ones too), so that a fall's cause is there to see.
+  auto failures = nlohmann::ordered_json::array();
+  for (const auto& e : g.failures) failures.push_back(failureJson(e));
+  j["failures"] = failures;
+  auto list = nlohmann::ordered_json::array();
+  for (const auto& s : g.strides) list.push_back(strideJson(s, true));
+  j["strides"] = list;
+  j["stride_mean"] = any ? strideJson(g.mean, false) : nlohmann::ordered_json();
+  j["stride_sd"] = any ? strideJson(g.sd, false) : nlohmann::ordered_json();
+}
+
+// Each evaluated cycle's errors: the aggregate's own computation over a window of
+// one cycle (a scenario that ends with cycle k and evaluates 1), so that with one
+// evaluated cycle the entry equals the top-level figures.
+nlohmann::ordered_json cycleJson(const biomech::Scenario& s, const biomech::RunResult& r) {
+  auto list = nlohmann::ordered_json::array();
+  for (int k = s.sim.cycles - s.sim.eval_cycles; k < s.sim.cycles; ++k) {
+    biomech::Scenario one = s;
+    one.sim.cycles = k + 1, one.sim.eval_cycles = 1;
+    const biomech::Metrics m = biomech::computeMetrics(one, r.rows);
+    list.push_back({{"cycle", k + 1},
+                    {"start_s", m.eval_start_s},
+                    {"end_s", m.eval_end_s},
+                    {"rms_error_deg", m.rms_error_deg},
+                    {"max_pos_error_deg", m.max_pos_error_deg},
+                    {"max_neg_error_deg", m.max_neg_error_deg},
+                    {"swing_rms_error_deg", m.swing_rms_error_deg},
+                    {"swing_max_pos_error_deg", m.swing_max_pos_error_deg},
+                    {"swing_max_neg_error_deg", m.swing_max_neg_error_deg}});
+  }
+  return list;
+}
+}  // namespace
+
+std::string motionMot(const biomech::RunResult& r) {
+  // Whole-cycle walking: the pelvis moves with the recorded hip, so OpenSim
+  // replays the hip path (pelvis_tx, pelvis_ty in m).
+  if (!r.walk_rows.empty() && r.walk_rows.size() == r.rows.size()) {
+    std::string s = fmt::format("mrknee {}\nversion=1\nnRows={}\nnColumns=5\ninDegrees=yes\nendheader\n", kVersion,
+                                r.rows.size());
+    s += "time\tpelvis_tx\tpelvis_ty\thip_flexion_r\tknee_angle_r\n";
+    auto back = std::back_inserter(s);
+    for (size_t i = 0; i < r.rows.size(); ++i) {
+      const auto &x = r.rows[i];
+      const auto &w = r.walk_rows[i];
+      fmt::format_to(back, "{:.6f}\t{:.6f}\t{:.6f}\t{:.6f}\t{:.6f}\n", x.time_s, w.hip_x_m, w.hip_y_m, x.thigh_deg, -x.knee_deg);
+    }
+    return s;
+  }
+  // OpenSim storage format. The hip is fixed and the pelvis upright, so hip
+  // flexion is the thigh angle; knee_angle follows gait2392's sign (flexion negative).
+  std::string s = fmt::format("mrknee {}\nversion=1\nnRows={}\nnColumns=3\ninDegrees=yes\nendheader\n", kVersion,
+                              r.rows.size());
+  s += "time\thip_flexion_r\tknee_angle_r\n";
+  auto back = std::back_inserter(s);
+  for (const auto& x : r.rows) fmt::format_to(back, "{:.6f}\t{:.6f}\t{:.6f}\n", x.time_s, x.thigh_deg, -x.knee_deg);
+  return s;
+}
+
+std::string loadsSto(const biomech::RunResult& r) {
+  // OpenSim storage (.sto), the loads beside motion.mot: the knee torque, the
+  // damper's force and the ground reaction on the prosthetic foot.
+  std::string s = fmt::format("mrknee loads {}\nversion=1\nnRows={}\nnColumns=6\ninDegrees=yes\nendheader\n", kVersion,
+                              r.rows.size());
+  s += "time\tknee_torque_Nm\tdamper_force_N\tground_force_vx\tground_force_vy\tpylon_load_N\n";
+  auto back = std::back_inserter(s);
+  for (size_t i = 0; i < r.rows.size() && i < r.walk_rows.size(); ++i) {
+    const auto &x = r.rows[i];
+    const auto &w = r.walk_rows[i];
+    fmt::format_to(back, "{:.6f}\t{:.6f}\t{:.6f}\t{:.3f}\t{:.3f}\t{:.3f}\n", x.time_s, x.knee_torque_nm, x.damper_force_n,
+                   w.grf_x_n, w.grf_y_n, w.pylon_load_n);
+  }
+  return s;
+}
+
+std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r) {
+  const auto& m = r.metrics;
+  nlohmann::ordered_json j;
+  j["complete"] = r.complete;
+  if (!r.complete) {
+    // No aggregates over the evaluated window of a run that did not reach its end:
+    // they would describe a different run. A walk still says how far it got and
+    // why, with the figures of each whole stride it completed.
+    j["failure"] = r.failure;
+    j["samples_recorded"] = r.rows.size();
+    if (r.gait) walkJson(j, *r.gait);
+    j["mrknee_version"] = kVersion;
+    return j.dump(2) + "\n";
+  }
+  j["evaluated_cycles"] = s.sim.eval_cycles;
+  for (const MetricField& f : metricFields()) j[f.name] = m.*f.member;
+  if (r.walk) {
+    const auto& w = *r.walk;
+    auto finite = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
+    j["min_toe_clearance_mm"] = finite(w.min_toe_clearance_mm);
+    j["min_toe_clearance_pct"] = w.min_toe_clearance_pct;
+    j["min_heel_clearance_mm"] = finite(w.min_heel_clearance_mm);
+    auto trips = nlohmann::ordered_json::array();
+    for (const auto& t : w.trips)
+      trips.push_back({{"time_s", t.time_s}, {"gait_percent", t.gait_percent}, {"x_m", t.x_m}, {"where", t.where}});
+    j["trips"] = trips;
+    j["heel_strike_knee_velocity_deg_s"] = w.heel_struck ? nlohmann::ordered_json(w.heel_strike_knee_velocity_deg_s)
+                                                         : nlohmann::ordered_json();
+    j["peak_contact_force_N"] = w.peak_contact_force_n;
+  }
+  if (r.gait) walkJson(j, *r.gait);
+  if (r.bpnn) {
+    // Deterministic for its seed, so it belongs with the metrics.
+    j["bpnn"] = {{"train_max_error_A", r.bpnn->train_max_error_a},
+                 {"train_rms_error_A", r.bpnn->train_rms_error_a},
+                 {"validation_max_error_A", r.bpnn->validation_max_error_a},
+                 {"validation_rms_error_A", r.bpnn->validation_rms_error_a},
+                 {"train_max_error_normalized", r.bpnn->train_max_error_normalized}};
+  }
+  if (s.mode == "bench") j["cycles"] = cycleJson(s, r);
+  auto events = nlohmann::ordered_json::array();
+  for (const auto& e : r.stroke_events)
+    events.push_back({{"time_s", e.time_s}, {"gait_percent", e.gait_percent}, {"length_mm", e.length_mm}, {"limit", e.limit}});
+  j["stroke_limit_events"] = events;
+  j["mrknee_version"] = kVersion;
+  return j.dump(2) + "\n";
+}
+
+std::string runJson(const biomech::RunResult& r, const std::string& start_time_utc) {
+  char host[256] = "";
+  ::gethostname(host, sizeof host - 1);
+  nlohmann::ordered_json j;
+  j["mrknee_version"] = kVersion;
+  j["simbody"] = biomech::simbodyBuild();
+  j["host"] = host;
+  j["start_time_utc"] = start_time_utc;
+  j["wall_time_s"] = r.wall_s;
+  j["simulated_s"] = r.simulated_s;
+  j["realtime_factor"] = r.realtimeFactor();
+  j["integrator_steps"] = r.integrator_steps;
+  j["realizations"] = r.realizations;
+  j["step_error_test_failures"] = r.step_failures;
+  return j.dump(2) + "\n";
+}
+
+void writeRunDirectory(const std::string& dir, const biomech::Scenario& s, const biomech::RunResult& r,
+                       const std::string& start_time_utc, bool overwrite, bool plots,
+                       const std::vector<std::pair<std::string, std::string>>& extra_files) {
+  // The files go to a hidden sibling first and the directory is renamed into
+  // place: a killed run leaves the old directory or the new one, never a mix.
+  const fs::path d = fs::path(dir).lexically_normal();
+  const fs::path parent = d.has_parent_path() ? d.parent_path() : fs::path(".");
+  fs::create_directories(parent);
+  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(std::hash<std::string>{}(dir) % 100000);
+  const fs::path tmp = parent / ("." + d.filename().string() + ".tmp-" + tag);
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  writeFileAtomically((tmp / "scenario.yaml").string(), scenarioToYaml(s));
+  writeFileAtomically((tmp / "timeseries.csv").string(), timeseriesCsv(r));
+  writeFileAtomically((tmp / "motion.mot").string(), motionMot(r));
+  if (!r.walk_rows.empty()) writeFileAtomically((tmp / "loads.sto").string(), loadsSto(r));
+  writeFileAtomically((tmp / "metrics.json").string(), metricsJson(s, r));
+  writeFileAtomically((tmp / "run.json").string(), runJson(r, start_time_utc));
+  for (const auto& [name, content] : extra_files) writeFileAtomically((tmp / name).string(), content);
+  if (plots && runPlotsEnabled())
+    if (std::string w = writeRunPlots((tmp / "plots").string(), s, r); !w.empty()) {
+      // Name the files where they will be, not in the hidden sibling.
+      for (size_t at; (at = w.find(tmp.string())) != std::string::npos;) w.replace(at, tmp.string().size(), d.string());
+      std::cerr << "mrknee: warning: " << dir << "/plots: " << w << "\n";
+    }
+  if (fs::exists(d)) {
+    if (!overwrite) {
+      fs::remove_all(tmp);
+      throw std::runtime_error(dir + " exists; nothing was overwritten (use --force)");
+    }
+    const fs::path old = parent / ("." + d.filename().string() + ".old-" + tag);
+    fs::rename(d, old);
+    fs::rename(tmp, d);
+    fs::remove_all(old);
+  } else {
+    fs::rename(tmp, d);
+  }
+}
+
+std::string freshRunDirectory(const std::string& base) {
+  if (!fs::exists(base)) return base;
+  for (int i = 2;; ++i) {
+    const std::string candidate = base + "-" + std::to_string(i);
+    if (!fs::exists(candidate)) return candidate;
+  }
+}
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+}  // namespace mrknee::io

@@ -1,0 +1,85 @@
+// From a scenario and its recording to what viz/ draws (render/scene.h).
+#include "render/scene.h"
+
+#include <cmath>
+
+#include "base/errors.h"
+#include "base/units.h"
+#include "biomech/hip_path.h"
+
+namespace mrknee::render {
+
+viz::SceneDesc sceneOf(const biomech::Scenario& s) {
+  viz::SceneDesc scene;
+  scene.dims.linkage = s.linkage;
+  scene.dims.thigh_length_m = s.thigh.length_m;
+  scene.dims.shank_length_m = s.shank.length_m;
+  scene.dims.heel_m = s.foot.heel_m;
+  scene.dims.toe_m = s.foot.toe_m;
+  scene.dims.foot_radius_m = s.foot.radius_m;
+  scene.colors = viz::defaultColors();
+  for (viz::Part p : viz::kAllParts) {
+    const int i = static_cast<int>(p);
+    const biomech::RenderPart& r = s.render[i];
+    scene.meshes[i] = {r.file, viz::Vec3(r.offset_m[0], r.offset_m[1], r.offset_m[2]),
+                       viz::Vec3(r.rotation_deg[0], r.rotation_deg[1], r.rotation_deg[2]), r.scale};
+    if (r.color.empty()) continue;
+    try {
+      scene.colors[i] = viz::parseColor(r.color);
+    } catch (const viz::BadInput& e) {
+      throw InputError("key render." + std::string(viz::partName(p)) + ".color: " + e.what());
+    }
+  }
+  if (s.mode == "walk" || s.mode == "swing") {  // the ground the foot walks on
+    const biomech::TerrainProfile terrain(s.terrain);
+    for (const auto& v : terrain.vertices()) scene.terrain.emplace_back(v[0], v[1]);
+  }
+  return scene;
+}
+
+std::vector<viz::Pose> posesOf(const biomech::RunResult& r) {
+  std::vector<viz::Pose> poses;
+  poses.reserve(r.rows.size());
+  // Whole-cycle walking: the hip and the ground reaction as recorded (one walk row a row).
+  const bool walking = !r.walk_rows.empty() && r.walk_rows.size() == r.rows.size();
+  for (size_t i = 0; i < r.rows.size(); ++i) {
+    const auto& row = r.rows[i];
+    viz::Pose p;
+    p.time_s = row.time_s;
+    p.gait_percent = row.gait_percent;
+    p.thigh_rad = row.thigh_deg * kRadPerDeg;
+    p.knee_rad = row.knee_deg * kRadPerDeg;
+    p.knee_ref_rad = row.knee_ref_deg * kRadPerDeg;
+    p.current_a = row.current_a;
+    if (walking) {
+      const auto& w = r.walk_rows[i];
+      p.walking = true;
+      p.hip_m = viz::Vec2(w.hip_x_m, w.hip_y_m);
+      p.grf_n = viz::Vec2(w.grf_x_n, w.grf_y_n);
+    }
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses, const gaits::GaitCurves* gait) {
+  if (s.mode == "walk") {
+    // Whole-cycle walking: the body's hip is free; the recording says where it was
+    // (the socket keeps the thigh's hip point within about 1 cm of it).
+    if (!poses.empty() && !poses.front().walking)
+      throw InputError("mode walk: the time series has no hip_x_m, hip_y_m, grf_x_N, grf_y_N columns (a run "
+                       "recorded before whole-cycle walking, now mode swing?): simulate it again");
+    return;
+  }
+  if (s.mode != "swing") return;  // the bench's hip is fixed at the origin
+  // Swing replays: the same pure path as the simulation's hip Motion (biomech/hip_path.h).
+  const gaits::GaitReference reference(gait ? *gait : biomech::resolveGait(s).curves, s.gait.cycle_s);
+  const biomech::TerrainProfile terrain(s.terrain);
+  const biomech::HipPath path = biomech::walkingHipPath(s, reference, terrain);
+  for (auto& p : poses) {
+    const biomech::PathPoint h = path.at(p.time_s);
+    p.hip_m = viz::Vec2(h.x, h.y);
+  }
+}
+
+}  // namespace mrknee::render
