@@ -23,7 +23,8 @@ double passiveTorque(double wanted, double rate, double max_damping);
 
 class KneeTorqueElement : public SimTK::Force::Custom::Implementation {
  public:
-  // max_damping > 0: the held torque is applied as an ideal damper (passiveTorque).
+  // max_damping > 0: the held torque is applied as an ideal damper (passiveTorque);
+  // 0: as it is (the key controller.ideal_damper.max_damping_nms_per_rad is positive).
   KneeTorqueElement(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& shank,
                     const DisturbanceParams& disturbance, double max_damping = 0)
       : forces_(forces), shank_(shank), disturbance_(disturbance), max_damping_(max_damping) {}

@@ -431,7 +431,7 @@ std::vector<KeyDef> makeKeys() {
                    {"mr-damper", "ideal-torque", "ideal-damper"},
                    [](Scenario& s) -> std::string& { return s.controller.actuator; }));
   k.push_back(real("controller.ideal_damper.max_damping_nms_per_rad",
-                   "controller.actuator ideal-damper: its largest damping (N m s/rad)", 0, 1e6, 1,
+                   "controller.actuator ideal-damper: its largest damping (N m s/rad), positive", 1e-3, 1e6, 1,
                    [](Scenario& s) -> double& { return s.controller.ideal_damper_max_nms_per_rad; }));
   k.push_back(integer("controller.bpnn.hidden", "neurons per hidden layer of the BP network (0 = default)", 0, 256,
                       [](Scenario& s) -> int& { return s.controller.bpnn_hidden; }));
