@@ -64,6 +64,12 @@ GrfSample measuredGrf(double speed_mps, double phase) {
           (1 - b.w) * sampleAt(a.ap_bw, phase) + b.w * sampleAt(z.ap_bw, phase)};
 }
 
+// NaN in either neighbour gives NaN, so an unrecorded sample is never blended into a number.
+GrfSample measuredStairGrf(StairDirection direction, double phase) {
+  const StairGrfCurve& c = camargoStairGrfCurves()[static_cast<int>(direction)];
+  return {sampleAt(c.vertical_bw, phase), sampleAt(c.ap_bw, phase)};
+}
+
 double measuredStanceFraction(double speed_mps) {
   // The last percent with a reaction, refined to where the interpolated curve reaches 0.
   for (int i = 100; i > 0; --i) {

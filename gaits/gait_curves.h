@@ -10,7 +10,7 @@
 namespace mrknee::gaits {
 
 // Sagittal kinematics of one leg over one stride, as Fourier series in phase p = gait_percent/100
-// (p = 0 is heel strike of that leg). Angles in degrees, as in the source data.
+// (p = 0 is heel strike of that leg; for the stair gaits its estimated, fore/mid-foot, contact). Degrees.
 struct GaitCurves {
     std::string name;         // e.g. "camargo2021-normal"
     std::string source;       // short label for tables, e.g. "Camargo 2021"
@@ -18,7 +18,7 @@ struct GaitCurves {
     std::string citation;
     std::string licence;
     double stride_time_s = 0.0;  // measured stride (heel strike to heel strike of one leg)
-    double speed_mps = 0.0;      // measured walking speed (how it was obtained: see description)
+    double speed_mps = 0.0;      // measured walking speed (how it was obtained: see description); 0 = none known
     double incline_deg = 0.0;    // walking surface incline, uphill positive (0 = level ground)
     FourierSeries thigh_deg;     // thigh angle from the downward vertical, forward positive
     FourierSeries knee_deg;      // knee flexion, positive flexed

@@ -5,9 +5,10 @@
 //    first and second derivatives, and their least-squares fit to samples.
 //  - GaitCurves, builtinGait(), builtinGaitNames() (gait_curves.h): thigh and knee angle curves
 //    of measured gaits ("camargo2021-normal" default), with source, citation, licence and caveats.
-//  - The built-ins come from three sources: Camargo 2021 (one adult, 3 speeds, default), Schwartz 2008
-//    (children, 5 speed groups) and the Embry 2018 regression model (inclines -10..+10 deg, 3 stride
-//    lengths); builtinGaits() lists them with source, speed, incline and stride time.
+//  - The built-ins come from four sources: Camargo 2021 (one adult, 3 speeds, default), Schwartz 2008
+//    (children, 5 speed groups), the Embry 2018 regression model (inclines -10..+10 deg, 3 stride
+//    lengths) and Camargo 2021's stairs (15 adults' means, ascent and descent, step heights pooled, no
+//    speed); builtinGaits() lists them with source, speed, incline and stride time.
 //  - gaitFor (gait_for.h): a gait for any speed and incline, interpolated between those conditions.
 //  - loadGaitFile (gait_file.h): a gait from a CSV or OpenSim .mot/.sto file, fitted the same way.
 //  - SumOfSines, zuo2021Table2, fitSumOfSines (sum_of_sines.h): the seed paper's eq. (1)-(2) form,

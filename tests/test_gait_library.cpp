@@ -7,41 +7,19 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "csv_column.h"
+
 namespace g = mrknee::gaits;
 namespace fs = std::filesystem;
+using mrknee::testing::csvColumn;
 
 namespace {
 
 const fs::path kDataDir = MRKNEE_GAIT_DATA_DIR;
-
-// Independent of the library's readers: header of names, numeric rows, columns by name.
-std::vector<double> csvColumn(const fs::path& path, const std::string& name) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot open " + path.string());
-    auto split = [](std::string line) {
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        std::vector<std::string> out;
-        std::stringstream ss(line);
-        for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
-        return out;
-    };
-    std::string line;
-    std::getline(in, line);
-    const std::vector<std::string> header = split(line);
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw std::runtime_error(path.string() + ": no column " + name);
-    std::vector<double> v;
-    while (std::getline(in, line))
-        if (!split(line).empty()) v.push_back(std::stod(split(line).at(static_cast<std::size_t>(it - header.begin()))));
-    return v;
-}
 
 struct Source {
     fs::path csv;
@@ -51,6 +29,8 @@ struct Source {
 // Where each built-in came from (mirrors gaits/tools/fit_builtin_gaits.cpp, written out here so
 // a renaming on either side shows up).
 Source sourceOf(const std::string& name) {
+    if (name.rfind("camargo2021-stair-", 0) == 0)
+        return {kDataDir / "camargo2021_stairs" / ("camargo2021_stair_" + name.substr(18) + ".csv"), "thigh_sagittal_deg"};
     if (name.rfind("camargo2021-", 0) == 0)
         return {kDataDir / "camargo2021_AB_levelground" / ("camargo2021_levelground_" + name.substr(12) + ".csv"),
                 "thigh_sagittal_deg"};

@@ -175,13 +175,15 @@ TEST(GaitsReference, PeriodicAndPhase) {
 
 TEST(GaitsBuiltin, NamesAndLookup) {
     const std::vector<std::string> names = g::builtinGaitNames();
-    // Default first, then the rest of Camargo, Schwartz by speed, Embry by incline then stride length.
+    // Default first, then the rest of Camargo, Schwartz by speed, Embry by incline then stride length, then
+    // the Camargo stairs.
     ASSERT_EQ(names, (std::vector<std::string>{
                          "camargo2021-normal", "camargo2021-slow", "camargo2021-fast", "schwartz2008-very-slow",
                          "schwartz2008-slow", "schwartz2008-free", "schwartz2008-fast", "schwartz2008-very-fast",
                          "embry2018-m10deg-sl1p33", "embry2018-m5deg-sl1p33", "embry2018-m2p5deg-sl1p33",
                          "embry2018-p0deg-sl1p33", "embry2018-p2p5deg-sl1p33", "embry2018-p5deg-sl1p33",
-                         "embry2018-p10deg-sl1p33", "embry2018-p0deg-sl1p16", "embry2018-p0deg-sl1p48"}));
+                         "embry2018-p10deg-sl1p33", "embry2018-p0deg-sl1p16", "embry2018-p0deg-sl1p48",
+                         "camargo2021-stair-ascent", "camargo2021-stair-descent"}));
     const auto list = g::builtinGaits();
     ASSERT_EQ(list.size(), names.size());
     for (std::size_t i = 0; i < names.size(); ++i) {
@@ -196,8 +198,12 @@ TEST(GaitsBuiltin, NamesAndLookup) {
         EXPECT_EQ(c.knee_deg.harmonics(), 8) << c.name;
         EXPECT_GT(c.stride_time_s, 0.7) << c.name;
         EXPECT_LT(c.stride_time_s, 1.9) << c.name;
-        EXPECT_GT(c.speed_mps, 0.5) << c.name;
-        if (names[i].rfind("camargo2021-", 0) == 0) {
+        const bool stairs = names[i].rfind("camargo2021-stair-", 0) == 0;
+        // The stair gaits have no speed (no tread depth in their data): test_stairs_data.cpp.
+        if (!stairs) {
+            EXPECT_GT(c.speed_mps, 0.5) << c.name;
+        }
+        if (names[i].rfind("camargo2021-", 0) == 0 && !stairs) {
             EXPECT_NE(c.citation.find("doi:10.1016/j.jbiomech.2021.110320"), std::string::npos);
             EXPECT_NE(c.licence.find("CC BY 4.0"), std::string::npos);
             EXPECT_NE(c.description.find("one subject"), std::string::npos);

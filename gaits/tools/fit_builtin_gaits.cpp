@@ -1,9 +1,10 @@
 // mrknee_fit_gaits: fits the built-in gaits' Fourier coefficients from the shared gait data and
-// writes gaits/builtin_gaits_data.cpp. The coefficients are generated, never typed, so they can be
-// re-derived and checked against the source files (the data files themselves are not shipped).
+// writes gaits/builtin_gaits_data.cpp; it also copies the stair stances' measured ground reactions
+// into biomech/grf_stairs_data.cpp. Both are generated, never typed, so they can be re-derived and
+// checked against the source files (the data files themselves are not shipped).
 //
-// Usage (from the project root): mrknee_fit_gaits [gait_data_dir] [output.cpp] [harmonics]
-//   defaults: ../shared/data/gait  gaits/builtin_gaits_data.cpp  kHarmonics
+// Usage (from the project root): mrknee_fit_gaits [gait_data_dir] [output.cpp] [harmonics] [stair_grf.cpp]
+//   defaults: ../shared/data/gait  gaits/builtin_gaits_data.cpp  kHarmonics  biomech/grf_stairs_data.cpp
 // Prints, per curve, fit RMS / max error and max |d2| for a range of harmonic counts, to justify
 // the choice.
 //
@@ -11,12 +12,14 @@
 //   camargo2021_AB_levelground  one adult, 3 self-selected speeds, measured
 //   schwartz2008_speeds         typically developing children, 5 speed groups, measured means
 //   embry2018_incline_model     regression model of 10 adults, 7 inclines at s = 1.33, 3 stride lengths
+//   camargo2021_stairs          15 adults' means (LocoHub aggregate), stair ascent and descent, with GRF
 
 #include "gaits/fourier.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -182,6 +185,17 @@ const Source kEmbry{
     "Prototyping stand-in only; for anything published or shipped, refit from the open-access DataPort data. "
     "Fourier coefficients derived by mrknee_fit_gaits."};
 
+const Source kCamargoStairs{
+    "kCamargoStairs", "Camargo 2021 stairs",
+    "Camargo J, Ramanathan A, Flanagan W, Young A (2021). A comprehensive, open-source dataset of lower limb "
+    "biomechanics in multiple conditions of stairs, ramps, and level-ground ambulation and transitions. "
+    "J Biomech 119:110320. doi:10.1016/j.jbiomech.2021.110320. Curves: LocoHub's per-task aggregate of its GT21 "
+    "conversion (J. Montes et al.), docs/datasets/aggregate_previews/gt21/stair_{ascent_b71fe09d,"
+    "descent_51f82bcc}.json in github.com/jmontp/LocoHub commit 2da8a3103d15651192a0bafcacf5847d7c63de15, "
+    "re-referenced to the estimated foot contact.",
+    "Data CC BY 4.0 (Camargo et al. 2021); LocoHub's conversion and aggregation: its licence was not checked. "
+    "Fourier coefficients derived by mrknee_fit_gaits."};
+
 struct Entry {
     std::string name, description;
     const Source* source;
@@ -227,6 +241,14 @@ std::vector<double> phaseOf(const Csv& csv) {
     return p;
 }
 
+// Fits an entry's thigh (column thighCol) and knee curves from its CSV and appends it.
+void fitInto(Fitter& f, Entry e, const Csv& csv, const char* thighCol, std::vector<Entry>& out) {
+    const std::vector<double> p = phaseOf(csv);
+    e.thigh = f.fit(e.name, thighCol, p, csv.column(thighCol), e.stride_time_s);
+    e.knee = f.fit(e.name, "knee_flexion_deg", p, csv.column("knee_flexion_deg"), e.stride_time_s);
+    out.push_back(std::move(e));
+}
+
 // ---- Camargo 2021: one adult, level ground, 3 speeds; stride and speed from the summary JSON ----
 void addCamargo(const fs::path& root, Fitter& f, std::vector<Entry>& out) {
     const fs::path dir = root / "camargo2021_AB_levelground";
@@ -255,10 +277,7 @@ void addCamargo(const fs::path& root, Fitter& f, std::vector<Entry>& out) {
             "OpenSim model never reaches 0 deg knee flexion (min ~6 deg), so knee values sit ~5 deg above clinical "
             "norms." +
             (std::string(key) == "fast" ? " The fast trial's SD is larger (heel-strike timing jitter ~20 ms)." : "");
-        const std::vector<double> p = phaseOf(csv);
-        e.thigh = f.fit(e.name, "thigh_sagittal_deg", p, csv.column("thigh_sagittal_deg"), e.stride_time_s);
-        e.knee = f.fit(e.name, "knee_flexion_deg", p, csv.column("knee_flexion_deg"), e.stride_time_s);
-        out.push_back(std::move(e));
+        fitInto(f, std::move(e), csv, "thigh_sagittal_deg", out);
     }
 }
 
@@ -292,11 +311,7 @@ void addSchwartz(const fs::path& root, Fitter& f, std::vector<Entry>& out) {
             fmt("%.3f", e.stride_time_s) + ") assume a leg length of 0.90 m (the README's example), so treat them as "
             "indicative. Thigh = hip flexion - pelvic anterior tilt (planar approximation, derived, not in the source); "
             "gait percent step 2 %.";
-        const std::vector<double> p = phaseOf(csv);
-        e.thigh = f.fit(e.name, "thigh_sagittal_deg_derived", p, csv.column("thigh_sagittal_deg_derived"),
-                        e.stride_time_s);
-        e.knee = f.fit(e.name, "knee_flexion_deg", p, csv.column("knee_flexion_deg"), e.stride_time_s);
-        out.push_back(std::move(e));
+        fitInto(f, std::move(e), csv, "thigh_sagittal_deg_derived", out);
     }
 }
 
@@ -332,11 +347,116 @@ void addEmbry(const fs::path& root, Fitter& f, std::vector<Entry>& out) {
             "length). speed_mps (" + fmt("%.1f", e.speed_mps) + ") and stride_time_s (" + fmt("%.3f", e.stride_time_s) +
             ") come from the README's rough mapping (leg length 0.86 m), not from the model. No SD. Licence caveat: "
             "the regression's repository has no licence; prototyping stand-in only.";
-        const std::vector<double> p = phaseOf(csv);
-        e.thigh = f.fit(e.name, "thigh_sagittal_deg", p, csv.column("thigh_sagittal_deg"), e.stride_time_s);
-        e.knee = f.fit(e.name, "knee_flexion_deg", p, csv.column("knee_flexion_deg"), e.stride_time_s);
-        out.push_back(std::move(e));
+        fitInto(f, std::move(e), csv, "thigh_sagittal_deg", out);
     }
+}
+
+// ---- Camargo 2021 stairs: 15 adults' means, ascent and descent, step heights pooled ----
+// Stride time: the summary's estimate from the mean curves (README.txt derivation 5). Speed: 0, as
+// the files give no tread depth, so no horizontal progression (a scenario gives walk.speed_mps from
+// its stairs). Incline: 0, as the feet land on level treads and the flight's pitch (rise over the
+// unknown tread, four heights pooled) is not in the data; the direction is in the name.
+const char* const kStairsSummary = "camargo2021_stairs_summary.json";
+
+nlohmann::json stairsSummary(const fs::path& dir) {
+    std::ifstream js(dir / kStairsSummary);
+    if (!js) throw std::runtime_error("cannot open " + (dir / kStairsSummary).string());
+    return nlohmann::json::parse(js);
+}
+
+void addCamargoStairs(const fs::path& root, Fitter& f, std::vector<Entry>& out) {
+    const fs::path dir = root / "camargo2021_stairs";
+    const nlohmann::json summary = stairsSummary(dir);
+    for (const char* dirn : {"ascent", "descent"}) {
+        const nlohmann::json& s = summary.at("stair_" + std::string(dirn));
+        const Csv csv = readCsv(dir / ("camargo2021_stair_" + std::string(dirn) + ".csv"));
+        std::string heights;
+        for (const auto& h : s.at("step_heights_m_pooled")) heights += (heights.empty() ? "" : ", ") + fmt("%.0f", h.get<double>() * 1000);
+        Entry e;
+        e.name = "camargo2021-stair-" + std::string(dirn);
+        e.source = &kCamargoStairs;
+        e.stride_time_s = s.at("stride_time_s_estimate").get<double>();
+        e.speed_mps = 0.0;
+        e.incline_deg = 0.0;
+        e.strideNote = "summary.json stride_time_s_estimate (from the mean knee angle and velocity, README.txt)";
+        e.speedNote = "0: no tread depth in the files, so no horizontal speed; give walk.speed_mps";
+        e.description =
+            "Stair " + std::string(dirn) + " of " + std::to_string(s.at("n_subjects").get<int>()) +
+            " able-bodied adults, the mean of their subject means (" + std::to_string(s.at("n_strides_pooled").get<int>()) +
+            " strides), step heights " + heights + " mm POOLED (no per-height curves; tread depth not given). Caveats: "
+            "gait percent 0 is the ESTIMATED foot contact (onset of the mean ankle moment, +-2 % of the cycle), " +
+            fmt("%.0f", s.at("heel_strike_event_after_contact_pct").get<double>()) +
+            " % before the source's heel-strike event (fore/mid-foot landing); stance " +
+            fmt("%.0f", s.at("stance_fraction").get<double>() * 100) + " % by the mean vertical reaction; stride time " +
+            fmt("%.3f", e.stride_time_s) + " s ESTIMATED from the mean curves, not measured; the data's SD is BETWEEN "
+            "subjects (smaller than stride to stride); speed_mps and incline_deg are 0 because the files give no tread "
+            "depth (set walk.speed_mps); OpenSim knee values may read ~5 deg high as in the level file.";
+        fitInto(f, std::move(e), csv, "thigh_sagittal_deg", out);
+    }
+}
+
+// The stair stances' vertical and fore-aft reactions, copied cell by cell (the CSV's own decimals), with
+// 'nan' (early stance, not recorded) kept as kNotRecorded, never 0.
+std::string stairGrfArray(const Csv& csv, const std::string& col, const std::string& ident) {
+    const std::size_t c = csv.index(col);
+    std::string s = "constexpr double " + ident + "[" + std::to_string(csv.rows.size()) + "] = {";
+    for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+        const std::string& cell = csv.rows[i].at(c);
+        if (cell != "nan") (void)std::stod(cell);  // a number, or the tool stops here
+        s += (i ? ", " : "") + (cell == "nan" ? std::string("kNotRecorded") : cell);
+    }
+    return s + "};\n";
+}
+
+std::string stairGrfSource(const fs::path& root) {
+    const fs::path dir = root / "camargo2021_stairs";
+    const nlohmann::json summary = stairsSummary(dir);
+    std::string arrays, rows;
+    for (const char* dirn : {"ascent", "descent"}) {
+        const Csv csv = readCsv(dir / ("camargo2021_stair_" + std::string(dirn) + ".csv"));
+        const std::vector<double> pct = csv.column("gait_percent");  // the arrays are indexed by whole percent
+        for (std::size_t i = 0; i < pct.size(); ++i)
+            if (pct.size() != 101 || pct[i] != static_cast<double>(i))
+                throw std::runtime_error(csv.file + ": expected rows at gait percent 0, 1, .., 100");
+        const nlohmann::json& s = summary.at("stair_" + std::string(dirn));
+        const std::string id = std::string("k") + char(std::toupper(dirn[0])) + (dirn + 1);
+        arrays += stairGrfArray(csv, "vertical_grf_bw", id + "Vertical") + stairGrfArray(csv, "ap_grf_bw", id + "Ap");
+        // The first recorded row, from the rows themselves: the summary's vgrf_first_recorded_pct is the
+        // source's event rounded (descent 10.02 %, so row 10 is still unrecorded and row 11 the first).
+        // The reader downstream assumes one unrecorded run at the start: anything else stops the tool.
+        const std::size_t v = csv.index("vertical_grf_bw"), a = csv.index("ap_grf_bw");
+        std::size_t first = 0;
+        while (first < csv.rows.size() && csv.rows[first].at(v) == "nan") ++first;
+        for (std::size_t i = 0; i < csv.rows.size(); ++i)
+            if ((csv.rows[i].at(v) == "nan") != (i < first) || (csv.rows[i].at(a) == "nan") != (i < first))
+                throw std::runtime_error(csv.file + ": 'nan' GRF rows are not one run at the start (row " +
+                                         std::to_string(i) + ")");
+        rows += "      {\"" + std::string(dirn) + "\", " + fmt("%.4g", s.at("stance_fraction").get<double>()) + ", " +
+                fmt("%.2f", static_cast<double>(first) / 100) + ", " + id + "Vertical, " + id + "Ap},\n";
+    }
+    std::ostringstream o;
+    o << "// generated by mrknee_fit_gaits from ../shared/data/gait/camargo2021_stairs (camargo2021_stair_{ascent,descent}.csv\n"
+      << "// columns vertical_grf_bw and ap_grf_bw, verbatim, 'nan' as kNotRecorded; stance_fraction from\n"
+      << "// camargo2021_stairs_summary.json, first_recorded = the first row with a value); do not edit.\n"
+      << "// Source and licence: biomech/grf_data.h.\n"
+      << "#include \"biomech/grf_data.h\"\n\n#include <limits>\n\nnamespace mrknee::biomech {\n\nnamespace {\n"
+      << "constexpr double kNotRecorded = std::numeric_limits<double>::quiet_NaN();\n"
+      << arrays << "}  // namespace\n\n"
+      << "const std::array<StairGrfCurve, 2>& camargoStairGrfCurves() {\n"
+      << "  static const std::array<StairGrfCurve, 2> curves{{\n" << rows << "  }};\n  return curves;\n}\n\n"
+      << "}  // namespace mrknee::biomech\n";
+    return o.str();
+}
+
+// Temporary file then rename, so a failed run never leaves a half-written source behind.
+void writeAtomically(const fs::path& path, const std::string& text) {
+    const fs::path tmp = path.string() + ".tmp";
+    {
+        std::ofstream out(tmp);
+        out << text;
+        if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
+    }
+    fs::rename(tmp, path);
 }
 
 std::string emitSeries(const FourierSeries& s, const char* what) {
@@ -350,11 +470,13 @@ int main(int argc, char** argv) try {
     const fs::path dataDir = argc > 1 ? argv[1] : "../shared/data/gait";
     const fs::path outPath = argc > 2 ? argv[2] : "gaits/builtin_gaits_data.cpp";
     Fitter fitter{argc > 3 ? std::stoi(argv[3]) : kHarmonics, ""};
+    const fs::path grfPath = argc > 4 ? argv[4] : "biomech/grf_stairs_data.cpp";
 
     std::vector<Entry> entries;  // default (camargo2021-normal) first
     addCamargo(dataDir, fitter, entries);
     addSchwartz(dataDir, fitter, entries);
     addEmbry(dataDir, fitter, entries);
+    addCamargoStairs(dataDir, fitter, entries);
 
     std::string table;
     for (const Entry& e : entries) {
@@ -366,17 +488,18 @@ int main(int argc, char** argv) try {
                  emitSeries(e.knee, "knee flexion") + "        },\n";
     }
     std::string consts;
-    for (const Source* s : {&kCamargo, &kSchwartz, &kEmbry})
+    for (const Source* s : {&kCamargo, &kSchwartz, &kEmbry, &kCamargoStairs})
         consts += "const char* const " + std::string(s->ident) + "Label = " + quote(s->label) + ";\n" +
                   "const char* const " + s->ident + "Citation =\n    " + quote(s->citation) + ";\n" +
                   "const char* const " + s->ident + "Licence =\n    " + quote(s->licence) + ";\n";
 
     std::ostringstream o;
     o << "// generated by mrknee_fit_gaits from ../shared/data/gait (camargo2021_AB_levelground, schwartz2008_speeds,\n"
-      << "// embry2018_incline_model: the CSVs, camargo2021_levelground_summary.json, schwartz2008_summary_by_speed.csv,\n"
-      << "// embry2018model_summary.csv and the README.txt conversions); do not edit.\n"
+      << "// embry2018_incline_model, camargo2021_stairs: the CSVs, camargo2021_levelground_summary.json,\n"
+      << "// schwartz2008_summary_by_speed.csv, embry2018model_summary.csv, camargo2021_stairs_summary.json and the\n"
+      << "// README.txt conversions); do not edit.\n"
       << "// Regenerate from the project root: <build>/gaits/mrknee_fit_gaits ../shared/data/gait "
-         "gaits/builtin_gaits_data.cpp\n"
+         "gaits/builtin_gaits_data.cpp 8 biomech/grf_stairs_data.cpp\n"
       << "// Fourier series in phase p = gait_percent/100, least-squares fit to all rows; degrees.\n"
       << "// Fit error against the CSV means (N = harmonics):\n"
       << fitter.errorComments << "\n"
@@ -391,15 +514,10 @@ int main(int argc, char** argv) try {
       << "}\n\n"
       << "}  // namespace mrknee::gaits::detail\n";
 
-    // Temporary file then rename, so a failed run never leaves a half-written source behind.
-    const fs::path tmp = outPath.string() + ".tmp";
-    {
-        std::ofstream out(tmp);
-        out << o.str();
-        if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
-    }
-    fs::rename(tmp, outPath);
-    std::printf("wrote %s (%zu gaits)\n", outPath.string().c_str(), entries.size());
+    const std::string grf = stairGrfSource(dataDir);  // both built before either is written
+    writeAtomically(outPath, o.str());
+    writeAtomically(grfPath, grf);
+    std::printf("wrote %s (%zu gaits) and %s\n", outPath.string().c_str(), entries.size(), grfPath.string().c_str());
     return 0;
 } catch (const std::exception& e) {
     std::fprintf(stderr, "mrknee_fit_gaits: %s\n", e.what());
