@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "base/errors.h"
+#include "biomech/controller_registry.h"
 #include "biomech/fixed_step.h"
 #include "biomech/grf_data.h"
 
@@ -97,20 +98,9 @@ std::unique_ptr<actuators::BpnnInverse> makeBpnn(const Scenario& s) {
 }
 
 std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const controllers::InverseModel& inverse) {
-  const auto& c = s.controller;
-  const controllers::NominalModel nominal = nominalModel(s);
-  if (c.type == "constant") return std::make_unique<controllers::ConstantCurrentLaw>(c.constant_current_a);
-  if (c.type == "sosmc") return std::make_unique<controllers::SosmcLaw>(c.sosmc, nominal, inverse);
-  if (c.type == "smc") return std::make_unique<controllers::SmcLaw>(c.smc, nominal, inverse);
-  if (c.type == "pd") return std::make_unique<controllers::PdLaw>(c.pd, nominal, inverse);
-  if (c.type == "pd-ct") return std::make_unique<controllers::PdCtLaw>(c.pd_ct, nominal, inverse);
-  if (c.type == "impedance-ct") {
-    controllers::ImpedanceCtGains g = c.impedance_ct;
-    if (s.mode == "walk") g.release_pct = s.walk.thigh_release_start_pct;  // as the rig's thigh
-    return std::make_unique<controllers::ImpedanceCtLaw>(g, nominal, inverse);
-  }
-  if (c.type == "fsm") return std::make_unique<controllers::FsmLaw>(c.fsm);
-  throw InputError("key controller.type: unknown controller " + c.type);
+  const ControllerEntry* entry = findController(s.controller.type);
+  if (!entry) throw InputError("key controller.type: unknown controller " + s.controller.type);
+  return entry->make(s, nominalModel(s), inverse);
 }
 
 KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observer, const controllers::ControlLaw* law)

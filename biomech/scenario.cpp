@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/errors.h"
+#include "biomech/controller_registry.h"
 #include "biomech/grf_data.h"
 
 namespace mrknee::biomech {
@@ -82,8 +83,14 @@ static void validateBeforeGait(const Scenario& s) {
           "must be above load_sensor.toe_off_bw");
   require(s.controller.fsm.walk.heel_strike_bw > s.controller.fsm.walk.toe_off_bw, "controller.fsm.walk.heel_strike_bw",
           "must be above controller.fsm.walk.toe_off_bw");
-  require(!(s.controller.type == "fsm" || s.controller.type == "constant") || s.controller.actuator == "mr-damper",
-          "controller.actuator", s.controller.actuator + " needs a torque law (sosmc, smc, pd, pd-ct), not " + s.controller.type);
+  // An ideal actuator applies a wanted torque: a law that commands a current has none to give it.
+  const ControllerEntry* law = findController(s.controller.type);
+  if (law && law->output == ControllerOutput::Current) {
+    std::string torque_laws;
+    for (const std::string& n : controllerNames(ControllerOutput::Torque)) torque_laws += (torque_laws.empty() ? "" : ", ") + n;
+    require(s.controller.actuator == "mr-damper", "controller.actuator",
+            s.controller.actuator + " needs a torque law (" + torque_laws + "), not " + s.controller.type);
+  }
 }
 
 // A sampled controller needs the integrator to stop at every sample; far above

@@ -1,4 +1,5 @@
 #include "biomech/scenario_keys.h"
+#include "biomech/controller_registry.h"
 #include "base/units.h"
 
 #include <algorithm>
@@ -421,7 +422,7 @@ std::vector<KeyDef> makeKeys() {
   bw("a", "A (dimensionless)", 0, 1e6, &WP::a);
   bw("n", "exponent n", 1, 10, &WP::n);
   // controller
-  k.push_back(text("controller.type", "control law", {"sosmc", "smc", "pd", "pd-ct", "impedance-ct", "fsm", "constant"},
+  k.push_back(text("controller.type", "control law", controllerNames(),
                    [](Scenario& s) -> std::string& { return s.controller.type; }));
   k.push_back(text("controller.inverse", "force to current: exact closed form or the seed's BP network",
                    {"exact", "bpnn"}, [](Scenario& s) -> std::string& { return s.controller.inverse; }));

@@ -103,7 +103,9 @@ int run(int argc, char** argv) {
   CompareOptions cmp;
   auto* compare = app.add_subcommand("compare", "run one scenario under several controllers and tabulate them");
   compare->add_option("scenario", cmp.scenario_file, "scenario YAML file")->check(CLI::ExistingFile);
-  compare->add_option("--controllers", cmp.controllers, "comma-separated: sosmc,smc,pd,pd-ct,fsm,constant")
+  std::string law_names;
+  for (const std::string& n : biomech::controllerNames()) law_names += (law_names.empty() ? "" : ",") + n;
+  compare->add_option("--controllers", cmp.controllers, "comma-separated: " + law_names)
       ->delimiter(',');
   compare->add_option("--set", cmp.sets, "override a key for every controller (repeatable)");
   compare->add_option("--out", cmp.out_dir, "directory (default runs/compare-<scenario name>)");

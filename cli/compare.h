@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "biomech/controller_registry.h"
 #include "biomech/run.h"
 
 namespace mrknee::cli {
@@ -13,7 +14,7 @@ namespace mrknee::cli {
 struct CompareOptions {
   std::string scenario_file;
   std::vector<std::string> sets;
-  std::vector<std::string> controllers{"sosmc", "smc", "pd", "pd-ct", "fsm"};
+  std::vector<std::string> controllers = biomech::comparedByDefault();
   std::string out_dir;  // "" = runs/compare-<scenario name>
   int jobs = 1;
   bool force = false;  // replace an existing --out directory
