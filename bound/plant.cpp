@@ -7,6 +7,7 @@
 
 #include "actuators/law_templates.h"
 #include "biomech/knee_torque.h"
+#include "controllers/shank_dynamics.h"
 #include "geometry/geometry.h"
 
 namespace mrknee::bound {
@@ -56,11 +57,8 @@ Plant::Plant(const biomech::Scenario& resolved, int substeps)
 
 template <class T>
 T Plant::accel(int j, const T& th2, const T& w2, const T& current, const T& c) const {
-  using std::cos;
-  using std::sin;
   const Table& th = thigh_[j];
   const biomech::Scenario& s = s_;
-  const double m2 = s.shank.mass_kg, r2 = s.shank.com_m, l1 = s.thigh.length_m;
   const T q = th2 - th.value, qd = w2 - th.d1;  // the knee pin's coordinate: -flexion
   T torque = T(disturb_[j]) + (ideal_torque_ ? c : T(0.0));
   if (damper_on_) {
@@ -87,11 +85,10 @@ T Plant::accel(int j, const T& th2, const T& w2, const T& current, const T& c) c
       if (valueOf(f) > 0) torque += f;
     }
   }
-  const T m21 = m2 * l1 * r2 * cos(th.value - th2);
-  const T c2 = -m2 * l1 * r2 * sin(th.value - th2) * (th.d1 * th.d1);
-  const T g2 = m2 * s.gravity_m_s2 * r2 * sin(th2);
-  const double m22 = s.shank.inertia_kgm2 + m2 * r2 * r2;
-  return (torque - m21 * th.d2 - c2 - g2) / m22;
+  // The laws' equation (controllers/shank_dynamics.h), on the plant's own body.
+  const controllers::ShankBody body{s.thigh.length_m, s.shank.mass_kg, s.shank.com_m, s.shank.inertia_kgm2,
+                                    s.gravity_m_s2};
+  return controllers::shankAcceleration(controllers::shankTermsOf(body, th.value, th2, th.d1), torque, th.d2);
 }
 
 template <class T>

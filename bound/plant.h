@@ -7,7 +7,7 @@
 // - the shank on a pin at the knee, MODEL.md's equation
 //     M22 th2'' + M21 th1'' + C2 + G2 = Q2,
 //   M22 = I2 + m2 r2^2, M21 = m2 l1 r2 cos(th1 - th2), C2 = -m2 l1 r2 sin(th1 - th2) th1'^2,
-//   G2 = m2 g r2 sin(th2) (tests/test_dynamics.cpp derives it from the Lagrangian);
+//   G2 = m2 g r2 sin(th2), the control laws' own code (controllers/shank_dynamics.h);
 // - Q2, the torques on the knee pin's q = th2 - th1 (= -flexion): the damper's
 //   F dl/dphi (geometry::damperLengthAndArm, the damper law of
 //   actuators/law_templates.h at x = l - l_ref, v = dl/dphi phi'), the knee stops

@@ -7,14 +7,12 @@
 
 namespace mrknee::controllers {
 
+ShankBody shankBodyOf(const NominalModel& m) {
+  return {m.thigh_length_m, m.shank_mass_kg, m.shank_com_m, m.shank_inertia_kgm2, m.gravity_m_s2};
+}
+
 ShankDynamicsTerms shankTerms(const NominalModel& m, double theta1, double theta2, double theta1_d) {
-  const double m2 = m.shank_mass_kg, r2 = m.shank_com_m, l1 = m.thigh_length_m;
-  ShankDynamicsTerms t;
-  t.m22 = m.shank_inertia_kgm2 + m2 * r2 * r2;
-  t.m21 = m2 * l1 * r2 * std::cos(theta1 - theta2);
-  t.c2 = -m2 * l1 * r2 * std::sin(theta1 - theta2) * theta1_d * theta1_d;
-  t.g2 = m2 * m.gravity_m_s2 * r2 * std::sin(theta2);
-  return t;
+  return shankTermsOf(shankBodyOf(m), theta1, theta2, theta1_d);
 }
 
 ControlOutput ConstantCurrentLaw::compute(const Measurement&, LawMemory&) const {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "actuators/damper_element.h"
+#include "controllers/shank_dynamics.h"
 #include "geometry/geometry.h"
 
 namespace mrknee::actuators {
@@ -53,10 +54,10 @@ struct NominalModel {
   actuators::DamperParams damper;
 };
 
-// MODEL.md's shank equation, M22 theta2'' + M21 theta1'' + C2 + G2 = Q2.
-struct ShankDynamicsTerms {
-  double m22, m21, c2, g2;
-};
+// MODEL.md's shank equation, M22 theta2'' + M21 theta1'' + C2 + G2 = Q2, of the
+// nominal model (controllers/shank_dynamics.h, which the bound's plant shares).
+using ShankDynamicsTerms = ShankTermsOf<double>;
+ShankBody shankBodyOf(const NominalModel& m);
 ShankDynamicsTerms shankTerms(const NominalModel& m, double theta1, double theta2, double theta1_d);
 
 // What a law remembers between samples (lives in the Simbody State).

@@ -21,7 +21,7 @@ double inverseDynamics(const NominalModel& nominal, const Measurement& m, double
   const ShankDynamicsTerms t = shankTerms(nominal, m.thigh_rad, m.shank_rad(), m.thigh_d);
   const double hip = nominal.shank_mass_kg * nominal.shank_com_m *
                      (m.hip_ax * std::cos(m.shank_rad()) + m.hip_ay * std::sin(m.shank_rad()));
-  return t.m21 * m.thigh_dd + t.m22 * shank_acc + t.c2 + t.g2 + hip;
+  return shankTorque(t, shank_acc, m.thigh_dd) + hip;
 }
 }  // namespace
 
