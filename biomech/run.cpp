@@ -241,9 +241,9 @@ RunResult run(std::shared_ptr<const ModelDescription> description, const control
   if (model.bpnn()) out.bpnn = model.bpnn()->report();
 
   const auto t0 = std::chrono::steady_clock::now();
-  // The bench is one interval from 0 to `duration`. Walking simulates each
-  // stride's swing, from toe-off (on the reference) to just past heel strike;
-  // the controller's memory and the coil current carry over between strides.
+  // The bench and walk are one interval up to `duration` (walk from walk.start_pct,
+  // whole strides). Swing replays each stride's swing, from toe-off (on the reference)
+  // to just past heel strike; the controller's memory and coil current carry over.
   std::vector<std::pair<double, double>> intervals;
   const double T = scenario.gait.cycle_s;
   if (scenario.mode == "walk") {

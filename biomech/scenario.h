@@ -136,9 +136,9 @@ struct KneeStops {
   double dissipation_s_per_rad = 2.0;       // Hunt-Crossley-like (Force::MobilityLinearStop)
 };
 
-// Walking over the ground (mode: walk): the hip moves forward at the walking
-// speed with the vertical excursion of walking, along the terrain's mean slope;
-// the swing phase is simulated, from toe-off to the next heel strike.
+// Walking over the ground (modes walk and swing): the hip moves forward at the walking
+// speed with the vertical excursion of walking, along the terrain's mean slope. Walk
+// simulates whole strides from start_pct; swing each stride's swing phase alone.
 struct WalkParams {
   double speed_mps = 0.0;  // 0: the reference gait's measured speed
   // Vertical excursion of the hip: about 4 to 5 cm peak to peak at ordinary
@@ -146,7 +146,7 @@ struct WalkParams {
   // lowest at the double supports (0 and 50 %), highest at midstance.
   double hip_excursion_m = 0.02;  // amplitude (half of peak to peak)
   double hip_excursion_low_pct = 0.0;
-  double toe_off_pct = 60.0;        // where each simulated swing starts (MODEL.md: toe-off near 60 %)
+  double toe_off_pct = 60.0;        // mode swing: where each swing starts; walk: where strides are counted from
   double heel_strike_window_pct = 3.0;  // contact of the heel this close to 100 % is the heel strike, not a trip
   double after_heel_strike_s = 0.03;    // simulated past heel strike, for the impact force
   // Whole-cycle walking (mode walk): where the run starts (prosthetic single
