@@ -59,7 +59,7 @@ biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning) {
   s.gait.extrapolate = g.extrapolate;
   // As walking resolves it: the gait's own stride time (the bench plays 1 s),
   // at the incline asked for rather than the terrain's.
-  s.mode = "walk";
+  s.mode = biomech::Mode::Walk;
   s.gait.follow_terrain = false;
   s.gait.cycle_s = g.cycle_s;
   return biomech::resolveGait(s, warning);

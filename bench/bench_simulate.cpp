@@ -107,7 +107,7 @@ biomech::Scenario referenceOf(biomech::Scenario s) {
   return s;
 }
 const biomech::RunResult& reference(const biomech::Scenario& s) {
-  static std::map<std::pair<std::string, int>, biomech::RunResult> cache;  // by mode and ADC bits
+  static std::map<std::pair<biomech::Mode, int>, biomech::RunResult> cache;  // by mode and ADC bits
   const auto key = std::make_pair(s.mode, s.sensor.adc_bits);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
@@ -119,10 +119,10 @@ const biomech::RunResult& reference(const biomech::Scenario& s) {
 // and microdegree starts). A walk's starts alone do not spread its metrics (9
 // starts at 1e-8 agree to 1e-3 in every one), its accuracies do.
 const biomech::MetricNoiseFloor& noiseFloor(const biomech::Scenario& s) {
-  static std::map<std::string, biomech::MetricNoiseFloor> floors;
+  static std::map<biomech::Mode, biomech::MetricNoiseFloor> floors;
   auto it = floors.find(s.mode);
   if (it != floors.end()) return it->second;
-  biomech::Scenario f = s.mode == "bench" ? base() : s;
+  biomech::Scenario f = s.mode == biomech::Mode::Bench ? base() : s;
   f.sensor = biomech::Scenario{}.sensor;
   f.load_sensor = biomech::Scenario{}.load_sensor;
   return floors.emplace(s.mode, biomech::metricNoiseFloor(f)).first->second;
@@ -167,7 +167,7 @@ BENCHMARK_CAPTURE(VsReference, fixed_rk4, "fixed-rk4", 1e-6)->Unit(benchmark::kM
 // The default walk (12 strides, RK-Merson 1e-6), against RK-Merson at 1e-8.
 static void VsReferenceWalk(benchmark::State& st) {
   biomech::Scenario s;
-  s.mode = "walk";
+  s.mode = biomech::Mode::Walk;
   sideBySide(st, s, "walk 12 strides, rk-merson 1e-6");
 }
 BENCHMARK(VsReferenceWalk)->Unit(benchmark::kMillisecond)->Iterations(3);
@@ -178,7 +178,7 @@ BENCHMARK_CAPTURE(Integrator, rk_merson_1e-3, "rk-merson", 1e-3)->Unit(benchmark
 // issue 12's target is 10x real time on one core.
 static void WalkingLevel(benchmark::State& st) {
   biomech::Scenario s;
-  s.mode = "walk";
+  s.mode = biomech::Mode::Walk;
   runScenario(st, s);
 }
 BENCHMARK(WalkingLevel)->Unit(benchmark::kMillisecond)->Iterations(3);
@@ -229,7 +229,7 @@ BENCHMARK(OneFixedStepStage)->Unit(benchmark::kMicrosecond);
 // The same for the walking model (body, socket, sound leg, contact, work ledger).
 static void OneWalkingRealization(benchmark::State& st) {
   biomech::Scenario sc;
-  sc.mode = "walk";
+  sc.mode = biomech::Mode::Walk;
   const biomech::KneeModel model(sc);
   SimTK::State s = model.initialState(0.3 * model.scenario().gait.cycle_s);
   double t = s.getTime();

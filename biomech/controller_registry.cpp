@@ -26,7 +26,7 @@ std::unique_ptr<ControlLaw> makePdCt(const Scenario& s, const NominalModel& nomi
 std::unique_ptr<ControlLaw> makeImpedanceCt(const Scenario& s, const NominalModel& nominal,
                                             const InverseModel& inverse) {
   controllers::ImpedanceCtGains g = s.controller.impedance_ct;
-  if (s.mode == "walk") g.release_pct = s.walk.thigh_release_start_pct;  // as the rig's thigh
+  if (s.mode == Mode::Walk) g.release_pct = s.walk.thigh_release_start_pct;  // as the rig's thigh
   return std::make_unique<controllers::ImpedanceCtLaw>(g, nominal, inverse);
 }
 std::unique_ptr<ControlLaw> makeFsm(const Scenario& s, const NominalModel&, const InverseModel&) {

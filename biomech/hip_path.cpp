@@ -32,7 +32,7 @@ HipPath walkingHipPath(const Scenario& sc, const gaits::GaitReference& reference
   const double speed = sc.walk.speed_mps;  // resolved by resolveDefaults
   const double t_hs = sc.gait.cycle_s;
   gaits::JointReference r = reference.at(t_hs);
-  if (sc.mode == "walk" && sc.walk.stance_thigh == "leg-line") {
+  if (sc.mode == Mode::Walk && sc.walk.stance_thigh == "leg-line") {
     // The prosthetic lands on a straight knee along the healthy leg line.
     r.thigh = ProstheticThigh(sc, reference).at(t_hs).value;
     r.knee = sc.knee_stops.extension_rad;

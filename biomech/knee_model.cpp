@@ -117,12 +117,12 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
       forces_(system_),
       gravity_(forces_, matter_, -YAxis, scenario_.gravity_m_s2) {
   const Scenario& scenario = scenario_;
-  if (scenario.mode == "walk") walk_thigh_ = std::make_unique<ProstheticThigh>(scenario, *reference_);
+  if (scenario.mode == Mode::Walk) walk_thigh_ = std::make_unique<ProstheticThigh>(scenario, *reference_);
   // Thigh frame: origin at the hip, y up along the segment; the pin's angle is
   // theta1. Shank frame: origin at the knee C; the knee pin's angle is theta2 - theta1.
-  if (scenario.mode == "swing") {
+  if (scenario.mode == Mode::Swing) {
     thigh_ = MobilizedBody::Planar(matter_.Ground(), Transform(), segmentBody(scenario.thigh), Transform());
-  } else if (scenario.mode == "walk") {
+  } else if (scenario.mode == Mode::Walk) {
     // The rest of the body on a free planar hip, and the thigh's hip point on
     // another (the socket's compliance joins them); the carrier is massless, its
     // inertia is the prescribed thigh's.
@@ -161,7 +161,7 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
   // The ideal actuator replaces the damper: the knee then feels only what the law asks for.
   actuators::DamperParams damper_params = scenario.damper;
   if (scenario.damper_force_scale != 1.0) actuators::scaleDamperForces(damper_params, scenario.damper_force_scale);
-  const bool ideal = scenario.controller.actuator != "mr-damper";
+  const bool ideal = scenario.controller.actuator != Actuator::MrDamper;
   if (ideal) damper_params.enabled = false;
   // The fixed-step path takes the coil current in closed form (fixed_step.h).
   const actuators::CoilModel coil =
@@ -169,9 +169,9 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
   auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, damper_params, coil);
   Force::Custom(forces_, damper);
   damper_ = damper;
-  if (scenario.mode != "bench") setUpWalking();
+  if (scenario.mode != Mode::Bench) setUpWalking();
   const double max_damping =
-      scenario.controller.actuator == "ideal-damper" ? scenario.controller.ideal_damper_max_nms_per_rad : 0.0;
+      scenario.controller.actuator == Actuator::IdealDamper ? scenario.controller.ideal_damper_max_nms_per_rad : 0.0;
   auto* knee_torque = new KneeTorqueElement(forces_, shank_, scenario.disturbance, max_damping);
   Force::Custom(forces_, knee_torque);
   knee_torque_ = knee_torque;
@@ -195,7 +195,7 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
                                             scenario.controller.lag_compensation ? nominalModel(scenario).damper.tau_s : 0.0,
                                             scenario.damper.i_max_a,
                                             damper_};
-  if (scenario.mode == "walk") {
+  if (scenario.mode == Mode::Walk) {
     if (scenario.walk.person == "state") parts.clock = [this](const State& s) { return referenceClock(s); };
     parts.body_weight_n = bodyWeight(scenario);
     parts.load_sensor = scenario.load_sensor;
@@ -224,7 +224,7 @@ void KneeModel::setUpWalking() {
   Force::Custom(forces_, foot);
   foot_ = foot;
   path_ = std::make_unique<HipPath>(walkingHipPath(sc, *reference_, *terrain_));
-  if (sc.mode == "walk") setUpRig();
+  if (sc.mode == Mode::Walk) setUpRig();
 }
 
 void KneeModel::setUpRig() {
@@ -304,7 +304,7 @@ gaits::FourierSeries::Eval KneeModel::hipDriveThigh(double t) const {
 }
 
 bool KneeModel::torqueDrivenHip() const {
-  return scenario_.mode == "walk" && (scenario_.walk.hip_drive == "torque" || scenario_.walk.person == "state");
+  return scenario_.mode == Mode::Walk && (scenario_.walk.hip_drive == "torque" || scenario_.walk.person == "state");
 }
 
 gaits::FourierSeries::Eval KneeModel::thighTruth(State& s) const {
@@ -394,7 +394,7 @@ State KneeModel::initialWalkState(double t0) const {
 }
 
 State KneeModel::initialState(double t0, const State* carry) const {
-  if (scenario_.mode == "walk") return initialWalkState(t0);
+  if (scenario_.mode == Mode::Walk) return initialWalkState(t0);
   // A carried state keeps the controller's memory and the coil current of the
   // stride before; the mechanical state starts on the reference again.
   State s = carry ? *carry : system_.getDefaultState();

@@ -234,7 +234,7 @@ RunResult run(std::shared_ptr<const ModelDescription> description, const control
   out.model = description;
   const double duration = scenario.sim.cycles * scenario.gait.cycle_s;
   out.rows.reserve(static_cast<size_t>(duration * scenario.controller.rate_hz) + 2);
-  if (scenario.mode == "walk") out.walk_rows.reserve(out.rows.capacity());
+  if (scenario.mode == Mode::Walk) out.walk_rows.reserve(out.rows.capacity());
   Recorder recorder(scenario, out);
   KneeModel model(description, &recorder, law);
   recorder.attach(&model);
@@ -246,9 +246,9 @@ RunResult run(std::shared_ptr<const ModelDescription> description, const control
   // to just past heel strike; the controller's memory and coil current carry over.
   std::vector<std::pair<double, double>> intervals;
   const double T = scenario.gait.cycle_s;
-  if (scenario.mode == "walk") {
+  if (scenario.mode == Mode::Walk) {
     intervals.push_back({scenario.walk.start_pct / 100.0 * T, duration});
-  } else if (scenario.mode == "swing") {
+  } else if (scenario.mode == Mode::Swing) {
     for (int k = 0; k < scenario.sim.cycles; ++k)
       intervals.push_back({(k + scenario.walk.toe_off_pct / 100.0) * T, (k + 1) * T + scenario.walk.after_heel_strike_s});
   } else {
@@ -300,9 +300,9 @@ RunResult run(std::shared_ptr<const ModelDescription> description, const control
     carried = stepper.getState();
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (scenario.mode == "swing") out.walk = recorder.walk_ ? *recorder.walk_ : WalkMetrics{};
+  if (scenario.mode == Mode::Swing) out.walk = recorder.walk_ ? *recorder.walk_ : WalkMetrics{};
   if (out.complete && !out.rows.empty()) out.metrics = computeMetrics(scenario, out.rows);
-  if (scenario.mode == "walk" && !out.rows.empty()) {
+  if (scenario.mode == Mode::Walk && !out.rows.empty()) {
     out.gait = computeWalkSummary(scenario, out.rows, out.walk_rows, recorder.fell_at_);
     // The fall's message names its knee cause (walk_failures.h).
     if (const FailureEvent* f = out.gait->fall()) out.failure += "; " + describeFailure(*f);

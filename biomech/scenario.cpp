@@ -41,7 +41,7 @@ void validateWalk(const Scenario& s) {
 
 Scenario withModeDefaults(const Scenario& in) {
   Scenario s = in;
-  const bool walk = s.mode == "walk";
+  const bool walk = s.mode == Mode::Walk;
   if (s.sim.cycles == 0) s.sim.cycles = walk ? 12 : 3;
   if (s.sim.eval_cycles == 0) s.sim.eval_cycles = std::min(s.sim.cycles, walk ? 10 : 1);
   if (s.knee_stops.stiffness_nm_per_rad == 0) s.knee_stops.stiffness_nm_per_rad = walk ? 5000.0 : 500.0;
@@ -50,7 +50,7 @@ Scenario withModeDefaults(const Scenario& in) {
   // stiff z needs 0.1 ms sub-steps there, no faster than RK-Merson, and walking's contact and stop 0.1 ms too.
   if (s.sim.integrator == "default")
     s.sim.integrator =
-        s.mode == "bench" && s.damper.model != actuators::DamperModel::BoucWen ? "fixed-rk2" : "rk-merson";
+        s.mode == Mode::Bench && s.damper.model != actuators::DamperModel::BoucWen ? "fixed-rk2" : "rk-merson";
   return s;
 }
 
@@ -58,7 +58,7 @@ Scenario withModeDefaults(const Scenario& in) {
 static void validateBeforeGait(const Scenario& s) {
   require(s.sim.eval_cycles <= s.sim.cycles, "sim.eval_cycles", "cannot exceed sim.cycles");
   require(s.gait.cycle_s == 0 || s.gait.cycle_s >= 0.2, "gait.cycle_s", "expected 0 (the mode's default) or at least 0.2 s");
-  if (s.mode == "walk") validateWalk(s);
+  if (s.mode == Mode::Walk) validateWalk(s);
   const geometry::Stations st = geometry::stationsOf(s.linkage);
   if (!s.linkage.use_stations) {
     require(s.linkage.l_cb_m < s.linkage.l_cd_m, "linkage.l_cb_mm", "must be shorter than linkage.l_cd_mm");
@@ -88,8 +88,8 @@ static void validateBeforeGait(const Scenario& s) {
   if (law && law->output == ControllerOutput::Current) {
     std::string torque_laws;
     for (const std::string& n : controllerNames(ControllerOutput::Torque)) torque_laws += (torque_laws.empty() ? "" : ", ") + n;
-    require(s.controller.actuator == "mr-damper", "controller.actuator",
-            s.controller.actuator + " needs a torque law (" + torque_laws + "), not " + s.controller.type);
+    require(s.controller.actuator == Actuator::MrDamper, "controller.actuator",
+            actuatorName(s.controller.actuator) + " needs a torque law (" + torque_laws + "), not " + s.controller.type);
   }
 }
 
@@ -97,6 +97,30 @@ static void validateBeforeGait(const Scenario& s) {
 // the dynamics' bandwidth nothing is gained and the run only slows.
 static void validateRate(const Scenario& s, double cycle_s) {
   require(s.controller.rate_hz * cycle_s >= 10, "controller.rate_hz", "fewer than 10 samples per gait cycle");
+}
+
+const std::vector<std::pair<std::string, Actuator>>& actuatorWords() {
+  static const std::vector<std::pair<std::string, Actuator>> words{
+      {"mr-damper", Actuator::MrDamper}, {"ideal-torque", Actuator::IdealTorque}, {"ideal-damper", Actuator::IdealDamper}};
+  return words;
+}
+
+const std::vector<std::pair<std::string, Mode>>& modeWords() {
+  static const std::vector<std::pair<std::string, Mode>> words{
+      {"bench", Mode::Bench}, {"walk", Mode::Walk}, {"swing", Mode::Swing}};
+  return words;
+}
+
+std::string modeName(Mode m) {
+  for (const auto& w : modeWords())
+    if (w.second == m) return w.first;
+  return "?";
+}
+
+std::string actuatorName(Actuator a) {
+  for (const auto& w : actuatorWords())
+    if (w.second == a) return w.first;
+  return "?";
 }
 
 void validate(const Scenario& input) {
@@ -107,7 +131,7 @@ void validate(const Scenario& input) {
 
 // The incline the library gait is asked for.
 static double libraryIncline(const Scenario& s, std::string* warning) {
-  if (s.mode == "bench" || !s.gait.follow_terrain) return s.gait.incline_deg;
+  if (s.mode == Mode::Bench || !s.gait.follow_terrain) return s.gait.incline_deg;
   const TerrainParams& t = s.terrain;
   if (t.type == "ramp") return t.incline_rad * 180 / M_PI;
   if (t.type != "stairs") return 0.0;
@@ -140,7 +164,7 @@ ResolvedGait resolveGait(const Scenario& s, std::string* warning) {
     throw InputError(std::string(g.file.empty() ? "key gait.source: " : "key gait.file: ") + e.what());
   }
   // The bench plays the seed's 1 s cycle (section 2); walking, the gait's own.
-  const double cycle = g.cycle_s > 0 ? g.cycle_s : s.mode == "bench" ? 1.0 : curves.stride_time_s;
+  const double cycle = g.cycle_s > 0 ? g.cycle_s : s.mode == Mode::Bench ? 1.0 : curves.stride_time_s;
   require(cycle > 0, "gait.cycle_s", "this gait has no stride time of its own (a gait-percent file): set gait.cycle_s");
   return {std::move(curves), cycle};
 }
@@ -170,7 +194,7 @@ Scenario resolveDefaults(const Scenario& s, const ResolvedGait& g, std::string* 
   Scenario r = withModeDefaults(s);
   r.gait.cycle_s = g.cycle_s;
   if (r.walk.speed_mps <= 0) r.walk.speed_mps = g.curves.speed_mps;
-  if (r.mode != "bench") require(r.walk.speed_mps > 0, "walk.speed_mps", "this gait has no speed of its own: set walk.speed_mps");
+  if (r.mode != Mode::Bench) require(r.walk.speed_mps > 0, "walk.speed_mps", "this gait has no speed of its own: set walk.speed_mps");
   // The rate filter is a sampled first-order low-pass: stable at any cutoff, but
   // at or above the Nyquist frequency it no longer filters anything.
   const double nyquist_hz = 0.5 * r.controller.rate_hz;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "actuators/damper_element.h"
 #include "controllers/fsm_law.h"
@@ -66,6 +68,9 @@ struct HipParams {
   double locked_rad = 0.0;
 };
 
+// controller.actuator; its words (mr-damper, ideal-torque, ideal-damper) are actuatorWords().
+enum class Actuator { MrDamper, IdealTorque, IdealDamper };
+
 struct ControllerParams {
   std::string type = "sosmc";  // sosmc | smc | pd | pd-ct | impedance-ct | fsm | constant
   std::string inverse = "exact";       // exact | bpnn (the seed's network, section 3.4)
@@ -73,7 +78,7 @@ struct ControllerParams {
   // (a damper of any damping from 0 to ideal_damper_max_nms_per_rad, set at each
   // instant to give the wanted torque where it opposes the knee's motion, and
   // nothing where it would not: the best any passive knee can do, knee_torque.h).
-  std::string actuator = "mr-damper";
+  Actuator actuator = Actuator::MrDamper;
   double ideal_damper_max_nms_per_rad = 50;
   int bpnn_hidden = 0;                 // 0: the network's default size
   long long bpnn_seed = 1;
@@ -237,12 +242,15 @@ struct BoundParams {
   double torque_limit_nm = 0;  // controller.actuator ideal-torque: |torque| bound; 0 = unconstrained
 };
 
+// mode; its words (bench, walk, swing) are modeWords().
+enum class Mode { Bench, Walk, Swing };
+
 struct Scenario {
   std::string name = "seed-bench";
   // bench: hip fixed in space (the seed's test); walk: whole strides over the
   // terrain, stance under body weight and swing; swing: each stride's swing
   // replayed on a prescribed hip (the earlier walk).
-  std::string mode = "bench";
+  Mode mode = Mode::Bench;
   SimParams sim;
   GaitParams gait;
   HipParams hip;
@@ -273,6 +281,12 @@ struct Scenario {
 };
 
 // Checks ranges and combinations; throws InputError naming the key.
+// The YAML's and the command line's words for an actuator, and back.
+const std::vector<std::pair<std::string, Actuator>>& actuatorWords();
+std::string actuatorName(Actuator a);
+const std::vector<std::pair<std::string, Mode>>& modeWords();
+std::string modeName(Mode m);
+
 void validate(const Scenario& s);
 
 // The keys whose 0 means "the mode's default" (or the person's) filled in; the

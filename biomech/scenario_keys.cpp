@@ -151,10 +151,10 @@ std::vector<KeyDef> makeKeys() {
       return "expected a plain word (no '/', '\\' or '..': runs go to runs/<name>), found '" + n + "'";
     return "";
   };
-  k.push_back(text("mode",
+  k.push_back(choice<Mode>("mode",
                    "bench: hip fixed in space (the seed's test); walk: whole strides over the terrain, stance under "
                    "body weight and swing; swing: each stride's swing replayed on a prescribed hip",
-                   {"bench", "walk", "swing"}, [](Scenario& s) -> std::string& { return s.mode; }));
+                   modeWords(), [](Scenario& s) -> Mode& { return s.mode; }));
   // sim
   k.push_back(integer("sim.cycles", "gait cycles simulated; 0 = the mode's default (bench 3, walk 12)", 0, 1000,
                       [](Scenario& s) -> int& { return s.sim.cycles; }));
@@ -426,11 +426,10 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> std::string& { return s.controller.type; }));
   k.push_back(text("controller.inverse", "force to current: exact closed form or the seed's BP network",
                    {"exact", "bpnn"}, [](Scenario& s) -> std::string& { return s.controller.inverse; }));
-  k.push_back(text("controller.actuator",
+  k.push_back(choice<Actuator>("controller.actuator",
                    "mr-damper, ideal-torque (applies the wanted torque exactly) or ideal-damper (the wanted torque "
                    "where it opposes the knee's motion, none where it would not: any passive knee's best)",
-                   {"mr-damper", "ideal-torque", "ideal-damper"},
-                   [](Scenario& s) -> std::string& { return s.controller.actuator; }));
+                   actuatorWords(), [](Scenario& s) -> Actuator& { return s.controller.actuator; }));
   k.push_back(real("controller.ideal_damper.max_damping_nms_per_rad",
                    "controller.actuator ideal-damper: its largest damping (N m s/rad)", 0, 1e6, 1,
                    [](Scenario& s) -> double& { return s.controller.ideal_damper_max_nms_per_rad; }));

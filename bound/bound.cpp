@@ -22,11 +22,11 @@ std::string fmtCost(double v) {
 }
 
 void requireBoundable(const biomech::Scenario& s) {
-  if (s.mode != "bench")
-    throw InputError("key mode: the bound is computed on the bench (mode bench); found " + s.mode);
-  if (s.controller.actuator == "ideal-damper")
+  if (s.mode != biomech::Mode::Bench)
+    throw InputError("key mode: the bound is computed on the bench (mode bench); found " + biomech::modeName(s.mode));
+  if (s.controller.actuator == biomech::Actuator::IdealDamper)
     throw InputError("key controller.actuator: the bound's plant is the MR damper or the ideal torque, not ideal-damper");
-  if (s.damper.model == actuators::DamperModel::BoucWen && s.controller.actuator != "ideal-torque")
+  if (s.damper.model == actuators::DamperModel::BoucWen && s.controller.actuator != biomech::Actuator::IdealTorque)
     throw InputError("key damper.model: the bound takes the sigmoid and Bingham laws (bouc-wen's internal states "
                      "are not in its plant)");
   if (s.bound.periodic && s.sim.eval_cycles >= s.sim.cycles)
@@ -61,7 +61,7 @@ std::vector<double> sampleWeights(const biomech::Scenario& s, const std::vector<
 std::vector<double> scheduleOfRun(const biomech::Scenario& s, const biomech::RunResult& r) {
   std::vector<double> c;
   c.reserve(r.rows.size());
-  const bool torque = s.controller.actuator == "ideal-torque";
+  const bool torque = s.controller.actuator == biomech::Actuator::IdealTorque;
   for (const biomech::SampleRow& row : r.rows) {
     const double v = torque ? row.desired_torque_nm : row.current_cmd_a;
     c.push_back(std::isnan(v) ? 0.0 : v);
@@ -128,7 +128,7 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
   };
   BoundResult out;
   out.scenario = s;
-  const bool torque = s.controller.actuator == "ideal-torque";
+  const bool torque = s.controller.actuator == biomech::Actuator::IdealTorque;
   SolveOptions opt;
   // IPOPT takes |bounds| >= 1e19 as none: an unconstrained torque has no barrier terms.
   const double torque_limit = s.bound.torque_limit_nm > 0 ? s.bound.torque_limit_nm : 1e19;

@@ -26,7 +26,7 @@ Plant::Plant(const biomech::Scenario& resolved, int substeps)
   const double duration = s_.sim.cycles * s_.gait.cycle_s;
   // run() records the samples before the end: t_k = k dt < duration.
   n_ = static_cast<int>(std::ceil(duration * s_.controller.rate_hz - 1e-9));
-  ideal_torque_ = s_.controller.actuator == "ideal-torque";
+  ideal_torque_ = s_.controller.actuator == biomech::Actuator::IdealTorque;
   if (s_.damper_force_scale != 1.0) actuators::scaleDamperForces(damper_, s_.damper_force_scale);
   damper_on_ = damper_.enabled && !ideal_torque_;
   const gaits::GaitReference ref(biomech::resolveGait(s_).curves, s_.gait.cycle_s);

@@ -136,7 +136,7 @@ std::string boundTable(const bound::BoundResult& b) {
   const biomech::Scenario& s = b.scenario;
   std::string out = fmt::format("{} | passivity bound over the last {} of {} cycles | {} at {:g} Hz, Imax {:g} A\n",
                                 s.name, s.sim.eval_cycles, s.sim.cycles,
-                                s.controller.actuator == "ideal-torque" ? "ideal torque" : "MR damper",
+                                s.controller.actuator == biomech::Actuator::IdealTorque ? "ideal torque" : "MR damper",
                                 s.controller.rate_hz, s.damper.i_max_a);
   out += fmt::format("  {:<10} {:>12} {:>10} {:>9} {:>9} {:>15} {:>15}\n", "", "cost deg^2 s", "efficiency", "RMS deg",
                      "swing RMS", "max +/- deg", "swing max +/-");

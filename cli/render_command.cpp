@@ -100,7 +100,7 @@ int draw(const RenderOptions& o, Recording& rec) {
   }
   if (sequence) {
     // Swing replays record the swing only: the default span starts there.
-    const Span span = spanOf(rec, o, rec.scenario.mode == "swing" ? strobeStartPercent(rec.scenario) : 0.0);
+    const Span span = spanOf(rec, o, rec.scenario.mode == biomech::Mode::Swing ? strobeStartPercent(rec.scenario) : 0.0);
     const double step = 1.0 / (o.fps * o.slowdown);
     const std::vector<viz::Pose> shown = sequencePoses(rec.poses, span.t0, span.t1, step);
     const int n = static_cast<int>(shown.size());

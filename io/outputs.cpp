@@ -255,7 +255,7 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
                  {"validation_rms_error_A", r.bpnn->validation_rms_error_a},
                  {"train_max_error_normalized", r.bpnn->train_max_error_normalized}};
   }
-  if (s.mode == "bench") j["cycles"] = cycleJson(s, r);
+  if (s.mode == biomech::Mode::Bench) j["cycles"] = cycleJson(s, r);
   auto events = nlohmann::ordered_json::array();
   for (const auto& e : r.stroke_events)
     events.push_back({{"time_s", e.time_s}, {"gait_percent", e.gait_percent}, {"length_mm", e.length_mm}, {"limit", e.limit}});

@@ -147,7 +147,7 @@ std::string seedClauses(int lt) {
 // What commanded the run: the scenario's controller, or what RunResult::law_label names (the bound's schedule).
 std::string runLabel(const biomech::Scenario& s, const biomech::RunResult& r) {
   const std::string law = r.law_label.empty() ? s.controller.type + " controller" : r.law_label;
-  return fmt::format("{} ({} mode, {})", s.name, s.mode, law);
+  return fmt::format("{} ({} mode, {})", s.name, biomech::modeName(s.mode), law);
 }
 std::string gaitLabel(const biomech::Scenario& s) { return s.gait.file.empty() ? s.gait.source : s.gait.file; }
 
@@ -419,7 +419,7 @@ std::string writeComparePlots(const std::string& plots_dir, const std::vector<st
                          column, i % 6 + 1, i / 6 + 1, q(lines[i].first + suffix));
       return p;
     };
-    const std::string title_tail = fmt::format("{} ({} mode); {}", s.name, s.mode, cyc);
+    const std::string title_tail = fmt::format("{} ({} mode); {}", s.name, biomech::modeName(s.mode), cyc);
     std::string knee = fmt::format("set title {}\n", q("Knee angle under each controller, and the reference\n" + title_tail));
     knee += "set xlabel \"gait cycle (%, 0 = heel strike of the reference)\"\nset ylabel \"knee flexion (deg)\"\n"
             "set xrange [0:100]\nset xtics 10\nset key top left\nset offsets 0, 0, graph 0.22, 0\n";

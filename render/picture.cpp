@@ -98,8 +98,8 @@ Span spanOf(const Recording& rec, const PictureOptions& o, double default_from) 
 // Where a strobe starts by default: the bench's and the swing replays' toe-off
 // (a strobe of the swing); whole-cycle walking, the stride's start.
 double strobeStartPercent(const biomech::Scenario& s) {
-  if (s.mode == "walk") return 0.0;
-  return s.mode == "swing" ? s.walk.toe_off_pct : s.gait.toe_off_pct;
+  if (s.mode == biomech::Mode::Walk) return 0.0;
+  return s.mode == biomech::Mode::Swing ? s.walk.toe_off_pct : s.gait.toe_off_pct;
 }
 
 // The overlay of a frame; walking adds the ground reaction and the legend.
@@ -156,7 +156,7 @@ Drawing drawingOf(const PictureOptions& o, const Recording& rec) {
     }
     throw;
   }
-  d.walking = rec.scenario.mode == "walk", d.markers = d.walking && !o.no_markers;
+  d.walking = rec.scenario.mode == biomech::Mode::Walk, d.markers = d.walking && !o.no_markers;
   if (d.markers) {
     d.draw.grf_m_per_n = kArrowMPerBodyWeight / biomech::bodyWeight(rec.scenario);
     d.draw.grf_min_n = rec.scenario.walk.contact_threshold_n;

@@ -30,7 +30,7 @@ viz::SceneDesc sceneOf(const biomech::Scenario& s) {
       throw InputError("key render." + std::string(viz::partName(p)) + ".color: " + e.what());
     }
   }
-  if (s.mode == "walk" || s.mode == "swing") {  // the ground the foot walks on
+  if (s.mode == biomech::Mode::Walk || s.mode == biomech::Mode::Swing) {  // the ground the foot walks on
     const biomech::TerrainProfile terrain(s.terrain);
     for (const auto& v : terrain.vertices()) scene.terrain.emplace_back(v[0], v[1]);
   }
@@ -63,7 +63,7 @@ std::vector<viz::Pose> posesOf(const biomech::RunResult& r) {
 }
 
 void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses, const gaits::GaitCurves* gait) {
-  if (s.mode == "walk") {
+  if (s.mode == biomech::Mode::Walk) {
     // Whole-cycle walking: the body's hip is free; the recording says where it was
     // (the socket keeps the thigh's hip point within about 1 cm of it).
     if (!poses.empty() && !poses.front().walking)
@@ -71,7 +71,7 @@ void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses, const g
                        "recorded before whole-cycle walking, now mode swing?): simulate it again");
     return;
   }
-  if (s.mode != "swing") return;  // the bench's hip is fixed at the origin
+  if (s.mode != biomech::Mode::Swing) return;  // the bench's hip is fixed at the origin
   // Swing replays: the same pure path as the simulation's hip Motion (biomech/hip_path.h).
   const gaits::GaitReference reference(gait ? *gait : biomech::resolveGait(s).curves, s.gait.cycle_s);
   const biomech::TerrainProfile terrain(s.terrain);

@@ -284,7 +284,7 @@ TEST(Cli, NoisyRunsRepeatWithTheirSeed) {
 // its order, each from its own member; the table has no name twice.
 TEST(Cli, MetricsJsonWritesTheTableOfMetricsInItsOrder) {
   biomech::Scenario s;
-  s.mode = "swing";  // no per-cycle section, which would need recorded samples
+  s.mode = biomech::Mode::Swing;  // no per-cycle section, which would need recorded samples
   biomech::RunResult r;
   r.complete = true;
   const auto& fields = io::metricFields();

@@ -23,7 +23,7 @@ namespace {
 biomech::Scenario idealPlant(const std::string& law) {
   biomech::Scenario s;
   s.controller.type = law;
-  s.controller.actuator = "ideal-torque";
+  s.controller.actuator = biomech::Actuator::IdealTorque;
   s.sensor.adc_bits = 0;
   s.sensor.velocity_cutoff_hz = 1000;
   s.knee_stops.enabled = false;

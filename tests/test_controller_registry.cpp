@@ -45,13 +45,13 @@ TEST(ControllerRegistry, AnIdealActuatorRefusesEveryCurrentLaw) {
   for (const std::string& name : biomech::controllerNames(biomech::ControllerOutput::Current)) {
     biomech::Scenario s;
     s.controller.type = name;
-    s.controller.actuator = "ideal-torque";
+    s.controller.actuator = biomech::Actuator::IdealTorque;
     EXPECT_THROW(biomech::validate(s), InputError) << name;
   }
   for (const std::string& name : biomech::controllerNames(biomech::ControllerOutput::Torque)) {
     biomech::Scenario s;
     s.controller.type = name;
-    s.controller.actuator = "ideal-torque";
+    s.controller.actuator = biomech::Actuator::IdealTorque;
     EXPECT_NO_THROW(biomech::validate(s)) << name;
   }
 }

@@ -223,7 +223,7 @@ TEST(FastIntegrator, TwelveBitLoopAmplifiesAMicrodegree) {
 // gains nothing from the fast path and stays on rk-merson.
 TEST(FastIntegrator, ContractWhenWalkingAtTenthMillisecondSteps) {
   b::Scenario s;
-  s.mode = "walk";
+  s.mode = mrknee::biomech::Mode::Walk;
   s.sensor.adc_bits = 0;
   s.load_sensor.adc_bits = 0;
   s.sim.cycles = 2;

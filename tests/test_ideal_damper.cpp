@@ -42,7 +42,7 @@ TEST(IdealDamper, GivesTheWantedTorqueOnlyWhereADamperCould) {
 TEST(IdealDamper, AWalkingKneeOnlyDissipates) {
   biomech::Scenario s = mrknee::testing::libraryWalk(1.1);
   s.controller.type = "sosmc";
-  s.controller.actuator = "ideal-damper";
+  s.controller.actuator = biomech::Actuator::IdealDamper;
   s.sim.cycles = 4;
   s.sim.eval_cycles = 3;
   const biomech::RunResult r = biomech::run(s);
@@ -77,7 +77,7 @@ TEST(IdealDamper, AtFastWalkingTheSeedsDamperFallsWhereAPassiveKneeWalks) {
   const biomech::RunResult seed = biomech::run(s);
   EXPECT_FALSE(seed.complete);
   EXPECT_LT(swingTorque(seed), 15.0);
-  s.controller.actuator = "ideal-damper";
+  s.controller.actuator = biomech::Actuator::IdealDamper;
   const biomech::RunResult ideal = biomech::run(s);
   ASSERT_TRUE(ideal.complete) << ideal.failure;
   EXPECT_EQ(ideal.gait->falls, 0);

@@ -15,7 +15,7 @@ namespace {
 
 biomech::Scenario walking() {
   biomech::Scenario s;
-  s.mode = "walk";
+  s.mode = biomech::Mode::Walk;
   return biomech::resolveDefaults(s);
 }
 

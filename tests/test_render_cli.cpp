@@ -181,7 +181,7 @@ TEST(RenderCliScenario, AScenarioIsSimulatedThenDrawn) {
 
 TEST(RenderCliScenario, ASwingReplayIsDrawnWithTheSimulationsHipPath) {
   mrknee::biomech::Scenario s;
-  s.mode = "swing";
+  s.mode = mrknee::biomech::Mode::Swing;
   s = mrknee::biomech::resolveDefaults(s);
   const mrknee::biomech::KneeModel model(s);
   std::vector<mrknee::viz::Pose> poses(3);

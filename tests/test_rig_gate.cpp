@@ -18,7 +18,7 @@ namespace {
 biomech::Scenario idealKneeWalk(double speed_mps) {
   biomech::Scenario s = mrknee::testing::libraryWalk(speed_mps);
   s.controller.type = "impedance-ct";
-  s.controller.actuator = "ideal-torque";
+  s.controller.actuator = biomech::Actuator::IdealTorque;
   return s;
 }
 
@@ -108,7 +108,7 @@ TEST(RigGate, TheIdealKneeWalksTheSpeedsTheFloatPhaseFelled) {
 // is the clock's v t (bit for bit), and follows the ramp under the actual x.
 TEST(RigGate, ThePathIsReferencedToTheTerrainUnderTheHip) {
   biomech::Scenario s;
-  s.mode = "walk";
+  s.mode = biomech::Mode::Walk;
   s.terrain.type = "ramp";
   s.terrain.incline_rad = 5 * M_PI / 180;
   s.gait.cycle_s = 1.1;  // the excursion's period (resolved from the gait in a run)

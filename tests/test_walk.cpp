@@ -15,10 +15,10 @@ namespace {
 // so what the foot does is the geometry's (rigid ankle, the hip path model).
 biomech::Scenario walking() {
   biomech::Scenario s;
-  s.mode = "swing";
+  s.mode = biomech::Mode::Swing;
   s.gait.cycle_s = 1.0;  // the timings below are in seconds of a 1 s cycle
   s.controller.type = "pd-ct";
-  s.controller.actuator = "ideal-torque";
+  s.controller.actuator = biomech::Actuator::IdealTorque;
   s.sim.cycles = 2;
   return s;
 }

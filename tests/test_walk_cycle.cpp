@@ -57,7 +57,7 @@ struct Ball {
 
 biomech::Scenario level(const std::string& controller) {
   biomech::Scenario s;
-  s.mode = "walk";
+  s.mode = biomech::Mode::Walk;
   s.controller.type = controller;
   return s;
 }

@@ -75,7 +75,7 @@ struct Rows {
   std::vector<biomech::WalkRow> w;
   double bw;
   Rows(double from_s, double to_s) {
-    sc.mode = "walk";
+    sc.mode = biomech::Mode::Walk;
     sc.gait.cycle_s = 1.0;
     bw = biomech::bodyWeight(sc);
     for (int i = static_cast<int>(std::lround(from_s * 1000)); i < std::lround(to_s * 1000); ++i) {
@@ -173,7 +173,7 @@ TEST(WalkFailures, AFallKeepsItsStridesTimeAndKneeCauseInMetricsJsonAndTheSweepR
   // for the landing (README, Walking: every controller falls at the first
   // toe-off). Three strides, all evaluated, so stride 0 completes before the fall.
   biomech::Scenario s;
-  s.mode = "walk";
+  s.mode = biomech::Mode::Walk;
   s.damper_force_scale = 10;
   s.sim.cycles = 3;
   s.sim.eval_cycles = 3;

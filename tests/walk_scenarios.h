@@ -9,7 +9,7 @@ namespace mrknee::testing {
 // 1.80 m/s lie just outside the data, 0.862 to 1.792 m/s: clamped).
 inline biomech::Scenario libraryWalk(double speed_mps) {
   biomech::Scenario s;
-  s.mode = "walk";
+  s.mode = biomech::Mode::Walk;
   s.gait.source = "library";
   s.gait.speed_mps = speed_mps;
   s.gait.extrapolate = true;
