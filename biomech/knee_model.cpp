@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "base/errors.h"
+#include "biomech/controller_registry.h"
 #include "biomech/fixed_step.h"
 #include "biomech/grf_data.h"
 
@@ -97,20 +98,9 @@ std::unique_ptr<actuators::BpnnInverse> makeBpnn(const Scenario& s) {
 }
 
 std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const controllers::InverseModel& inverse) {
-  const auto& c = s.controller;
-  const controllers::NominalModel nominal = nominalModel(s);
-  if (c.type == "constant") return std::make_unique<controllers::ConstantCurrentLaw>(c.constant_current_a);
-  if (c.type == "sosmc") return std::make_unique<controllers::SosmcLaw>(c.sosmc, nominal, inverse);
-  if (c.type == "smc") return std::make_unique<controllers::SmcLaw>(c.smc, nominal, inverse);
-  if (c.type == "pd") return std::make_unique<controllers::PdLaw>(c.pd, nominal, inverse);
-  if (c.type == "pd-ct") return std::make_unique<controllers::PdCtLaw>(c.pd_ct, nominal, inverse);
-  if (c.type == "impedance-ct") {
-    controllers::ImpedanceCtGains g = c.impedance_ct;
-    if (s.mode == "walk") g.release_pct = s.walk.thigh_release_start_pct;  // as the rig's thigh
-    return std::make_unique<controllers::ImpedanceCtLaw>(g, nominal, inverse);
-  }
-  if (c.type == "fsm") return std::make_unique<controllers::FsmLaw>(c.fsm);
-  throw InputError("key controller.type: unknown controller " + c.type);
+  const ControllerEntry* entry = findController(s.controller.type);
+  if (!entry) throw InputError("key controller.type: unknown controller " + s.controller.type);
+  return entry->make(s, nominalModel(s), inverse);
 }
 
 KneeModel::KneeModel(const Scenario& input, controllers::SampleObserver* observer, const controllers::ControlLaw* law)
@@ -127,12 +117,12 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
       forces_(system_),
       gravity_(forces_, matter_, -YAxis, scenario_.gravity_m_s2) {
   const Scenario& scenario = scenario_;
-  if (scenario.mode == "walk") walk_thigh_ = std::make_unique<ProstheticThigh>(scenario, *reference_);
+  if (scenario.mode == Mode::Walk) walk_thigh_ = std::make_unique<ProstheticThigh>(scenario, *reference_);
   // Thigh frame: origin at the hip, y up along the segment; the pin's angle is
   // theta1. Shank frame: origin at the knee C; the knee pin's angle is theta2 - theta1.
-  if (scenario.mode == "swing") {
+  if (scenario.mode == Mode::Swing) {
     thigh_ = MobilizedBody::Planar(matter_.Ground(), Transform(), segmentBody(scenario.thigh), Transform());
-  } else if (scenario.mode == "walk") {
+  } else if (scenario.mode == Mode::Walk) {
     // The rest of the body on a free planar hip, and the thigh's hip point on
     // another (the socket's compliance joins them); the carrier is massless, its
     // inertia is the prescribed thigh's.
@@ -171,7 +161,7 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
   // The ideal actuator replaces the damper: the knee then feels only what the law asks for.
   actuators::DamperParams damper_params = scenario.damper;
   if (scenario.damper_force_scale != 1.0) actuators::scaleDamperForces(damper_params, scenario.damper_force_scale);
-  const bool ideal = scenario.controller.actuator != "mr-damper";
+  const bool ideal = scenario.controller.actuator != Actuator::MrDamper;
   if (ideal) damper_params.enabled = false;
   // The fixed-step path takes the coil current in closed form (fixed_step.h).
   const actuators::CoilModel coil =
@@ -179,9 +169,9 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
   auto* damper = new actuators::MrDamperElement(forces_, thigh_, station_b, shank_, station_d, damper_params, coil);
   Force::Custom(forces_, damper);
   damper_ = damper;
-  if (scenario.mode != "bench") setUpWalking();
+  if (scenario.mode != Mode::Bench) setUpWalking();
   const double max_damping =
-      scenario.controller.actuator == "ideal-damper" ? scenario.controller.ideal_damper_max_nms_per_rad : 0.0;
+      scenario.controller.actuator == Actuator::IdealDamper ? scenario.controller.ideal_damper_max_nms_per_rad : 0.0;
   auto* knee_torque = new KneeTorqueElement(forces_, shank_, scenario.disturbance, max_damping);
   Force::Custom(forces_, knee_torque);
   knee_torque_ = knee_torque;
@@ -205,7 +195,7 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
                                             scenario.controller.lag_compensation ? nominalModel(scenario).damper.tau_s : 0.0,
                                             scenario.damper.i_max_a,
                                             damper_};
-  if (scenario.mode == "walk") {
+  if (scenario.mode == Mode::Walk) {
     if (scenario.walk.person == "state") parts.clock = [this](const State& s) { return referenceClock(s); };
     parts.body_weight_n = bodyWeight(scenario);
     parts.load_sensor = scenario.load_sensor;
@@ -234,7 +224,7 @@ void KneeModel::setUpWalking() {
   Force::Custom(forces_, foot);
   foot_ = foot;
   path_ = std::make_unique<HipPath>(walkingHipPath(sc, *reference_, *terrain_));
-  if (sc.mode == "walk") setUpRig();
+  if (sc.mode == Mode::Walk) setUpRig();
 }
 
 void KneeModel::setUpRig() {
@@ -314,7 +304,7 @@ gaits::FourierSeries::Eval KneeModel::hipDriveThigh(double t) const {
 }
 
 bool KneeModel::torqueDrivenHip() const {
-  return scenario_.mode == "walk" && (scenario_.walk.hip_drive == "torque" || scenario_.walk.person == "state");
+  return scenario_.mode == Mode::Walk && (scenario_.walk.hip_drive == "torque" || scenario_.walk.person == "state");
 }
 
 gaits::FourierSeries::Eval KneeModel::thighTruth(State& s) const {
@@ -404,7 +394,7 @@ State KneeModel::initialWalkState(double t0) const {
 }
 
 State KneeModel::initialState(double t0, const State* carry) const {
-  if (scenario_.mode == "walk") return initialWalkState(t0);
+  if (scenario_.mode == Mode::Walk) return initialWalkState(t0);
   // A carried state keeps the controller's memory and the coil current of the
   // stride before; the mechanical state starts on the reference again.
   State s = carry ? *carry : system_.getDefaultState();
