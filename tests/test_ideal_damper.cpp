@@ -53,8 +53,7 @@ TEST(IdealDamper, AWalkingKneeOnlyDissipates) {
     const double knee = st.work_j[static_cast<int>(biomech::WorkChannel::KneeActuator)];
     std::printf("  stride %d: knee actuator %.3f J\n", st.index, knee);
     EXPECT_LT(knee, -1.0) << "stride " << st.index;  // it does brake the swing
-    double largest = 0;
-    for (double w : st.work_j) largest = std::max(largest, std::abs(w));
+    const double largest = mrknee::testing::largestWork(st);
     EXPECT_LT(std::abs(st.energy_residual_j), 1e-3 * largest) << "stride " << st.index;
   }
 }

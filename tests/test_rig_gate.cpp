@@ -74,8 +74,7 @@ TEST(RigGate, TheIdealKneesWorkIsInTheLedger) {
   ASSERT_TRUE(r.complete) << r.failure;
   ASSERT_EQ(r.gait->strides.size(), 3u);
   for (const auto& st : r.gait->strides) {
-    double largest = 0;
-    for (double w : st.work_j) largest = std::max(largest, std::abs(w));
+    const double largest = mrknee::testing::largestWork(st);
     const double knee = st.work_j[static_cast<int>(biomech::WorkChannel::KneeActuator)];
     std::printf("  stride %d: knee actuator %.2f J, residual %.2e J (largest work %.1f J)\n", st.index, knee,
                 st.energy_residual_j, largest);
@@ -182,8 +181,7 @@ TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
     EXPECT_GE(st.grf_first_peak_bw, 0.9) << "stride " << st.index;
     EXPECT_LE(st.grf_first_peak_bw, 1.3) << "stride " << st.index;
     EXPECT_LE(std::abs(st.work_j[static_cast<int>(biomech::WorkChannel::Regulator)]), 5.0) << "stride " << st.index;
-    double largest = 0;
-    for (double w : st.work_j) largest = std::max(largest, std::abs(w));
+    const double largest = mrknee::testing::largestWork(st);
     EXPECT_LT(std::abs(st.energy_residual_j), 1e-3 * largest) << "stride " << st.index;
     EXPECT_LE(std::abs(st.energy_residual_j), 1e-6) << "stride " << st.index;  // the gate's target
   }

@@ -1,6 +1,10 @@
 // Walking scenarios the tests share.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
+#include "biomech/run.h"
 #include "biomech/scenario.h"
 
 namespace mrknee::testing {
@@ -14,6 +18,14 @@ inline biomech::Scenario libraryWalk(double speed_mps) {
   s.gait.speed_mps = speed_mps;
   s.gait.extrapolate = true;
   return s;
+}
+
+// The largest work of any ledger channel in a stride: the scale of the energy
+// balance's tolerance (its residual under 1e-3 of this at sim.accuracy 1e-6).
+inline double largestWork(const biomech::StrideMetrics& st) {
+  double largest = 0;
+  for (double w : st.work_j) largest = std::max(largest, std::abs(w));
+  return largest;
 }
 
 }  // namespace mrknee::testing
