@@ -45,7 +45,8 @@ PersonElement::PersonElement(const GeneralForceSubsystem& forces, const Mobilize
                              const TerrainProfile& terrain, const FootContactElement& foot,
                              const ProstheticThigh& pattern, double friction, double leg_length_m, PersonParams p)
     : forces_(forces), body_(body), thigh_(thigh), shank_(shank), rig_(rig), path_(path), terrain_(terrain),
-      foot_(foot), pattern_(pattern), friction_(friction), leg_length_m_(leg_length_m), p_(p) {
+      foot_(foot), pattern_(pattern), friction_(friction), leg_length_m_(leg_length_m), p_(p),
+      lift_vertical_(p_.sound_lift == "vertical") {
   const double T = rig_.cycle_s;
   psi_contra_ref_ = pattern_.legLine(rig_.p.sound_leg_offset_pct / 100.0 * T).value;
   psi_hs_ref_ = pattern_.legLine(0.0).value;
@@ -148,18 +149,25 @@ Vec3 PersonElement::soundForce(const State& s) const {
   const double u = d[kPush] >= 0 ? (sigma - 0.5) / 0.5 : sigma / 0.5;
   const double push = u > 0 && u < 1 ? d[kPush] * std::sin(M_PI * u) : 0.0;
   const Vec3 feed_forward = rig_.body_weight_n * Vec3(g.ap_bw + push, g.vertical_bw, 0);
-  // A spring on the hip's height alone: its rest length is the leg that would
-  // put the hip at the path's height over the terrain under it, at the body's
-  // actual distance from the foot.
+  // A spring on the hip's height alone, toward the path's height over the terrain
+  // under the hip (its excursion at the person's clock: lowest in its double
+  // supports); vertical, or along the leg (PersonParams::sound_lift).
   const Vec3 p = body_.getBodyOriginLocation(s), v = body_.getBodyOriginVelocity(s);
-  // The height's excursion at the person's clock: lowest in its double supports.
   const PathPoint nom = path_.over(p[0], v[0], tau(s));
   const Vec3 r(p[0] - d[kFootX], p[1] - d[kFootY], 0);
-  const double dy0 = nom.y - d[kFootY], l0 = std::sqrt(r[0] * r[0] + dy0 * dy0);
-  const double l0_d = (r[0] * v[0] + dy0 * nom.y_d) / l0, l = r.norm(), l_d = dot(r, v) / l;
-  const double radial =
-      rig_.p.sound_leg_stiffness_n_per_m * (l0 - l) - rig_.p.sound_leg_damping_ns_per_m * (l_d - l0_d);
-  return pushOnly(fade * (feed_forward + radial * r / l), r / l, d[kSlope], friction_);
+  const double l = r.norm();
+  const double k = rig_.p.sound_leg_stiffness_n_per_m, c = rig_.p.sound_leg_damping_ns_per_m;
+  Vec3 lift(0);
+  if (lift_vertical_) {
+    lift[1] = k * (nom.y - p[1]) - c * (v[1] - nom.y_d);
+  } else {
+    // The rest length is the leg that would put the hip at the path's height, at
+    // the body's actual distance from the foot.
+    const double dy0 = nom.y - d[kFootY], l0 = std::sqrt(r[0] * r[0] + dy0 * dy0);
+    const double l0_d = (r[0] * v[0] + dy0 * nom.y_d) / l0, l_d = dot(r, v) / l;
+    lift = (k * (l0 - l) - c * (l_d - l0_d)) * r / l;
+  }
+  return pushOnly(fade * (feed_forward + lift), r / l, d[kSlope], friction_);
 }
 
 double PersonElement::soundPower(const State& s) const { return dot(soundForce(s), body_.getBodyOriginVelocity(s)); }

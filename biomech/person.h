@@ -83,6 +83,7 @@ class PersonElement : public SimTK::Force::Custom::Implementation {
   PersonParams p_;
   double psi_contra_ref_, psi_hs_ref_, psi_to_ref_;  // the reference leg line at 50 %, 0 % and toe-off
   double catch_knee_rad_;                            // the catch waits for the knee below this
+  bool lift_vertical_;                               // PersonParams::sound_lift
   mutable SimTK::DiscreteVariableIndex dv_;
   mutable SimTK::ZIndex z_;
 };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 
 namespace mrknee::biomech {
 
@@ -49,6 +50,15 @@ struct PersonParams {
   // 1: the body fought the push; 0.1 to 0.3: the foot lost its clearance at 1.8 m/s
   // and bounced (10 trips); 0.5 and 0.7 walked 0.8 to 1.8 m/s without a trip.
   double stance_hip_gain = 0.5;
+  // How the sound leg restores the hip's height (walk.state.sound_lift): a
+  // vertical spring on the height error ("vertical"), or a spring along the leg
+  // whose rest length puts the hip at its height ("along-leg", the earlier model).
+  // A leg ahead of the body that lifts it along the leg also brakes it: uphill,
+  // where the straight prosthetic stance leaves the hip 60 mm low a step at +5 deg,
+  // that braking stalled the body on its next prosthetic stance (trips and falls
+  // at +7.5 and +10 deg, docs/GAIT_RIG.md). A person lifts with the knee and hip
+  // extensors, whose reaction need not pass through the hip.
+  std::string sound_lift = "vertical";
 };
 
 }  // namespace mrknee::biomech

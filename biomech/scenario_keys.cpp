@@ -284,6 +284,10 @@ std::vector<KeyDef> makeKeys() {
   person("push_ki_bw_per_mps", "state person: speed regulator's integral gain, per stride (body weights per m/s)", 0, 10,
          &PersonParams::push_ki_bw_per_mps);
   person("push_max_bw", "state person: largest push of the speed regulator (body weights)", 0, 2, &PersonParams::push_max_bw);
+  person("stance_extension_nm_per_kg", "state person: the stance hip's early extension feed-forward, peak (N m per kg of body mass)", 0, 5,
+         &PersonParams::stance_extension_nm_per_kg);
+  k.push_back(text("walk.state.sound_lift", "state person: how the sound leg restores the hip's height: vertical | along-leg",
+                   {"vertical", "along-leg"}, [](Scenario& s) -> std::string& { return s.rig.person.sound_lift; }));
   person("stance_hip_gain", "state person: hip drive's gain in stance, as a fraction of its swing gain", 0, 1,
          &PersonParams::stance_hip_gain);
   k.push_back(real("walk.regulator_time_s", "time constant of the regulator toward the nominal hip path (s)", 0.05, 1e3, 1,

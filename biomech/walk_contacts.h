@@ -50,14 +50,24 @@ void forEachTrip(const std::vector<Interval>& contacts, const std::vector<Sample
   }
 }
 
-// Buckling onsets of rows [i0, i1): the loaded knee flexing past the threshold.
+// How far past the walking pattern's own knee a loaded knee must flex, besides
+// walk.buckling_flexion_deg, to count as buckling. Uphill the healthy stance is
+// flexed: Embry et al. 2018's model lands at 24 deg at +5 deg and 44 deg at
+// +10 deg and extends from there (docs/GAIT_RIG.md), so a knee that carries the
+// body along that pattern is not collapsing. On level ground the library's
+// stance peaks at 21.9 deg (1.1 m/s), so the 25 deg threshold rules there.
+constexpr double kBucklingPastPatternDeg = 5.0;
+
+// Buckling onsets of rows [i0, i1): the loaded knee flexing past the threshold
+// and past its pattern's knee by kBucklingPastPatternDeg.
 template <class F>
 void forEachBuckling(const Scenario& sc, const std::vector<SampleRow>& rows, const std::vector<WalkRow>& w, size_t i0,
                      size_t i1, double body_weight_n, F&& f) {
   bool buckled = false;
   for (size_t i = i0; i < i1; ++i) {
     const bool b = w[i].pylon_load_n > sc.walk.buckling_load_bw * body_weight_n &&
-                   rows[i].knee_deg > sc.walk.buckling_flexion_rad * kDegPerRad;
+                   rows[i].knee_deg > sc.walk.buckling_flexion_rad * kDegPerRad &&
+                   rows[i].knee_deg > rows[i].knee_ref_deg + kBucklingPastPatternDeg;
     if (b && !buckled) f(i);
     buckled = b;
   }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "biomech/hip_path.h"
 #include "biomech/knee_model.h"
@@ -205,4 +206,32 @@ TEST(RigGate, UphillTheStatePersonsCatchWaitsForThePatternsOwnLanding) {
     EXPECT_NE(f.kind, biomech::FailureKind::Trip) << "at " << f.time_s << " s";
     EXPECT_NE(f.kind, biomech::FailureKind::Buckling) << "at " << f.time_s << " s";
   }
+}
+
+// Uphill the straight prosthetic stance leaves the hip low (about 60 mm a step
+// at +5 deg), and the sound leg lifts it back in its own stance. Lifting along
+// the leg from a foot ahead of the body also brakes it: the body then stalled
+// on its next prosthetic stance, and the swing foot caught the slope
+// (walk.state.sound_lift: along-leg, the earlier model: 2 trips here, trips at
+// +7.5 and +10 deg over the whole gate, falls at +10 deg up to 1.0 m/s). Lifted
+// vertically, as knee and hip extensors can, the same walk has no trip or fall
+// (docs/GAIT_RIG.md, "The sound leg lifts vertically").
+TEST(RigGate, UphillTheSoundLegLiftsTheBodyWithoutBrakingIt) {
+  auto uphill = [](const std::string& lift) {
+    biomech::Scenario s = idealKneeWalk(1.2);
+    s.walk.person = "state";
+    s.rig.person.sound_lift = lift;
+    s.terrain.type = "ramp";
+    s.terrain.incline_rad = 7.5 * M_PI / 180;
+    return biomech::run(s);
+  };
+  const biomech::RunResult vertical = uphill("vertical");
+  ASSERT_TRUE(vertical.complete) << vertical.failure;
+  ASSERT_TRUE(vertical.gait);
+  EXPECT_EQ(vertical.gait->falls, 0);
+  EXPECT_EQ(vertical.gait->mean.trips, 0);
+  // The control: the same walk lifted along the leg trips or falls.
+  const biomech::RunResult along = uphill("along-leg");
+  ASSERT_TRUE(along.gait);
+  EXPECT_GT(along.gait->mean.trips + along.gait->falls, 0);
 }

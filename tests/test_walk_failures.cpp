@@ -14,6 +14,7 @@
 #include "biomech/knee_model.h"
 #include "biomech/run.h"
 #include "biomech/stance_grf.h"
+#include "biomech/walk_contacts.h"
 #include "io/outputs.h"
 #include "program_run.h"
 #include "sweeps/engine.h"
@@ -99,6 +100,10 @@ struct Rows {
   }
   void knee(double a, double b, double deg) {
     for (size_t i = at(a); i < at(b); ++i) rows[i].knee_deg = deg;
+  }
+  // The walking pattern's knee over [a, b): linear from deg0 to deg1.
+  void kneeRef(double a, double b, double deg0, double deg1) {
+    for (size_t i = at(a); i < at(b); ++i) rows[i].knee_ref_deg = deg0 + (deg1 - deg0) * (i - at(a)) / double(at(b) - at(a));
   }
 };
 
@@ -271,4 +276,39 @@ TEST(WalkFailures, AFallKeepsItsStridesTimeAndKneeCauseInMetricsJsonAndTheSweepR
   EXPECT_EQ(cell(2, "strides_completed"), "3");
   EXPECT_EQ(cell(2, "fall_time_s"), "");
   fs::remove_all(dir);
+}
+
+// Uphill the pattern itself carries the body on a flexed knee (Embry 2018's
+// model lands at 44 deg at +10 deg and extends): a loaded knee along it is not
+// buckling; one that stays flexed while the pattern extends is, from where it is
+// 5 deg past the pattern (biomech/walk_contacts.h, kBucklingPastPatternDeg).
+TEST(WalkFailures, ALoadedKneeOnItsFlexedUphillPatternIsNotBuckling) {
+  Rows r(0.3, 1.9);
+  const double bw = r.bw;
+  r.contact(0.3, 0.6, 700, 700);
+  r.contact(1.0, 1.6, 700, 0.8 * bw);  // stride 1: lands at 40 deg on a pattern landing at 44
+  r.kneeRef(1.0, 1.4, 44, 12);         // the pattern extends to 12 deg by 1.4 s
+  r.kneeRef(1.4, 1.6, 12, 12);
+  r.knee(1.0, 1.4, 40);                // the knee stays at 40 deg
+  std::vector<double> onsets;
+  auto count = [&]() {
+    onsets.clear();
+    biomech::contacts::forEachBuckling(r.sc, r.rows, r.w, 0, r.rows.size(), bw,
+                                       [&](size_t i) { onsets.push_back(r.rows[i].time_s); });
+  };
+  count();
+  ASSERT_EQ(onsets.size(), 1u);
+  // The pattern reaches 35 deg at 1.0 + 0.4 * (44 - 35) / (44 - 12) s; the knee at 40 is 5 past it just after.
+  EXPECT_NEAR(onsets[0], 1.0 + 0.4 * 9.0 / 32.0, 2e-3);
+  // Following the pattern down (4 deg under it): no buckling at all.
+  for (size_t i = r.at(1.0); i < r.at(1.6); ++i) r.rows[i].knee_deg = r.rows[i].knee_ref_deg - 4;
+  count();
+  EXPECT_TRUE(onsets.empty());
+  // On level ground (pattern under 20 deg) the 25 deg threshold rules: 26 deg buckles.
+  r.kneeRef(1.0, 1.6, 15, 15);
+  r.knee(1.0, 1.6, 10);
+  r.knee(1.2, 1.3, 26);
+  count();
+  ASSERT_EQ(onsets.size(), 1u);
+  EXPECT_NEAR(onsets[0], 1.2, 1e-9);
 }
