@@ -44,14 +44,26 @@ double rms(const FourierSeries& s, const std::vector<double>& p, const std::vect
     return std::sqrt(e / static_cast<double>(p.size()));
 }
 
-// How many strides a time-based recording holds: the smallest k in 2..10 for which
-// the knee repeats after 1/k of the span (RMS difference under 10 % of its range),
-// else 1. A simulate run's motion.mot holds sim.cycles strides (issue 13).
-int stridesIn(const std::vector<double>& time, const std::vector<double>& knee) {
-    const int n = 1000;
+// The stride of a time-based recording that holds several: the shortest lag at
+// which the knee repeats itself. On a uniform grid (linear between samples), the
+// RMS difference d(L) of the knee and the knee L later is small for small L, grows
+// as the curve decorrelates and falls back near 0 at each multiple of the stride:
+// the first local minimum of d under 10 % of the knee's range, after d has been
+// above 30 % of it, is the stride (refined between grid points by a parabola
+// through d^2). Lags up to 0.6 of the span: two strides recorded up to just before
+// the third heel strike (as simulate's motion.mot ends) span a little under two.
+// A simulate run's motion.mot holds sim.cycles strides (issues 13 and 25).
+struct Repeat {
+    double stride_s = 0;  // 0: the knee does not repeat (one stride)
+    int strides = 1;
+};
+Repeat repeatOf(const std::vector<double>& time, const std::vector<double>& knee) {
+    // Eight grid points a sample, 200 to 4000: a stride of a 100 Hz file is resolved
+    // to a few ms before the refinement, and a small file costs little.
+    const int n = static_cast<int>(std::clamp<std::size_t>(8 * time.size(), 200, 4000));
     const double t0 = time.front(), span = time.back() - t0;
     std::vector<double> u(n + 1);
-    for (int i = 0, j = 0; i <= n; ++i) {  // the knee on a uniform grid, linear between samples
+    for (int i = 0, j = 0; i <= n; ++i) {
         const double t = t0 + span * i / n;
         while (j + 2 < static_cast<int>(time.size()) && time[j + 1] < t) ++j;
         const double w = std::clamp((t - time[j]) / (time[j + 1] - time[j]), 0.0, 1.0);
@@ -59,14 +71,26 @@ int stridesIn(const std::vector<double>& time, const std::vector<double>& knee) 
     }
     const auto [lo, hi] = std::minmax_element(u.begin(), u.end());
     const double range = *hi - *lo;
-    if (!(range > 0)) return 1;
-    for (int k = 2; k <= 10; ++k) {
-        const int shift = n / k;
+    if (!(range > 0)) return {};
+    const int max_lag = 3 * n / 5;
+    std::vector<double> d(max_lag + 2, 0.0);
+    for (int lag = 1; lag <= max_lag + 1; ++lag) {
         double e = 0;
-        for (int i = 0; i + shift <= n; ++i) e += std::pow(u[i + shift] - u[i], 2);
-        if (std::sqrt(e / (n + 1 - shift)) < 0.1 * range) return k;
+        for (int i = 0; i + lag <= n; ++i) e += (u[i + lag] - u[i]) * (u[i + lag] - u[i]);
+        d[lag] = std::sqrt(e / (n + 1 - lag));
     }
-    return 1;
+    bool apart = false;
+    for (int lag = 1; lag <= max_lag; ++lag) {
+        if (d[lag] > 0.3 * range) apart = true;
+        if (!apart || d[lag] >= 0.1 * range || d[lag] > d[lag - 1] || d[lag] > d[lag + 1]) continue;
+        const double a = d[lag - 1] * d[lag - 1], b = d[lag] * d[lag], c = d[lag + 1] * d[lag + 1];
+        const double offset = a - 2 * b + c > 0 ? std::clamp(0.5 * (a - c) / (a - 2 * b + c), -0.5, 0.5) : 0.0;
+        Repeat r;
+        r.stride_s = (lag + offset) * span / n;
+        r.strides = std::max(2, static_cast<int>(std::lround(span / r.stride_s)));
+        return r;
+    }
+    return {};
 }
 
 }  // namespace
@@ -135,12 +159,13 @@ GaitCurves loadGaitFile(const std::string& path, const GaitFileMapping& m) {
     } else {
         // One cycle: the first and last samples are consecutive heel strikes.
         const double t0 = phase.front(), span = phase.back() - phase.front();
-        if (const int k = stridesIn(phase, knee); k > 1)
+        if (const Repeat r = repeatOf(phase, knee); r.strides > 1)
             throw GaitFileError(path, t.header_line, phaseCol,
-                                "the knee repeats every " + fmt("%.3g", span / k) + " s: the file holds about " +
-                                    std::to_string(k) + " strides, and a gait file is one stride. Keep the rows of one "
-                                    "stride (heel strike to the next heel strike, e.g. time " + fmt("%.3g", t0 + span * (k - 1) / k) +
-                                    " to " + fmt("%.3g", phase.back()) + " s) in a file of its own");
+                                "the knee repeats every " + fmt("%.4g", r.stride_s) + " s: the file holds about " +
+                                    std::to_string(r.strides) + " strides of " + fmt("%.4g", r.stride_s) +
+                                    " s, and a gait file is one stride. Keep the rows of one stride (heel strike to "
+                                    "the next heel strike, e.g. time " + fmt("%.4g", t0) + " to " +
+                                    fmt("%.4g", t0 + r.stride_s) + " s) in a file of its own");
         for (double& p : phase) p = (p - t0) / span;
         g.stride_time_s = span;
     }
