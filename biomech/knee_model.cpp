@@ -287,6 +287,12 @@ Vec3 KneeModel::soundLegForce(const State& s) const {
   return sound_leg_ ? sound_leg_->force(s) : Vec3(0);
 }
 
+KneeModel::SoundFoot KneeModel::soundFoot(const State& s) const {
+  if (person_) return {person_->soundFoot(s), person_->soundInStance(s)};
+  if (sound_leg_) return {sound_leg_->footAnchor(s), sound_leg_->inStance(s)};
+  return {Vec2(NAN, NAN), false};
+}
+
 controllers::ReferenceClock KneeModel::referenceClock(const State& s) const {
   if (person_) return {person_->tau(s), person_->tauRate(s)};
   return {s.getTime(), 1.0};

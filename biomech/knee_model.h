@@ -62,6 +62,13 @@ class KneeModel {
   const SimTK::ScheduledEventHandler* rigEvents() const;
   // The sound leg's force on the body, whichever person walks.
   SimTK::Vec3 soundLegForce(const SimTK::State& s) const;
+  // Its foot (the centre of pressure placed at its last heel strike) and whether
+  // it is in stance, whichever person walks; NaN and false without a sound leg.
+  struct SoundFoot {
+    SimTK::Vec2 at;
+    bool stance;
+  };
+  SoundFoot soundFoot(const SimTK::State& s) const;
   // The gait clock the reference is read at: the person's, or (t, 1).
   controllers::ReferenceClock referenceClock(const SimTK::State& s) const;
   const SimTK::MobilizedBody& body() const { return body_; }

@@ -82,6 +82,7 @@ class Recorder : public controllers::SampleObserver {
     w.grf_x_n = g.force[0];
     w.grf_y_n = g.force[1];
     w.cop_x_m = g.cop[0];
+    w.cop_y_m = g.cop[1];
     w.pylon_load_n = load.axial_n;
     w.pylon_moment_nm = load.moment_nm;
     w.gait_event = m.gait_event;
@@ -93,6 +94,10 @@ class Recorder : public controllers::SampleObserver {
     w.toe_slip_rate_m_s = slip_rate(toe);
     w.knee_rate_rad_s = k.kneeFlexionRate(s);
     w.sound_leg_fy_n = k.soundLegForce(s)[1];
+    const KneeModel::SoundFoot sound = k.soundFoot(s);
+    w.sound_foot_x_m = sound.at[0];
+    w.sound_foot_y_m = sound.at[1];
+    w.sound_stance = sound.stance;
     for (int c = 0; c < static_cast<int>(WorkChannel::Count); ++c)
       w.work_j[c] = k.ledger()->work(s, static_cast<WorkChannel>(c));
     w.mechanical_energy_j = k.matter().calcKineticEnergy(s) + k.gravity().calcPotentialEnergyContribution(s);

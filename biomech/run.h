@@ -67,13 +67,18 @@ struct WalkMetrics {
 // Whole-cycle walking: what the rig does at each controller sample, beside SampleRow.
 struct WalkRow {
   double hip_x_m, hip_y_m, hip_nominal_y_m;
-  double grf_x_n, grf_y_n, cop_x_m;
+  double grf_x_n, grf_y_n, cop_x_m, cop_y_m;  // the centre of pressure: where the reaction acts on the ground
   double pylon_load_n, pylon_moment_nm;  // the true load (the sensor's reading is the controller's)
   int gait_event;                        // what the load sensor detected at this sample (controllers::GaitEvent)
   double heel_gap_m, toe_gap_m, heel_force_n, toe_force_n;
   double heel_slip_rate_m_s, toe_slip_rate_m_s;  // tangential velocity of each contact point (0 off the ground)
   double knee_rate_rad_s;
   double sound_leg_fy_n;
+  // The sound leg's foot (its centre of pressure, placed at each of its heel
+  // strikes and held through its swing) and whether it is in stance: the
+  // pictures draw the sound leg from it (render/scene.cpp).
+  double sound_foot_x_m, sound_foot_y_m;
+  bool sound_stance;
   // Work done on the multibody system since the start, per source (WorkChannel order), J.
   std::array<double, kWorkChannels> work_j;
   double mechanical_energy_j;  // kinetic + gravitational

@@ -42,6 +42,10 @@ void validateWalk(const Scenario& s) {
 Scenario withModeDefaults(const Scenario& in) {
   Scenario s = in;
   const bool walk = s.mode == Mode::Walk;
+  // The default name is the bench's (the seed's test); a walk or a swing replay left
+  // with it is named after its mode, in its summary, plots and runs/<name> (issue 25).
+  static const std::string kBenchName = Scenario{}.name;
+  if (s.mode != Mode::Bench && s.name == kBenchName) s.name = modeName(s.mode);
   if (s.sim.cycles == 0) s.sim.cycles = walk ? 12 : 3;
   if (s.sim.eval_cycles == 0) s.sim.eval_cycles = std::min(s.sim.cycles, walk ? 10 : 1);
   if (s.knee_stops.stiffness_nm_per_rad == 0) s.knee_stops.stiffness_nm_per_rad = walk ? 5000.0 : 500.0;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string_view>
 #include <iostream>
 
 #include "api/mrknee.h"
@@ -25,23 +26,95 @@ const char* const kColumns[] = {"max_pos_error_deg", "max_neg_error_deg", "rms_e
                                 "error_at_62pct_deg", "error_at_77pct_deg", "saturated_fraction",
                                 "electrical_energy_per_cycle_J", "current_cmd_tv_per_cycle_A",
                                 "desired_torque_tv_per_cycle_Nm"};
+// Whole-cycle walking adds its headline figures, by their names in metrics.json
+// (io::walkFigure): falls, trips and buckling, the ground reaction's peaks, the
+// stance flexion, the toe clearance, the slip and how much the strides vary.
+const char* const kWalkColumns[] = {"falls",
+                                    "trips",
+                                    "buckling_events",
+                                    "strides_completed",
+                                    "grf_vertical_peak_bw",
+                                    "grf_vertical_peak_pct",
+                                    "grf_vertical_max_bw",
+                                    "heel_strike_impact_bw",
+                                    "stance_peak_flexion_deg",
+                                    "stance_pct",
+                                    "min_toe_clearance_mm",
+                                    "foot_slip_mm",
+                                    "speed_mps",
+                                    "stride_time_sd_pct",
+                                    "stride_swing_rms_error_sd_deg"};
+
+bool walking(const std::vector<CompareRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(), [](const CompareRow& r) { return r.result.gait.has_value(); });
+}
+
+// A law that asks for no torque (fsm, constant; the bound's current schedule)
+// records no desired torque (NaN, empty in timeseries.csv): its torque TV is
+// not 0 but absent ("-" in the table and the README, empty in compare.csv).
+bool wantsTorque(const biomech::RunResult& r) {
+  return std::any_of(r.rows.begin(), r.rows.end(), [](const biomech::SampleRow& x) { return !std::isnan(x.desired_torque_nm); });
+}
+
+std::string walkTable(const std::vector<CompareRow>& rows) {
+  std::string s = fmt::format("{:<9} {:>15} | {:>5} {:>5} {:>6} | {:>6} | {:>6} {:>6} | {:>6} | {}\n", "",
+                              "swing RMS", "1st", "max", "impact", "stance", "toe", "slip", "stride",
+                              "trips / buckling / falls");
+  s += fmt::format("{:<9} {:>15} | {:>18} | {:>6} | {:>6} {:>6} | {:>6} |\n", "", "deg, +/- SD", "vertical GRF (BW)",
+                   "flex.", "clear.", "mm", "SD %");
+  for (const auto& r : rows) {
+    if (!r.result.complete || !r.result.gait || r.result.gait->strides.empty()) {
+      s += fmt::format("{:<9} failed: {}\n", r.controller, r.result.failure);
+      continue;
+    }
+    const biomech::WalkSummary& g = *r.result.gait;
+    auto f = [&g](const char* name) { return walkFigure(g, name); };
+    s += fmt::format("{:<9} {:>6.2f} +/- {:<4.2f} | {:>5.2f} {:>5.2f} {:>6.2f} | {:>6.1f} | {:>6.1f} {:>6.2f} | {:>6.2f} | "
+                     "{} / {} / {}\n",
+                     r.controller, g.mean.swing_rms_error_deg, g.sd.swing_rms_error_deg, f("grf_vertical_peak_bw"),
+                     f("grf_vertical_max_bw"), f("heel_strike_impact_bw"), f("stance_peak_flexion_deg"),
+                     f("min_toe_clearance_mm"), f("foot_slip_mm"), f("stride_time_sd_pct"), f("trips"),
+                     f("buckling_events"), f("falls"));
+  }
+  // The healthy references of the summary (cli/summary.cpp): Camargo 2021's normal walk, Winter 1992.
+  s += fmt::format("{:<9} first GRF peak 1.04 BW at 11 %, stance 59 %, stance flexion 15-20 deg (Camargo normal); "
+                   "toe clearance 12.9 +/- 4.5 mm (Winter 1992)\n",
+                   "healthy");
+  return s;
+}
 }  // namespace
 
+std::string compareTitle(const biomech::Scenario& s) {
+  const std::string what = s.mode == biomech::Mode::Walk ? "strides" : "cycles";
+  return fmt::format("{} ({} mode): the last {} of {} {} evaluated, {}\n", s.name, biomech::modeName(s.mode),
+                     s.sim.eval_cycles, s.sim.cycles, what,
+                     s.mode == biomech::Mode::Walk ? "mean over the strides (+/- SD)" : "errors in deg");
+}
+
 std::string compareCsv(const std::vector<CompareRow>& rows) {
-  std::string s = "controller,status";
+  const bool walk = walking(rows);
+  std::string s = "controller,status,mode";
   for (const char* c : kColumns) s += std::string(",") + c;
+  if (walk)
+    for (const char* c : kWalkColumns) s += std::string(",") + c;
   s += ",bound_cost_deg2_s,efficiency\n";
   auto number = [](double v) { return std::isfinite(v) ? fmt::format(",{:.6g}", v) : std::string(","); };
   for (const auto& r : rows) {
-    s += r.controller + (r.result.complete ? ",ok" : ",failed");
-    for (const char* c : kColumns)
-      s += r.result.complete ? fmt::format(",{:.6g}", r.result.metrics.*metricField(c).member) : ",";
+    s += r.controller + (r.result.complete ? ",ok," : ",failed,") + (walk ? "walk" : r.result.walk ? "swing" : "bench");
+    for (const char* c : kColumns) {
+      const bool absent = std::string_view(c) == "desired_torque_tv_per_cycle_Nm" && !wantsTorque(r.result);
+      s += r.result.complete && !absent ? fmt::format(",{:.6g}", r.result.metrics.*metricField(c).member) : ",";
+    }
+    // A walk that fell has the figures of the strides it completed (metrics.json alike).
+    if (walk)
+      for (const char* c : kWalkColumns) s += r.result.gait ? number(walkFigure(*r.result.gait, c)) : ",";
     s += number(r.cost_deg2_s) + number(r.efficiency) + "\n";
   }
   return s;
 }
 
 std::string compareTable(const std::vector<CompareRow>& rows) {
+  if (walking(rows)) return walkTable(rows);
   std::string s = fmt::format("{:<9} {:>7} {:>7} {:>6} | {:>7} {:>7} {:>6} | {:>6} {:>6} {:>6} | {:>5} {:>6} {:>7} {:>7}\n",
                               "", "max+", "max-", "rms", "sw.max+", "sw.max-", "sw.rms", "@14%", "@62%", "@77%", "sat",
                               "E/cyc", "TV(I)", "TV(tau)");
@@ -56,12 +129,14 @@ std::string compareTable(const std::vector<CompareRow>& rows) {
       continue;
     }
     const auto& m = r.result.metrics;
+    const std::string tv_torque =
+        wantsTorque(r.result) ? fmt::format("{:.1f}", m.desired_torque_tv_per_cycle_nm) : std::string("-");
     s += fmt::format("{:<9} {:>+7.2f} {:>+7.2f} {:>6.2f} | {:>+7.2f} {:>+7.2f} {:>6.2f} | {:>+6.2f} {:>+6.2f} {:>+6.2f} | "
-                     "{:>5.2f} {:>6.2f} {:>7.1f} {:>7.1f}\n",
+                     "{:>5.2f} {:>6.2f} {:>7.1f} {:>7}\n",
                      r.controller, m.max_pos_error_deg, m.max_neg_error_deg, m.rms_error_deg, m.swing_max_pos_error_deg,
                      m.swing_max_neg_error_deg, m.swing_rms_error_deg, m.error_at_14pct_deg, m.error_at_62pct_deg,
                      m.error_at_77pct_deg, m.saturated_fraction, m.electrical_energy_per_cycle_j,
-                     m.current_cmd_tv_per_cycle_a, m.desired_torque_tv_per_cycle_nm);
+                     m.current_cmd_tv_per_cycle_a, tv_torque);
     if (bound) s.insert(s.size() - 1, fmt::format(" | {:>8.3f} {:>5.3f}", r.cost_deg2_s, r.efficiency));
   }
   if (bound)
@@ -79,9 +154,8 @@ int compareCommand(const CompareOptions& o) {
   try {
     biomech::Scenario base = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
     for (const auto& set : o.sets) applySet(base, set);
-    dir = o.out_dir.empty() ? freshRunDirectory("runs/compare-" + base.name) : o.out_dir;
-    if (!o.out_dir.empty() && !o.force && std::filesystem::exists(dir))
-      throw InputError("--out " + dir + ": exists; nothing was overwritten (use --force to replace it)");
+    if (!o.out_dir.empty() && !o.force && std::filesystem::exists(o.out_dir))
+      throw InputError("--out " + o.out_dir + ": exists; nothing was overwritten (use --force to replace it)");
     std::vector<std::string> warned;
     for (const auto& c : o.controllers) {
       biomech::Scenario s = base;
@@ -94,6 +168,9 @@ int compareCommand(const CompareOptions& o) {
       scenarios.push_back(p.scenario);
     }
     for (const auto& w : warned) std::cerr << "mrknee: warning: " << w << "\n";
+    // Named as the resolved scenario is (a walk after its mode, biomech/scenario.cpp).
+    const std::string name = prepared.empty() ? base.name : prepared.front().scenario.name;
+    dir = o.out_dir.empty() ? freshRunDirectory("runs/compare-" + name) : o.out_dir;
   } catch (const InputError& e) {
     std::cerr << "mrknee: " << locateKeyError(o.scenario_file, e.what()) << "\n";
     return 2;
@@ -145,7 +222,8 @@ int compareCommand(const CompareOptions& o) {
         !w.empty())
       std::cerr << "mrknee: warning: " << dir << "/plots: " << w << "\n";
   }
-  if (!o.quiet) std::cout << compareTable(rows) << "  files in " << dir << "\n";
+  if (!o.quiet) std::cout << compareTitle(scenarios.empty() ? biomech::Scenario{} : scenarios.back()) << compareTable(rows)
+                          << "  files in " << dir << "\n";
   for (const auto& r : rows)
     if (!r.result.complete) return 3;
   return 0;

@@ -30,6 +30,9 @@ struct CompareRow {
   double cost_deg2_s = NAN, efficiency = NAN;
 };
 
+// The first line: the scenario's name, its mode and the evaluated cycles or strides.
+std::string compareTitle(const biomech::Scenario& s);
+// Whole-cycle walking (rows with stride figures): the walking columns instead of the bench's.
 std::string compareCsv(const std::vector<CompareRow>& rows);
 std::string compareTable(const std::vector<CompareRow>& rows);
 int compareCommand(const CompareOptions& o);

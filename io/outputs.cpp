@@ -152,6 +152,17 @@ void walkJson(nlohmann::ordered_json& j, const biomech::WalkSummary& g) {
   j["stride_sd"] = any ? strideJson(g.sd, false) : nlohmann::ordered_json();
 }
 
+}  // namespace
+
+double walkFigure(const biomech::WalkSummary& g, const std::string& name) {
+  nlohmann::ordered_json j;
+  walkJson(j, g);
+  const auto it = j.find(name);
+  if (it == j.end()) throw std::logic_error("walkFigure: metrics.json has no walking figure " + name);
+  return it->is_number() ? it->get<double>() : NAN;
+}
+
+namespace {
 // Each evaluated cycle's errors: the aggregate's own computation over a window of
 // one cycle (a scenario that ends with cycle k and evaluates 1), so that with one
 // evaluated cycle the entry equals the top-level figures.
@@ -202,16 +213,36 @@ std::string motionMot(const biomech::RunResult& r) {
 
 std::string loadsSto(const biomech::RunResult& r) {
   // OpenSim storage (.sto), the loads beside motion.mot: the knee torque, the
-  // damper's force and the ground reaction on the prosthetic foot.
-  std::string s = fmt::format("mrknee loads {}\nversion=1\nnRows={}\nnColumns=6\ninDegrees=yes\nendheader\n", kVersion,
-                              r.rows.size());
-  s += "time\tknee_torque_Nm\tdamper_force_N\tground_force_vx\tground_force_vy\tpylon_load_N\n";
+  // damper's force, the pylon's load, and the ground reaction on the prosthetic
+  // foot as one OpenSim ExternalForce. Its columns are named as OpenSim's own
+  // ground reaction files (the gait examples' subject01_walk1_grf.mot:
+  // ground_force_vx/vy/vz, ground_force_px/py/pz, ground_torque_x/y/z) with the
+  // identifier prefix "prosthesis_": an ExternalForce finds each triple by
+  // prefix (Storage::getColumnIndicesForIdentifier), e.g. force_identifier
+  // prosthesis_ground_force_v. examples/opensim/external_loads.xml applies it.
+  // Ground frame, N and m; the model is planar (z = 0, the leg's plane). The
+  // point is the centre of pressure; about it the planar reaction has no moment
+  // (its contact points are on the ground), so the torque is 0. Off the ground
+  // the point holds where the foot last bore load (the first contact's before
+  // that), so that OpenSim's spline of the point does not swing to the origin.
+  const size_t n = std::min(r.rows.size(), r.walk_rows.size());
+  size_t first_contact = n;
+  for (size_t i = 0; i < n && first_contact == n; ++i)
+    if (r.walk_rows[i].grf_y_n > 0) first_contact = i;
+  std::string s = fmt::format("mrknee loads {}\nversion=1\nnRows={}\nnColumns=13\ninDegrees=yes\nendheader\n", kVersion, n);
+  s += "time\tknee_torque_Nm\tdamper_force_N\tpylon_load_N";
+  for (const char* c : {"vx", "vy", "vz", "px", "py", "pz"}) s += std::string("\tprosthesis_ground_force_") + c;
+  for (const char* c : {"x", "y", "z"}) s += std::string("\tprosthesis_ground_torque_") + c;
+  s += "\n";
+  double cop_x = first_contact < n ? r.walk_rows[first_contact].cop_x_m : 0.0;
+  double cop_y = first_contact < n ? r.walk_rows[first_contact].cop_y_m : 0.0;
   auto back = std::back_inserter(s);
-  for (size_t i = 0; i < r.rows.size() && i < r.walk_rows.size(); ++i) {
+  for (size_t i = 0; i < n; ++i) {
     const auto &x = r.rows[i];
     const auto &w = r.walk_rows[i];
-    fmt::format_to(back, "{:.6f}\t{:.6f}\t{:.6f}\t{:.3f}\t{:.3f}\t{:.3f}\n", x.time_s, x.knee_torque_nm, x.damper_force_n,
-                   w.grf_x_n, w.grf_y_n, w.pylon_load_n);
+    if (w.grf_y_n > 0) cop_x = w.cop_x_m, cop_y = w.cop_y_m;
+    fmt::format_to(back, "{:.6f}\t{:.6f}\t{:.6f}\t{:.3f}\t{:.3f}\t{:.3f}\t0\t{:.6f}\t{:.6f}\t0\t0\t0\t0\n", x.time_s,
+                   x.knee_torque_nm, x.damper_force_n, w.pylon_load_n, w.grf_x_n, w.grf_y_n, cop_x, cop_y);
   }
   return s;
 }

@@ -22,6 +22,7 @@ constexpr double kSeedPct[] = {14, 62, 77}, kSeedErr[] = {-4.7, 9.4, -3.8};  // 
 
 struct CyclePoint {
   double pct, knee, ref, err;  // pct NaN: a gap (no samples there)
+  double grf_bw = 0;           // walking: the vertical ground reaction, body weights (0 elsewhere)
 };
 using Cycle = std::vector<CyclePoint>;
 
@@ -38,6 +39,7 @@ double gapSeconds(const biomech::Scenario& s) { return 2.5 / s.controller.rate_h
 std::vector<Cycle> evaluatedCycles(const biomech::Scenario& s, const biomech::RunResult& r) {
   const double T = cycleSeconds(s), gap = gapSeconds(s), eps = 1e-9;
   const bool own_clock = r.walk_rows.size() == r.rows.size() && !r.walk_rows.empty() && !std::isnan(r.walk_rows[0].tau_s);
+  const double bw = r.gait && r.gait->body_weight_n > 0 ? r.gait->body_weight_n : 1.0;
   std::vector<Cycle> out;
   for (int k = s.sim.cycles - s.sim.eval_cycles; k < s.sim.cycles; ++k) {
     Cycle c;
@@ -47,7 +49,8 @@ std::vector<Cycle> evaluatedCycles(const biomech::Scenario& s, const biomech::Ru
       const double clock = own_clock ? r.walk_rows[i].tau_s : x.time_s;
       if (clock < k * T - eps || clock > (k + 1) * T + eps) continue;
       if (!std::isnan(last) && x.time_s - last > gap) c.push_back({NAN, 0, 0, 0});
-      c.push_back({(clock - k * T) / T * 100.0, x.knee_deg, x.knee_ref_deg, x.error_deg});
+      const double grf = i < r.walk_rows.size() ? r.walk_rows[i].grf_y_n / bw : 0.0;
+      c.push_back({(clock - k * T) / T * 100.0, x.knee_deg, x.knee_ref_deg, x.error_deg, grf});
       last = x.time_s;
     }
     if (c.size() >= 2) out.push_back(std::move(c));
@@ -75,6 +78,7 @@ Cycle meanCycle(const std::vector<Cycle>& cycles) {
         sum[g].knee += a.knee + w * (b.knee - a.knee);
         sum[g].ref += a.ref + w * (b.ref - a.ref);
         sum[g].err += a.err + w * (b.err - a.err);
+        sum[g].grf_bw += a.grf_bw + w * (b.grf_bw - a.grf_bw);
         ++count[g];
       }
     }
@@ -85,17 +89,21 @@ Cycle meanCycle(const std::vector<Cycle>& cycles) {
       if (!mean.empty() && !std::isnan(mean.back().pct)) mean.push_back({NAN, 0, 0, 0});
       continue;
     }
-    mean.push_back({g * 100.0 / n, sum[g].knee / count[g], sum[g].ref / count[g], sum[g].err / count[g]});
+    mean.push_back({g * 100.0 / n, sum[g].knee / count[g], sum[g].ref / count[g], sum[g].err / count[g],
+                    sum[g].grf_bw / count[g]});
   }
   return mean;
 }
 
-void appendCycle(std::string& data, const Cycle& c, const std::string& comment) {
-  data += "# " + comment + "\n# gait_percent knee_deg knee_ref_deg error_deg\n";
+// with_grf (a comparison of walks): a fifth column, the vertical ground reaction in body weights.
+void appendCycle(std::string& data, const Cycle& c, const std::string& comment, bool with_grf = false) {
+  data += "# " + comment + "\n# gait_percent knee_deg knee_ref_deg error_deg" + (with_grf ? " grf_y_bw\n" : "\n");
   auto back = std::back_inserter(data);
   for (const auto& p : c) {
     if (std::isnan(p.pct))
       data += "\n";
+    else if (with_grf)
+      fmt::format_to(back, "{:.4f} {:.6f} {:.6f} {:.6f} {:.6f}\n", p.pct, p.knee, p.ref, p.err, p.grf_bw);
     else
       fmt::format_to(back, "{:.4f} {:.6f} {:.6f} {:.6f}\n", p.pct, p.knee, p.ref, p.err);
   }
@@ -126,6 +134,8 @@ const PlotFigure& figureNamed(const std::vector<PlotFigure>& fs, const std::stri
 }
 
 // The seed's checkpoints, as a datablock and as the plot clauses marking them.
+// They were measured on a person walking on the worn prosthesis (README, "What
+// limits them"), not on the seed's bench: the label says so.
 std::string seedBlock() {
   std::string s = "$seed << EOD\n";
   for (int i = 0; i < 3; ++i) s += fmt::format("{} {}\n", kSeedPct[i], kSeedErr[i]);
@@ -138,8 +148,8 @@ std::string checkpointLines() {
 }
 std::string seedClauses(int lt) {
   return fmt::format(
-      "$seed using 1:2 with points lt {} pt 9 ps 2.2 title \"seed bench (Zuo et al. 2021, Fig. 21): +9.4 deg at 62 %, "
-      "-4.7 deg at 14 %, -3.8 deg at 77 %\", \\\n  $seed using 1:2:(sprintf(\"%+.1f\", $2)) with labels offset 0,1.3 "
+      "$seed using 1:2 with points lt {} pt 9 ps 2.2 title \"Zuo et al. 2021, Fig. 21, a person walking on the worn "
+      "prosthesis: +9.4 deg at 62 %, -4.7 deg at 14 %, -3.8 deg at 77 %\", \\\n  $seed using 1:2:(sprintf(\"%+.1f\", $2)) with labels offset 0,1.3 "
       "tc lt {} notitle",
       lt, lt);
 }
@@ -345,9 +355,14 @@ std::vector<PlotFigure> runPlotFigures(bool walk) {
   return f;
 }
 
-std::vector<PlotFigure> comparePlotFigures() {
-  return {{"knee_angle", 1000, 650, "knee angle of each controller (mean of the evaluated cycles) and the reference"},
-          {"knee_error", 1000, 650, "knee error of each controller (mean of the evaluated cycles), the seed's checkpoints"}};
+std::vector<PlotFigure> comparePlotFigures(bool walk) {
+  std::vector<PlotFigure> f{
+      {"knee_angle", 1000, 650, "knee angle of each controller (mean of the evaluated cycles) and the reference"},
+      {"knee_error", 1000, 650, "knee error of each controller (mean of the evaluated cycles), the seed's checkpoints"}};
+  if (walk)
+    f.push_back({"ground_reaction", 1000, 650,
+                 "vertical ground reaction on the prosthetic foot of each controller (mean of the evaluated strides)"});
+  return f;
 }
 
 std::string writeRunPlots(const std::string& plots_dir, const biomech::Scenario& input, const biomech::RunResult& r) {
@@ -399,10 +414,11 @@ std::string writeComparePlots(const std::string& plots_dir, const std::vector<st
     const std::string dat = "compare_plots.dat";
     std::string data = header();
     std::vector<std::pair<std::string, size_t>> lines;  // label, cycles
+    const bool walk = std::any_of(results.begin(), results.end(), [](const biomech::RunResult* r) { return !r->walk_rows.empty(); });
     for (size_t i = 0; i < names.size() && i < results.size() && i < scenarios.size(); ++i) {
       const auto cycles = evaluatedCycles(scenarios[i], *results[i]);
       if (cycles.empty()) continue;
-      appendCycle(data, meanCycle(cycles), names[i] + ": the mean of its evaluated cycles");
+      appendCycle(data, meanCycle(cycles), names[i] + ": the mean of its evaluated cycles", walk);
       lines.push_back({names[i] + (results[i]->complete ? "" : " (failed)"), cycles.size()});
     }
     if (lines.empty()) return "";
@@ -411,7 +427,7 @@ std::string writeComparePlots(const std::string& plots_dir, const std::vector<st
     const size_t n = lines.front().second;
     const std::string cyc = n == 1 ? fmt::format("the evaluated cycle (the last of {})", s.sim.cycles)
                                    : fmt::format("mean of the {} evaluated cycles (of {}) per controller", n, s.sim.cycles);
-    const auto figures = comparePlotFigures();
+    const auto figures = comparePlotFigures(walk);
     auto series = [&](int column, const std::string& suffix) {
       std::string p;
       for (size_t i = 0; i < lines.size(); ++i)
@@ -438,6 +454,16 @@ std::string writeComparePlots(const std::string& plots_dir, const std::vector<st
     sc.text = header();
     sc.figure(plots_dir, figureNamed(figures, "knee_angle"), knee);
     sc.figure(plots_dir, figureNamed(figures, "knee_error"), err);
+    if (walk) {
+      const double bw = results.front()->gait ? results.front()->gait->body_weight_n : 0;
+      std::string grf = fmt::format("set title {}\n", q("Vertical ground reaction on the prosthetic foot under each "
+                                                          "controller\n" + title_tail));
+      grf += "set xlabel \"gait cycle (%, 0 = heel strike of the reference)\"\n";
+      grf += "set ylabel " + q(fmt::format("vertical ground reaction (body weights, 1 BW = {:.0f} N)", bw)) + "\n";
+      grf += "set xrange [0:100]\nset xtics 10\nset xzeroaxis lt -1 lw 1\nset key top right\nset offsets 0, 0, graph 0.22, 0\n";
+      grf += "plot " + series(5, "") + "\n";
+      sc.figure(plots_dir, figureNamed(figures, "ground_reaction"), grf);
+    }
     return runGnuplotCatching(plots_dir, sc, "compare_plots");
   } catch (const std::exception& e) {
     return std::string("plots: ") + e.what();

@@ -24,8 +24,9 @@ std::vector<PlotFigure> runPlotFigures(bool walk);
 // warning ("" when all went well); throws nothing.
 std::string writeRunPlots(const std::string& plots_dir, const biomech::Scenario& s, const biomech::RunResult& r);
 
-// knee_angle and knee_error, one line per controller (the mean over the evaluated cycles).
-std::vector<PlotFigure> comparePlotFigures();
+// knee_angle and knee_error, one line per controller (the mean over the evaluated cycles);
+// walking adds ground_reaction (the vertical reaction in body weights against gait percent).
+std::vector<PlotFigure> comparePlotFigures(bool walk = false);
 std::string writeComparePlots(const std::string& plots_dir, const std::vector<std::string>& names,
                               const std::vector<biomech::Scenario>& scenarios,
                               const std::vector<const biomech::RunResult*>& results);

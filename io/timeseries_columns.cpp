@@ -34,6 +34,10 @@ const std::vector<TimeseriesColumn>& timeseriesColumns() {
       {"pylon_load_N", 3, [](const SampleRow&, const WalkRow* w) { return w->pylon_load_n; }, true},
       {"pylon_moment_Nm", 4, [](const SampleRow&, const WalkRow* w) { return w->pylon_moment_nm; }, true},
       {"toe_clearance_mm", 3, [](const SampleRow&, const WalkRow* w) { return w->toe_gap_m * 1e3; }, true},
+      // The sound leg's foot and stance (1) or swing (0), for the pictures (render/scene.cpp).
+      {"sound_foot_x_m", 6, [](const SampleRow&, const WalkRow* w) { return w->sound_foot_x_m; }, true},
+      {"sound_foot_y_m", 6, [](const SampleRow&, const WalkRow* w) { return w->sound_foot_y_m; }, true},
+      {"sound_stance", 0, [](const SampleRow&, const WalkRow* w) { return w->sound_stance ? 1.0 : 0.0; }, true},
   };
   return columns;
 }

@@ -259,7 +259,7 @@ TEST(UserDefects, WalkingRunWritesPelvisTranslationAndLoadsSto) {
   const std::string mot = slurp(d.path / "run/motion.mot");
   EXPECT_TRUE(has(mot, "nColumns=5\ninDegrees=yes\nendheader\ntime\tpelvis_tx\tpelvis_ty\thip_flexion_r\tknee_angle_r\n"));
   const std::string sto = slurp(d.path / "run/loads.sto");
-  EXPECT_TRUE(has(sto, "endheader\ntime\tknee_torque_Nm\tdamper_force_N\tground_force_vx\tground_force_vy\tpylon_load_N\n"))
+  EXPECT_TRUE(has(sto, "endheader\ntime\tknee_torque_Nm\tdamper_force_N\tpylon_load_N\tprosthesis_ground_force_vx\t"))
       << sto.substr(0, 300);
   EXPECT_EQ(std::count(sto.begin(), sto.end(), '\n'), std::count(mot.begin(), mot.end(), '\n'));
   for (const auto& e : fs::directory_iterator(d.path)) EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
