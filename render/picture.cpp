@@ -49,6 +49,8 @@ std::string recordedRange(const Recording& rec) {
 // Walking pictures: the ground reaction arrow's scale (README "Rendering").
 constexpr double kArrowMPerBodyWeight = 0.5;
 constexpr double kHipDotM = 0.015;
+// The most lines a walking picture's overlay has: frameOverlay's five.
+constexpr size_t kWalkOverlayLines = 5;
 
 std::string arrowLegend(const biomech::Scenario& s) {
   return fmt::format("arrow: ground reaction on the foot, {:.1f} m = 1 body weight ({:.0f} N); dot: hip",
@@ -128,6 +130,20 @@ viz::Camera cameraFor(const PictureOptions& o, const Recording& rec, const std::
     for (const auto& e : viz::poseExtent(dims, p)) points.push_back(e - origin);
   }
   c = viz::fitCamera(c, points, double(o.width) / o.height);
+  // Walking: the overlay's lines (at most kWalkOverlayLines, frameOverlay and the
+  // strobe's) get a band of their own above the drawing, which the fit then fills
+  // below it: the body, the hip dot and the thigh no longer cross the text.
+  if (rec.scenario.mode == biomech::Mode::Walk && !o.no_overlay) {
+    const double band = double(viz::overlayHeight(o.height, kWalkOverlayLines)) / o.height;
+    if (band < 0.5) {
+      viz::Vec3 toward_eye, up;
+      viz::viewAxes(c.view, toward_eye, up);
+      const viz::Vec3 true_up = toward_eye.cross(up.cross(toward_eye).normalized());
+      const double half = c.distance_m * std::tan(c.fov_deg * M_PI / 360.0), grown = half / (1 - band);
+      c.target_m += (grown - half) * true_up;  // the fitted box's bottom stays at the picture's
+      c.distance_m *= grown / half;
+    }
+  }
   if (o.distance_m > 0) c.distance_m = o.distance_m;
   if (!o.target_m.empty()) c.target_m = viz::Vec3(o.target_m[0], o.target_m[1], o.target_m[2]);
   return c;
@@ -162,6 +178,7 @@ Drawing drawingOf(const PictureOptions& o, const Recording& rec) {
     d.draw.grf_min_n = rec.scenario.walk.contact_threshold_n;
     d.draw.hip_marker_m = kHipDotM;
   }
+  d.draw.body = d.walking;  // the trunk, pelvis, head and sound leg (viz/body.cpp)
   return d;
 }
 

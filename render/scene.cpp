@@ -56,11 +56,43 @@ std::vector<viz::Pose> posesOf(const biomech::RunResult& r) {
       p.walking = true;
       p.hip_m = viz::Vec2(w.hip_x_m, w.hip_y_m);
       p.grf_n = viz::Vec2(w.grf_x_n, w.grf_y_n);
+      p.sound_foot_m = viz::Vec2(w.sound_foot_x_m, w.sound_foot_y_m);
+      p.sound_stance = w.sound_stance;
     }
     poses.push_back(p);
   }
   return poses;
 }
+
+namespace {
+// How high the drawn sound foot lifts in mid-swing (m): a picture's choice, not
+// simulated (the rig's sound leg is a force between its footprint and the hip).
+constexpr double kSoundSwingLiftM = 0.06;
+
+// The recording holds the sound leg's footprint, placed at its heel strike and
+// held through its swing. Drawn, the foot travels in each swing from the
+// footprint it left to the next one, lifted on a half sine; a swing the
+// recording does not see the end of keeps the footprint it left.
+void soundFootPath(std::vector<viz::Pose>& poses) {
+  for (size_t i = 0; i < poses.size();) {
+    if (poses[i].sound_stance || !poses[i].sound_foot_m.allFinite()) {
+      ++i;
+      continue;
+    }
+    size_t end = i;
+    while (end < poses.size() && !poses[end].sound_stance) ++end;
+    if (end < poses.size() && i > 0) {
+      const viz::Vec2 from = poses[i - 1].sound_foot_m, to = poses[end].sound_foot_m;
+      const double t0 = poses[i - 1].time_s, t1 = poses[end].time_s;
+      for (size_t k = i; k < end; ++k) {
+        const double u = (poses[k].time_s - t0) / (t1 - t0);
+        poses[k].sound_foot_m = from + u * (to - from) + viz::Vec2(0, kSoundSwingLiftM * std::sin(M_PI * u));
+      }
+    }
+    i = end;
+  }
+}
+}  // namespace
 
 void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses, const gaits::GaitCurves* gait) {
   if (s.mode == biomech::Mode::Walk) {
@@ -69,6 +101,7 @@ void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses, const g
     if (!poses.empty() && !poses.front().walking)
       throw InputError("mode walk: the time series has no hip_x_m, hip_y_m, grf_x_N, grf_y_N columns (a run "
                        "recorded before whole-cycle walking, now mode swing?): simulate it again");
+    soundFootPath(poses);
     return;
   }
   if (s.mode != biomech::Mode::Swing) return;  // the bench's hip is fixed at the origin

@@ -13,6 +13,8 @@ namespace mrknee::render {
 
 viz::SceneDesc sceneOf(const biomech::Scenario& s);
 std::vector<viz::Pose> posesOf(const biomech::RunResult& r);
+// Where the hip was (swing replays: on their prescribed path); walking, where the
+// sound foot is drawn (on its way between footprints in its swing).
 void placeHip(const biomech::Scenario& s, std::vector<viz::Pose>& poses, const gaits::GaitCurves* gait = nullptr);
 
 }  // namespace mrknee::render

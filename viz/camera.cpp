@@ -57,6 +57,15 @@ std::vector<Vec3> poseExtent(const LegDims& dims, const Pose& pose) {
   for (const Vec2& q : std::initializer_list<Vec2>{p.hip, p.c, p.b, p.d, p.ankle, onFoot(dims.heel_m.x() - dims.foot_radius_m, dims.heel_m.y() - dims.foot_radius_m),
                                                    onFoot(dims.toe_m.x() + dims.foot_radius_m, dims.toe_m.y() - dims.foot_radius_m)})
     out.emplace_back(q.x(), q.y(), 0.0);
+  if (!pose.walking) return out;
+  // The person around it (bodyPoints): the head's top, the hips' depth, the sound foot.
+  const BodyPoints b = bodyPoints(dims, pose);
+  out.emplace_back(b.head.x(), b.head.y() + b.head_radius_m, 0.0);
+  out.emplace_back(pose.hip_m.x(), pose.hip_m.y(), b.pelvis_z0_m);
+  out.emplace_back(pose.hip_m.x(), pose.hip_m.y(), b.pelvis_z1_m);
+  if (!b.sound_leg) return out;
+  out.emplace_back(b.sound_knee.x(), b.sound_knee.y(), b.sound_z_m);
+  for (const Vec2& q : {b.sound_heel, b.sound_toe}) out.emplace_back(q.x(), q.y() - dims.foot_radius_m, b.sound_z_m);
   return out;
 }
 

@@ -48,16 +48,28 @@ class Font {
 
 }  // namespace
 
+namespace {
+// About 36 lines fit the height: readable at 1280x720 (20 px) and at 640x480.
+int fontPixels(int image_height) { return std::max(11, image_height / 36); }
+int lineHeight(int pixels) { return static_cast<int>(std::lround(pixels * 1.3)); }
+int textMargin(int pixels) { return pixels / 2 + 4; }
+}  // namespace
+
+int overlayHeight(int image_height, size_t lines) {
+  const int pixels = fontPixels(image_height);
+  // The last line's descenders end within a line height of its top; a margin below.
+  return lines == 0 ? 0 : 2 * textMargin(pixels) + static_cast<int>(lines) * lineHeight(pixels);
+}
+
 void drawOverlay(Image& image, const std::vector<std::string>& lines) {
   static Font font;
-  // About 36 lines fit the height: readable at 1280x720 (20 px) and at 640x480.
-  const int pixels = std::max(11, image.height / 36);
+  const int pixels = fontPixels(image.height);
   FT_Face face = font.face(pixels);
   // Dark text on a light background, light on a dark one (the corner pixel tells).
   const uint8_t* corner = image.rgba.data();
   const double luminance = 0.2126 * corner[0] + 0.7152 * corner[1] + 0.0722 * corner[2];
   const uint8_t ink = luminance > 128 ? 20 : 235;
-  const int line_height = static_cast<int>(std::lround(pixels * 1.3)), margin = pixels / 2 + 4;
+  const int line_height = lineHeight(pixels), margin = textMargin(pixels);
   for (size_t l = 0; l < lines.size(); ++l) {
     int pen_x = margin;
     const int baseline = margin + pixels + static_cast<int>(l) * line_height;

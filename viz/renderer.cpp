@@ -203,6 +203,21 @@ Eigen::Affine3d placed(const Vec2& origin, double angle_rad, const Vec3& scale, 
   return t;
 }
 
+// The unit cylinder (kShaft) from a to b with radius r, and the unit sphere at c with radius r.
+Eigen::Affine3d segment(const Vec3& a, const Vec3& b, double r) {
+  Eigen::Affine3d t = Eigen::Affine3d::Identity();
+  t.translate(a);
+  t.rotate(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitY(), b - a));
+  t.scale(Vec3(r, (b - a).norm(), r));
+  return t;
+}
+Eigen::Affine3d ball(const Vec3& c, double r) {
+  Eigen::Affine3d t = Eigen::Affine3d::Identity();
+  t.translate(c);
+  t.scale(r);
+  return t;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -406,11 +421,40 @@ void Renderer::Impl::collect(const std::vector<LegInstance>& legs, const DrawOpt
       items.push_back({static_cast<int>(p), behind * frames[static_cast<int>(p)], c, leg.alpha});
     }
   };
+  // Walking: the person (viz/body.cpp), at the leg's opacity and depth offset.
+  auto addBody = [&](const LegInstance& leg) {
+    if (!options.body || !leg.pose.walking || leg.ghost || options.only_part != -1) return;
+    const BodyPoints b = bodyPoints(scene.dims, leg.pose);
+    const Eigen::Translation3d behind(-leg.depth_offset_m * toward_eye);
+    auto at = [](const Vec2& p, double z) { return Vec3(p.x(), p.y(), z); };
+    auto rod = [&](const Vec3& a, const Vec3& c, double r, const Rgb& col) {
+      items.push_back({kShaft, behind * segment(a, c, r), col, leg.alpha});
+    };
+    auto joint = [&](const Vec3& c, double r, const Rgb& col) {
+      items.push_back({kDot, behind * ball(c, r), col, leg.alpha});
+    };
+    const Vec2& hip = leg.pose.hip_m;
+    const double mid = 0.5 * (b.pelvis_z0_m + b.pelvis_z1_m), torso_r = 0.3 * (b.pelvis_z0_m - b.pelvis_z1_m);
+    const Rgb &body = options.body_color, &sound = options.sound_leg_color;
+    rod(at(hip, b.pelvis_z0_m), at(hip, b.pelvis_z1_m), 0.8 * torso_r, body);  // pelvis, across the hips
+    rod(at(hip, mid), at(b.shoulder, mid), torso_r, body);                     // trunk
+    joint(at(b.head, mid), b.head_radius_m, body);
+    if (!b.sound_leg) return;
+    const double thigh_r = 0.5 * torso_r, shank_r = 0.38 * torso_r, z = b.sound_z_m;
+    rod(at(hip, z), at(b.sound_knee, z), thigh_r, sound);
+    joint(at(b.sound_knee, z), shank_r * 1.2, sound);
+    rod(at(b.sound_knee, z), at(b.sound_ankle, z), shank_r, sound);
+    rod(at(b.sound_ankle, z), at(b.sound_heel, z), shank_r * 0.8, sound);
+    // The sole between two spheres of the contact spheres' radius: it touches the ground as they do.
+    rod(at(b.sound_heel, z), at(b.sound_toe, z), scene.dims.foot_radius_m, sound);
+    joint(at(b.sound_heel, z), scene.dims.foot_radius_m, sound);
+    joint(at(b.sound_toe, z), scene.dims.foot_radius_m, sound);
+  };
   for (const auto& leg : legs)
-    if (leg.alpha >= 1.0f && !leg.ghost) addLeg(leg);
+    if (leg.alpha >= 1.0f && !leg.ghost) addLeg(leg), addBody(leg);
   opaque_count = items.size();
   for (const auto& leg : legs)
-    if (leg.alpha < 1.0f || leg.ghost) addLeg(leg);
+    if (leg.alpha < 1.0f || leg.ghost) addLeg(leg), addBody(leg);
   marker_start = items.size();
   if (options.only_part != -1 && options.only_part != -2) return;
   // The markers of each leg, in the legs' order (older strobe instants first).

@@ -30,6 +30,12 @@ std::vector<Pose> readTimeseries(const std::string& path) {
     if (it == header.end()) throw BadInput(path + ":1: no column " + names[k]);
     col[k] = static_cast<size_t>(it - header.begin());
   }
+  // The sound leg's foot (issue 25), when the recording has it.
+  size_t sound[3];
+  const char* const sound_names[] = {"sound_foot_x_m", "sound_foot_y_m", "sound_stance"};
+  for (int k = 0; k < 3; ++k)
+    sound[k] = static_cast<size_t>(std::find(header.begin(), header.end(), sound_names[k]) - header.begin());
+  if (sound[0] >= header.size() || sound[1] >= header.size()) sound[2] = header.size();
   std::vector<Pose> poses;
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
@@ -53,6 +59,11 @@ std::vector<Pose> readTimeseries(const std::string& path) {
       p.walking = true;
       p.hip_m = Vec2(v[6], v[7]);
       p.grf_n = Vec2(v[8], v[9]);
+    }
+    if (wanted == kAll && sound[2] < header.size()) {
+      const auto number_at = [&](size_t c) { return c < f.size() ? std::strtod(f[c].c_str(), nullptr) : NAN; };
+      p.sound_foot_m = Vec2(number_at(sound[0]), number_at(sound[1]));
+      p.sound_stance = number_at(sound[2]) != 0;
     }
     if (!poses.empty() && !(p.time_s > poses.back().time_s))
       throw BadInput(path + ":" + std::to_string(number) + ": time_s does not increase");
@@ -100,6 +111,8 @@ Pose poseAt(const std::vector<Pose>& poses, double t) {
   p.hip_m = a.hip_m + w * (b.hip_m - a.hip_m);
   p.walking = a.walking;
   p.grf_n = a.grf_n + w * (b.grf_n - a.grf_n);
+  p.sound_foot_m = a.sound_foot_m + w * (b.sound_foot_m - a.sound_foot_m);
+  p.sound_stance = a.sound_stance;
   return p;
 }
 

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -60,6 +61,11 @@ struct Pose {
   // hip_x_m, hip_y_m) and grf_n the ground reaction on the foot (grf_x_N, grf_y_N).
   bool walking = false;
   Vec2 grf_n = Vec2::Zero();
+  // Walking: where the sound leg's foot is drawn (on the ground in its stance, on
+  // its way to the next footprint in its swing: render/scene.cpp) and which;
+  // NaN for a recording without the sound foot (before issue 25).
+  Vec2 sound_foot_m = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  bool sound_stance = false;
 };
 
 // The joints of a pose in the ground frame, from geometry::stationsOf.
@@ -147,8 +153,21 @@ void viewAxes(const std::string& view, Vec3& toward_eye, Vec3& up);  // throws B
 // Fits the target and distance of `camera` so that the given points (m) fill
 // the picture with a margin; the view and projection are kept.
 Camera fitCamera(Camera camera, const std::vector<Vec3>& points, double aspect);
-// The points of a pose that a fit should keep in the picture.
+// The points of a pose that a fit should keep in the picture (walking: the body
+// and the sound leg too, bodyPoints).
 std::vector<Vec3> poseExtent(const LegDims& dims, const Pose& pose);
+
+// The person around a walking prosthesis, as drawn (DrawOptions::body): an
+// upright trunk and head above the pelvis, and the sound leg from its hip to
+// its foot (Pose::sound_foot_m), the knee forward; in the ground frame, the
+// sound side at depth sound_z_m (behind the prosthesis in a side view).
+struct BodyPoints {
+  Vec2 pelvis_top, shoulder, head;  // head: its centre
+  double head_radius_m, sound_z_m, pelvis_z0_m, pelvis_z1_m;
+  bool sound_leg = false;  // false: no sound foot recorded
+  Vec2 sound_knee, sound_ankle, sound_heel, sound_toe;  // heel to toe: the foot's sole (its ends, the radius above it)
+};
+BodyPoints bodyPoints(const LegDims& dims, const Pose& pose);
 
 // ---- Rendering ----------------------------------------------------------------
 
@@ -183,6 +202,10 @@ struct DrawOptions {
   Rgb grf_color{1.0f, 0.5f, 0.0f};  // orange
   double hip_marker_m = 0;  // 0: no marker
   Rgb hip_color{0.8f, 0.1f, 0.8f};  // magenta
+  // Walking, for every leg but the ghost: the person (bodyPoints) in these colours.
+  bool body = false;
+  Rgb body_color{0.45f, 0.55f, 0.70f};       // trunk, pelvis and head: slate
+  Rgb sound_leg_color{0.60f, 0.50f, 0.42f};  // the sound leg: darker than the socket's skin
 };
 
 class Renderer {
@@ -211,6 +234,8 @@ class Renderer {
 // Text in the top-left corner (FreeType, DejaVu Sans Mono), dark on a light
 // background and light on a dark one. Throws std::runtime_error without the font.
 void drawOverlay(Image& image, const std::vector<std::string>& lines);
+// The pixels from the top that drawOverlay's `lines` lines take in an image of that height.
+int overlayHeight(int image_height, size_t lines);
 // The overlay of a pose: time, gait percent, knee angle (and the reference), current.
 std::vector<std::string> poseOverlay(const Pose& pose);
 
