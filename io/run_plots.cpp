@@ -425,8 +425,9 @@ std::string writeComparePlots(const std::string& plots_dir, const std::vector<st
     writeFileAtomically((fs::path(plots_dir) / dat).string(), data);
     const biomech::Scenario& s = scenarios.front();
     const size_t n = lines.front().second;
-    const std::string cyc = n == 1 ? fmt::format("the evaluated cycle (the last of {})", s.sim.cycles)
-                                   : fmt::format("mean of the {} evaluated cycles (of {}) per controller", n, s.sim.cycles);
+    const char* unit = walk ? "stride" : "cycle";  // a walk's cycles are its strides
+    const std::string cyc = n == 1 ? fmt::format("the evaluated {} (the last of {})", unit, s.sim.cycles)
+                                   : fmt::format("mean of the {} evaluated {}s (of {}) per controller", n, unit, s.sim.cycles);
     const auto figures = comparePlotFigures(walk);
     auto series = [&](int column, const std::string& suffix) {
       std::string p;

@@ -153,6 +153,7 @@ TEST(WalkFirstClass, CompareOfWalksShowsAndWritesTheWalkingFigures) {
     EXPECT_TRUE(has(svg, ">fsm<")) << "one line per controller";
     EXPECT_TRUE(has(svg, ">constant<"));
     EXPECT_TRUE(has(svg, "body weights"));
+    EXPECT_TRUE(has(svg, "mean of the 2 evaluated strides (of 3) per controller"));
   }
   fs::remove_all(d);
 }
