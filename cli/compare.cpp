@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <string_view>
 #include <iostream>
+#include <string_view>
 
 #include "api/mrknee.h"
 #include "base/errors.h"
