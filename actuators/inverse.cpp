@@ -1,6 +1,8 @@
 #include "actuators/inverse.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mrknee::actuators {
 
@@ -14,8 +16,13 @@ InverseResult affineInverse(double f_zero, double gain, double force_n, double i
   // Passivity: current can only move the force in the direction of `gain`.
   if (gain == 0.0 || (need > 0.0) != (gain > 0.0)) return r;
   const double i = need / gain;
-  r.reachable = i <= i_max_a;
-  r.current_a = r.reachable ? i : i_max_a;
+  // A force the law made at exactly Imax comes back a few ulps above it: the
+  // law sums f_zero + gain * I in its own order. Within that rounding (8 ulps of
+  // the terms' magnitude, in amperes) it is reachable, at Imax (issue 25).
+  const double rounding = 8 * std::numeric_limits<double>::epsilon() * (std::abs(f_zero) + std::abs(gain) * i_max_a) /
+                          std::abs(gain);
+  r.reachable = i <= i_max_a + rounding;
+  r.current_a = std::min(i, i_max_a);
   return r;
 }
 

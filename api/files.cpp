@@ -7,7 +7,9 @@
 namespace mrknee::api {
 
 biomech::Scenario loadScenario(const std::string& path) { return io::loadScenario(path); }
-void applySet(biomech::Scenario& s, const std::string& assignment) { io::applySet(s, assignment); }
+void applySet(biomech::Scenario& s, const std::string& assignment, const std::string& origin) {
+  io::applySet(s, assignment, origin);
+}
 std::string scenarioYaml(const biomech::Scenario& s) { return io::scenarioToYaml(s); }
 std::string timeseriesCsv(const biomech::RunResult& r) { return io::timeseriesCsv(r); }
 

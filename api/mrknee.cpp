@@ -1,5 +1,7 @@
 #include "api/mrknee.h"
 
+#include <filesystem>
+
 #include "base/errors.h"
 #include "base/parallel.h"
 #include "io/outputs.h"
@@ -33,7 +35,11 @@ std::vector<Simulation> simulateAll(const std::vector<PreparedScenario>& ps, int
   return sims;
 }
 
-void saveRun(const Simulation& sim, const std::string& dir, bool overwrite, bool plots) {
+void saveRun(const Simulation& sim, const std::string& dir, bool overwrite, bool plots,
+             const std::string& overwrite_option) {
+  // Bad input as every other refusal (the contract above), and before anything is written.
+  if (!overwrite && std::filesystem::exists(dir))
+    throw InputError(dir + ": exists; nothing was overwritten (" + overwrite_option + " replaces it)");
   io::writeRunDirectory(dir, sim.scenario, sim.result, sim.start_utc, overwrite, plots);
 }
 

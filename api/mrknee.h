@@ -59,15 +59,19 @@ Simulation simulate(const PreparedScenario& p);
 std::vector<Simulation> simulateAll(const std::vector<PreparedScenario>& ps, int jobs);
 
 // The run directory the command line writes (timeseries.csv, metrics.json,
-// run.json, scenario.yaml, motion.mot, plots/), all at once.
-void saveRun(const Simulation& sim, const std::string& dir, bool overwrite, bool plots = true);
+// run.json, scenario.yaml, motion.mot, plots/), all at once. An existing dir
+// without overwrite is InputError, naming how the caller replaces it
+// (overwrite_option: "--force", or Python's "overwrite=True").
+void saveRun(const Simulation& sim, const std::string& dir, bool overwrite, bool plots = true,
+             const std::string& overwrite_option = "--force");
 
 // ---- Files (io/) ----------------------------------------------------------------
 
 // A scenario file over the defaults; InputError names the file, line and key.
 biomech::Scenario loadScenario(const std::string& path);
-// One `key=value` (the value in YAML syntax) over s, as --set applies it.
-void applySet(biomech::Scenario& s, const std::string& assignment);
+// One `key=value` (the value in YAML syntax) over s, as --set applies it;
+// errors read "ORIGIN: key K: ..." (origin "": "key K: ...", as Python's).
+void applySet(biomech::Scenario& s, const std::string& assignment, const std::string& origin = "--set");
 // The scenario as a scenario file: every key with its help, and the program version.
 std::string scenarioYaml(const biomech::Scenario& s);
 // The texts of a run directory's timeseries.csv, metrics.json and run.json.
@@ -97,6 +101,11 @@ struct SweepRequest {
   // force, a DIR that holds a sweep already is refused (InputError), as the
   // command line refuses it; force runs every condition again.
   bool resume = false, force = false, keep_runs = false, plots = true;
+  // More conditions than sweeps::kLargeSweepConditions are refused without it.
+  bool allow_large = false;
+  // How the caller spells resume, force and allow_large, for the messages
+  // (the command line's flags; Python passes its arguments' names).
+  std::string resume_option = "--resume", force_option = "--force", allow_large_option = "--allow-large";
   // Called after each condition (sweeps::SweepRunOptions::progress).
   std::function<void(size_t done, size_t total, bool ok)> progress;
 };
@@ -146,13 +155,16 @@ biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning = n
 // The force (N, + resisting lengthening) of the scenario's damper law
 // (damper.model and its parameters) at each (current A, displacement mm from
 // the reference length, velocity mm/s); the three vectors have one length.
-// Bouc-Wen has memory: a force at a point is not defined, so InputError (use
-// `mrknee damper curve` for it along a motion).
+// A current outside [0, damper.i_max_a] or a value that is not a finite number
+// is InputError naming the argument and the index. Bouc-Wen has memory: a
+// force at a point is not defined, so InputError (use `mrknee damper curve`
+// for it along a motion).
 std::vector<double> damperForces(const biomech::Scenario& s, const std::vector<double>& current_a,
                                  const std::vector<double>& x_mm, const std::vector<double>& v_mm_s);
 
 // The controller's inverse at each point: the current in [0, damper.i_max_a]
 // giving the force, and whether any current does (actuators::damperInverse).
+// A value that is not a finite number is InputError naming the argument.
 struct DamperCurrents {
   std::vector<double> current_a;
   std::vector<bool> reachable;

@@ -13,6 +13,10 @@ viz::Image render(const Simulation& sim, const RenderRequest& r) {
   if (r.width < 16 || r.width > 8192 || r.height < 16 || r.height > 8192)
     throw InputError("width, height: expected 16 to 8192 pixels");
   if (r.samples < 1 || r.samples > 16) throw InputError("samples: expected 1 to 16");
+  // Checked here in the request's words (render/ names the command line's --cycle).
+  if (r.cycle < 0 || r.cycle > sim.scenario.sim.cycles)
+    throw InputError("cycle " + std::to_string(r.cycle) + ": the run has cycles 1 to " +
+                     std::to_string(sim.scenario.sim.cycles) + " (0: the last)");
   render::PictureOptions o;  // the command line's defaults, then the request
   o.at_percent = r.at_percent;
   o.strobe = r.strobe;

@@ -1,9 +1,13 @@
 // The library API's sweeps, gaits, damper laws and geometry (api/mrknee.h).
+#include <fmt/format.h>
+
+#include <cmath>
 #include <filesystem>
 
 #include "actuators/damper_law.h"
 #include "api/mrknee.h"
 #include "base/errors.h"
+#include "gaits/gait_for.h"
 #include "io/input_file.h"
 
 namespace mrknee::api {
@@ -11,16 +15,19 @@ namespace mrknee::api {
 namespace fs = std::filesystem;
 
 SweepOutcome sweep(const SweepRequest& r) {
-  const sweeps::SweepSpec spec =
-      !r.path.empty() ? sweeps::loadSweep(r.path) : sweeps::parseSweep(r.text, r.origin, r.base_dir);
+  sweeps::SweepLimits limits;
+  limits.how_to_allow = r.allow_large_option;
+  if (r.allow_large) limits.max_conditions = SIZE_MAX;
+  const sweeps::SweepSpec spec = !r.path.empty() ? sweeps::loadSweep(r.path, limits)
+                                                 : sweeps::parseSweep(r.text, r.origin, r.base_dir, limits);
   SweepOutcome out;
   out.out_dir = !r.out_dir.empty() ? r.out_dir
                 : !r.path.empty()  ? "runs/sweep-" + fs::path(r.path).stem().string()
                                    : "runs/sweep-" + r.origin;
   // As simulate and compare: a finished sweep is not rerun over silently.
   if (!r.resume && !r.force && fs::exists(fs::path(out.out_dir) / "sweep.yaml"))
-    throw InputError(out.out_dir + ": holds a sweep already; nothing was overwritten (--resume to run what is missing, "
-                     "--force to run it all again)");
+    throw InputError(out.out_dir + ": holds a sweep already; nothing was overwritten (" + r.resume_option +
+                     " to run what is missing, " + r.force_option + " to run it all again)");
   out.shard = !r.shard.empty() ? sweeps::parseShard(r.shard) : sweeps::shardFromSlurm().value_or(sweeps::Shard{});
   sweeps::SweepRunOptions o;
   o.out_dir = out.out_dir;
@@ -51,6 +58,20 @@ double boundCostOfRun(const bound::BoundResult& b, const biomech::RunResult& run
 }
 
 biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning) {
+  // In the words of both callers (`gait show --speed`, Python's gait(speed=)):
+  // a speed or incline only the library uses is refused, not silently ignored.
+  const GaitRequest defaults;
+  if (g.name != "library" && (g.speed_mps != defaults.speed_mps || g.incline_deg != defaults.incline_deg))
+    throw InputError(fmt::format("{}: speed {} m/s, incline {} deg: only the gait library is interpolated at a speed "
+                                 "and incline; {} is a gait of its own speed and incline",
+                                 g.name, g.speed_mps, g.incline_deg, g.name));
+  if (g.name == "library" && !g.extrapolate) {
+    try {
+      gaits::gaitFor(g.speed_mps, g.incline_deg);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("library: ") + e.what());
+    }
+  }
   biomech::Scenario s;
   const bool is_file = g.name.find('/') != std::string::npos || g.name.find('.') != std::string::npos;
   (is_file ? s.gait.file : s.gait.source) = g.name;
@@ -69,6 +90,12 @@ namespace {
 void sameLengths(size_t a, size_t b, size_t c, const char* names) {
   if (a != b || b != c) throw InputError(std::string(names) + ": expected arrays of one length (broadcast them first)");
 }
+// Every value a finite number: a NaN would come back as a NaN force or a
+// current that looks like a result.
+void finite(const std::vector<double>& xs, const char* name) {
+  for (size_t k = 0; k < xs.size(); ++k)
+    if (!std::isfinite(xs[k])) throw InputError(fmt::format("{}: expected finite numbers, found {} at index {}", name, xs[k], k));
+}
 void memoryless(const actuators::DamperParams& d) {
   if (d.model == actuators::DamperModel::BoucWen)
     throw InputError("key damper.model: bouc-wen has memory, so its force at a point is not defined; "
@@ -81,6 +108,13 @@ std::vector<double> damperForces(const biomech::Scenario& s, const std::vector<d
   sameLengths(current_a.size(), x_mm.size(), v_mm_s.size(), "current_a, x_mm, v_mm_s");
   biomech::validate(s);
   memoryless(s.damper);
+  finite(current_a, "current_a"), finite(x_mm, "x_mm"), finite(v_mm_s, "v_mm_s");
+  // The law is fitted over the coil's range (Zuo et al. 2021, Table 4: 0 to 2 A); outside it the
+  // force is an extrapolation the damper cannot give (damper.i_max_a, as the controllers clamp to it).
+  for (size_t k = 0; k < current_a.size(); ++k)
+    if (current_a[k] < 0 || current_a[k] > s.damper.i_max_a)
+      throw InputError(fmt::format("current_a: expected 0 to {} A (damper.i_max_a), found {} at index {}",
+                                   s.damper.i_max_a, current_a[k], k));
   std::vector<double> f(current_a.size());
   for (size_t k = 0; k < f.size(); ++k) f[k] = actuators::damperForce(s.damper, current_a[k], x_mm[k], v_mm_s[k]);
   return f;
@@ -91,6 +125,7 @@ DamperCurrents damperCurrents(const biomech::Scenario& s, const std::vector<doub
   sameLengths(force_n.size(), x_mm.size(), v_mm_s.size(), "force_n, x_mm, v_mm_s");
   biomech::validate(s);
   memoryless(s.damper);
+  finite(force_n, "force_n"), finite(x_mm, "x_mm"), finite(v_mm_s, "v_mm_s");
   DamperCurrents out;
   for (size_t k = 0; k < force_n.size(); ++k) {
     const actuators::InverseResult r = actuators::damperInverse(s.damper, force_n[k], x_mm[k], v_mm_s[k]);

@@ -8,6 +8,7 @@
 #include "base/errors.h"
 #include "biomech/controller_registry.h"
 #include "biomech/grf_data.h"
+#include "biomech/unused_keys.h"
 
 namespace mrknee::biomech {
 
@@ -15,7 +16,33 @@ namespace {
 void require(bool ok, const std::string& key, const std::string& what) {
   if (!ok) throw InputError("key " + key + ": " + what);
 }
+
+bool isLibraryGait(const GaitParams& g) { return g.file.empty() && g.source == "library"; }
+
+std::string number(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
+// "; " between the parts of a warning.
+void addWarning(std::string* warning, const std::string& text) {
+  if (warning) *warning += (warning->empty() ? "" : "; ") + text;
+}
 }  // namespace
+
+std::string valueWithoutEffect(const Scenario& s) {
+  // gait.speed_mps and gait.incline_deg choose where the library interpolates; a
+  // measured gait (or a file) walks at its own speed and incline.
+  const GaitParams defaults;
+  if (isLibraryGait(s.gait)) return "";
+  const std::string gait = s.gait.file.empty() ? "gait.source " + s.gait.source : "gait.file";
+  const std::string why = " has no effect with " + gait + ", a gait of its own speed and incline: it is where gait.source "
+                          "library interpolates (set gait.source: library to use it)";
+  if (s.gait.speed_mps != defaults.speed_mps) return "key gait.speed_mps: " + number(s.gait.speed_mps) + " m/s" + why;
+  if (s.gait.incline_deg != defaults.incline_deg) return "key gait.incline_deg: " + number(s.gait.incline_deg) + " deg" + why;
+  return "";
+}
 
 // Whole-cycle walking: what the rig can walk on.
 void validateWalk(const Scenario& s) {
@@ -56,6 +83,7 @@ Scenario withModeDefaults(const Scenario& in) {
 
 // Every check but the one that needs the gait, in validate's order.
 static void validateBeforeGait(const Scenario& s) {
+  if (const std::string unused = valueWithoutEffect(s); !unused.empty()) throw InputError(unused);
   require(s.sim.eval_cycles <= s.sim.cycles, "sim.eval_cycles", "cannot exceed sim.cycles");
   require(s.gait.cycle_s == 0 || s.gait.cycle_s >= 0.2, "gait.cycle_s", "expected 0 (the mode's default) or at least 0.2 s");
   if (s.mode == Mode::Walk) validateWalk(s);
@@ -144,6 +172,27 @@ static double libraryIncline(const Scenario& s, std::string* warning) {
   return nearest;
 }
 
+// The library's data range, checked here so the message names the key the user
+// set: the terrain's incline when the gait follows it, else gait.incline_deg.
+static void requireInLibrary(const Scenario& s, double incline_deg) {
+  const auto r = gaits::gaitForRange();
+  auto range = [](double lo, double hi, const char* unit, const char* source) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "outside the data range %.3f .. %.3f %s (%s); set gait.extrapolate: true to clamp it",
+                  lo, hi, unit, source);
+    return std::string(buf);
+  };
+  require(s.gait.speed_mps >= r.speed_min_mps && s.gait.speed_mps <= r.speed_max_mps, "gait.speed_mps",
+          number(s.gait.speed_mps) + " m/s is " +
+              range(r.speed_min_mps, r.speed_max_mps, "m/s", "Camargo 2021 adult level-ground trials"));
+  const bool from_terrain = s.mode != Mode::Bench && s.gait.follow_terrain && s.terrain.type == "ramp";
+  require(incline_deg >= r.incline_min_deg && incline_deg <= r.incline_max_deg,
+          from_terrain ? "terrain.incline_deg" : "gait.incline_deg",
+          number(incline_deg) + " deg is " +
+              range(r.incline_min_deg, r.incline_max_deg, "deg", "Embry 2018 model at s = 1.33") +
+              (from_terrain ? " (the library gait follows the ramp: gait.follow_terrain)" : ""));
+}
+
 ResolvedGait resolveGait(const Scenario& s, std::string* warning) {
   const GaitParams& g = s.gait;
   gaits::GaitCurves curves;
@@ -154,7 +203,9 @@ ResolvedGait resolveGait(const Scenario& s, std::string* warning) {
       curves = gaits::zuo2021Table2().toGaitCurves();
       curves.stride_time_s = 1.0;  // the seed's 1 Hz
     } else if (g.source == "library") {
-      curves = gaits::gaitFor(g.speed_mps, libraryIncline(s, warning), g.extrapolate, warning);
+      const double incline = libraryIncline(s, warning);
+      if (!g.extrapolate) requireInLibrary(s, incline);
+      curves = gaits::gaitFor(g.speed_mps, incline, g.extrapolate, warning);
     } else {
       curves = gaits::builtinGait(g.source);
     }
@@ -193,17 +244,35 @@ Scenario resolveDefaults(const Scenario& s, std::string* warning) { return resol
 Scenario resolveDefaults(const Scenario& s, const ResolvedGait& g, std::string* warning) {
   Scenario r = withModeDefaults(s);
   r.gait.cycle_s = g.cycle_s;
+  // Walking with the library gait takes the incline from the terrain: the
+  // resolved scenario records the incline used, and a different one the user set
+  // is said to be overridden rather than recorded as if it had been walked.
+  if (isLibraryGait(s.gait) && s.mode != Mode::Bench && s.gait.follow_terrain) {
+    const double used = libraryIncline(s, nullptr);
+    if (s.gait.incline_deg != GaitParams{}.incline_deg && s.gait.incline_deg != used)
+      addWarning(warning, "key gait.incline_deg: " + number(s.gait.incline_deg) +
+                              " deg is not used: gait.follow_terrain takes the incline from the terrain (" + number(used) +
+                              " deg), which scenario.yaml records; set gait.follow_terrain: false to walk the gait of "
+                              "gait.incline_deg");
+    r.gait.incline_deg = used;
+  }
   if (r.walk.speed_mps <= 0) r.walk.speed_mps = g.curves.speed_mps;
   if (r.mode != Mode::Bench) require(r.walk.speed_mps > 0, "walk.speed_mps", "this gait has no speed of its own: set walk.speed_mps");
   // The rate filter is a sampled first-order low-pass: stable at any cutoff, but
   // at or above the Nyquist frequency it no longer filters anything.
   const double nyquist_hz = 0.5 * r.controller.rate_hz;
-  if (warning && r.sensor.velocity_cutoff_hz >= nyquist_hz) {
-    std::ostringstream o;
-    o << (warning->empty() ? "" : "; ") << "key sensor.velocity_cutoff_hz: " << r.sensor.velocity_cutoff_hz
-      << " Hz is at or above the Nyquist frequency of controller.rate_hz (" << nyquist_hz
-      << " Hz), so the knee rate is effectively unfiltered";
-    *warning += o.str();
+  if (r.sensor.velocity_cutoff_hz >= nyquist_hz)
+    addWarning(warning, "key sensor.velocity_cutoff_hz: " + number(r.sensor.velocity_cutoff_hz) +
+                            " Hz is at or above the Nyquist frequency of controller.rate_hz (" + number(nyquist_hz) +
+                            " Hz), so the knee rate is effectively unfiltered");
+  // A measured gait walks its own incline: on a ramp of another it does not follow the ramp.
+  if (r.mode != Mode::Bench && r.terrain.type == "ramp" && r.gait.file.empty() && !isLibraryGait(r.gait)) {
+    const double ramp_deg = r.terrain.incline_rad * 180 / M_PI;
+    // The gait list prints inclines to 0.1 deg (mrknee gait list).
+    if (std::abs(ramp_deg - g.curves.incline_deg) > 0.05)
+      addWarning(warning, "key gait.source: " + r.gait.source + " is measured at " + number(g.curves.incline_deg) +
+                              " deg and does not follow the " + number(ramp_deg) +
+                              " deg ramp (terrain.incline_deg); gait.source library follows it");
   }
   return r;
 }

@@ -73,6 +73,24 @@ int scenarioKeysCommand() {
   return 0;
 }
 
+namespace {
+// compare's --controllers, checked before anything runs and in the option's own
+// words (not as the controller.type key it sets): "" or what is wrong.
+std::string controllersProblem(const std::vector<std::string>& names) {
+  std::string choices;
+  for (const std::string& n : biomech::controllerNames()) choices += (choices.empty() ? "" : ", ") + n;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (!biomech::findController(names[i])) {
+      const std::string hint = biomech::closestChoice(names[i], biomech::controllerNames());
+      return "no controller " + names[i] + (hint.empty() ? "" : " (did you mean " + hint + "?)") + "; expected " + choices;
+    }
+    for (size_t j = 0; j < i; ++j)
+      if (names[j] == names[i]) return names[i] + " given twice; each controller is one row of the table";
+  }
+  return "";
+}
+}  // namespace
+
 int run(int argc, char** argv);
 
 int main(int argc, char** argv) {
@@ -135,6 +153,8 @@ int run(int argc, char** argv) {
   sweep->add_flag("--keep-runs", swp.keep_runs, "also write DIR/runs/<id>/ as simulate does");
   sweep->add_flag("--no-plots", swp.no_plots, "do not write DIR/plots/");
   sweep->add_flag("--quiet", swp.quiet, "no progress and no summary");
+  sweep->add_flag("--allow-large", swp.allow_large,
+                  "run a sweep of more than " + std::to_string(sweeps::kLargeSweepConditions) + " conditions");
 
   MergeOptions mrg;
   auto* merge = app.add_subcommand("merge", "combine the shard directories of one sweep into one results.csv");
@@ -172,7 +192,13 @@ int run(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   if (simulate->parsed()) return simulateCommand(sim);
-  if (compare->parsed()) return compareCommand(cmp);
+  if (compare->parsed()) {
+    if (const std::string bad = controllersProblem(cmp.controllers); !bad.empty()) {
+      std::cerr << "mrknee: --controllers: " << bad << "\n";
+      return 2;
+    }
+    return compareCommand(cmp);
+  }
   if (sweep->parsed()) return sweepCommand(swp);
   if (geometry_action) return geometry_action();
   if (damper_action) return damper_action();

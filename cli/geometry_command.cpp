@@ -85,6 +85,16 @@ std::string rankingTable(const std::vector<Ranked>& rs) {
 }  // namespace
 
 int geometryCommand(const GeometryOptions& o) {
+  // As simulate and compare: the default directory is numbered when it exists,
+  // an --out that exists is refused before any work unless --force.
+  const fs::path dir = !o.out_dir.empty() ? fs::path(o.out_dir)
+                       : fs::path(freshRunDirectory(o.variants_file.empty()
+                                               ? "runs/geometry-seed"
+                                               : "runs/geometry-" + fs::path(o.variants_file).stem().string()));
+  if (!o.out_dir.empty() && !o.force && fs::exists(dir)) {
+    std::cerr << "mrknee: --out " << dir.string() << ": exists; nothing was overwritten (use --force to replace it)\n";
+    return 2;
+  }
   api::GeometryComparison g;
   try {
     g = api::compareGeometry(o.variants_file);
@@ -112,9 +122,6 @@ int geometryCommand(const GeometryOptions& o) {
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const Ranked& a, const Ranked& b) { return a.b.replay_cost < b.b.replay_cost; });
   }
-  const fs::path dir = !o.out_dir.empty() ? fs::path(o.out_dir)
-                       : o.variants_file.empty() ? fs::path("runs/geometry-seed")
-                                                 : fs::path("runs/geometry-" + fs::path(o.variants_file).stem().string());
   bool plotted = true;
   for (const auto& w : api::saveGeometryComparison(dir.string(), g, &plotted))
     std::cerr << "mrknee: warning: " << w << "\n";
@@ -137,7 +144,8 @@ void addGeometryCommand(CLI::App& app, std::function<int()>& action) {
       "geometry", "hinge-linkage variants over the reference gait: stroke, moment arm, braking torque, toggles");
   sub->add_option("variants", o->variants_file, "variants YAML file (default: the seed's linkage alone)")
       ->check(CLI::ExistingFile);
-  sub->add_option("--out", o->out_dir, "directory (default runs/geometry-<file name>)");
+  sub->add_option("--out", o->out_dir, "directory (default runs/geometry-<file name>, numbered if it exists)");
+  sub->add_flag("--force", o->force, "write into an existing --out directory, replacing its files");
   sub->add_flag("--quiet", o->quiet, "print only warnings and errors");
   sub->add_flag("--bound", o->bound, "rank the variants by their passivity bound (mrknee bound; about 30 s each)");
   sub->callback([o, &action] { action = [o] { return geometryCommand(*o); }; });

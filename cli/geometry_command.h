@@ -13,7 +13,8 @@ namespace mrknee::cli {
 
 struct GeometryOptions {
   std::string variants_file;  // "" = the seed's variant alone
-  std::string out_dir;        // "" = runs/geometry-<file stem> (runs/geometry-seed)
+  std::string out_dir;        // "" = runs/geometry-<file stem> (runs/geometry-seed), numbered if it exists
+  bool force = false;         // replace an existing --out directory
   bool quiet = false;
   bool bound = false;  // rank the variants by their passivity bound (mrknee bound; bench mode)
 };

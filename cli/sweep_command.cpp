@@ -15,6 +15,7 @@ int sweepCommand(const SweepOptions& o) {
     api::SweepRequest r;
     r.path = o.sweep_file, r.out_dir = o.out_dir, r.jobs = o.jobs, r.shard = o.shard;
     r.resume = o.resume, r.force = o.force, r.keep_runs = o.keep_runs, r.plots = !o.no_plots;
+    r.allow_large = o.allow_large;
     SweepProgress progress(o.quiet);
     r.progress = [&progress](size_t, size_t total, bool ok) { progress.conditionDone(total, ok); };
     api::SweepOutcome out;

@@ -11,6 +11,7 @@ struct SweepOptions {
   std::string sweep_file, shard, out_dir;  // out_dir "" = runs/sweep-<file stem>
   int jobs = 0;
   bool resume = false, force = false, keep_runs = false, quiet = false, no_plots = false;
+  bool allow_large = false;  // more than sweeps::kLargeSweepConditions conditions
 };
 // Exit status: 0 every condition ok, 2 bad input, 3 some condition failed or was invalid.
 int sweepCommand(const SweepOptions& o);

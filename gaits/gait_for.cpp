@@ -62,7 +62,8 @@ double clampTo(double x, double lo, double hi, const char* what, const char* uni
     if (x >= lo && x <= hi) return x;
     const std::string range = std::string(what) + " " + fmt("%g", x) + " " + unit + " is outside the data range " +
                               fmt("%.3f", lo) + " .. " + fmt("%.3f", hi) + " " + unit + " (" + source + ")";
-    if (!extrapolate) throw std::invalid_argument("gaitFor: " + range + "; set extrapolate to clamp");
+    // No function name and no option: the caller's message names its key (biomech/scenario.cpp) or option.
+    if (!extrapolate) throw std::invalid_argument(range + "; extrapolating clamps it to the range");
     const double c = std::clamp(x, lo, hi);
     warn += (warn.empty() ? "" : "; ") + range + ": clamped to " + fmt("%.3f", c) + " " + unit;
     return c;
@@ -77,7 +78,7 @@ GaitForRange gaitForRange() {
 
 GaitCurves gaitFor(double speed_mps, double incline_deg, bool extrapolate, std::string* warning) {
     if (!std::isfinite(speed_mps) || !std::isfinite(incline_deg))
-        throw std::invalid_argument("gaitFor: speed and incline must be finite");
+        throw std::invalid_argument("the speed and the incline must be finite numbers");
     const GaitForRange r = gaitForRange();
     std::string warn;
     const double v = clampTo(speed_mps, r.speed_min_mps, r.speed_max_mps, "speed", "m/s",

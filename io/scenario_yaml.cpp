@@ -93,26 +93,31 @@ biomech::Scenario loadScenario(const std::string& path) {
   return s;
 }
 
-void applySet(biomech::Scenario& s, const std::string& assignment) {
+void applySet(biomech::Scenario& s, const std::string& assignment, const std::string& origin) {
+  const std::string at = origin.empty() ? "" : origin + ": ";
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError("--set " + assignment + ": expected key=value");
+  if (eq == std::string::npos || eq == 0) throw InputError(at + assignment + ": expected key=value");
   const std::string key = assignment.substr(0, eq);
   // "a.b.c=v" becomes the YAML "a.b.c: v" as a flat key of the table.
   const KeyDef* def = biomech::findKey(key);
   if (!def) {
     const std::string hint = biomech::closestKey(key);
-    throw InputError("--set: key " + key + ": unknown key" + (hint.empty() ? "" : " (did you mean " + hint + "?)"));
+    throw InputError(at + "key " + key + ": unknown key" + (hint.empty() ? "" : " (did you mean " + hint + "?)"));
   }
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::ParserException& e) {
-    throw InputError("--set: key " + key + ": not a valid value: " + e.msg);
+    throw InputError(at + "key " + key + ": not a valid value: " + e.msg);
   }
   YAML::Node root;
   root[key] = value;
-  applyKeyMap(s, root, "--set");
+  // One value has no line to name ("--set:1:" said nothing): the origin alone.
+  try {
+    applyKeyMap(s, root, "");
+  } catch (const InputError& e) {
+    throw InputError(at + e.what());
+  }
 }
 
 std::string scenarioToYaml(const biomech::Scenario& s) {

@@ -10,8 +10,9 @@ namespace mrknee::io {
 // Reads a scenario file over the defaults. Throws InputError naming the file,
 // line and key for unknown keys, wrong types and values out of range.
 biomech::Scenario loadScenario(const std::string& path);
-// Applies one --set key=value (value in YAML syntax) over the scenario.
-void applySet(biomech::Scenario& s, const std::string& assignment);
+// Applies one --set key=value (value in YAML syntax) over the scenario; errors
+// read "ORIGIN: key K: ..." ("key K: ..." when origin is "", as from Python).
+void applySet(biomech::Scenario& s, const std::string& assignment, const std::string& origin = "--set");
 // Applies YAML text (for tests and --set); `origin` names it in errors.
 void applyYaml(biomech::Scenario& s, const std::string& yaml_text, const std::string& origin);
 // Where a dotted key is written in a scenario file: "file:line: " or "" when the

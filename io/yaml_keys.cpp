@@ -1,6 +1,8 @@
 #include "io/yaml_keys.h"
 
+#include <cmath>
 #include <map>
+#include <optional>
 
 #include "base/errors.h"
 
@@ -15,7 +17,8 @@ std::string yamlPlace(const std::string& origin, const YAML::Mark& mark) {
 }
 
 void failAtKey(const std::string& origin, const YAML::Node& node, const std::string& key, const std::string& what) {
-  throw InputError(yamlPlace(origin, node.Mark()) + ": key " + key + ": " + what);
+  // No origin (a value set in code, e.g. from Python): no file and line to name, the key alone.
+  throw InputError((origin.empty() ? "" : yamlPlace(origin, node.Mark()) + ": ") + "key " + key + ": " + what);
 }
 
 void failUnknownKey(const std::string& origin, const YAML::Node& node, const std::string& key) {
@@ -25,15 +28,31 @@ void failUnknownKey(const std::string& origin, const YAML::Node& node, const std
 
 namespace {
 
+// A number written with a point (2.0, or a float from Python or JSON) is an
+// integer key's value when it is a whole number that a double holds exactly.
+std::optional<long long> wholeNumber(const YAML::Node& node) {
+  double x = 0;
+  if (!YAML::convert<double>::decode(node, x)) return std::nullopt;
+  if (!std::isfinite(x) || x != std::floor(x) || std::abs(x) > 9007199254740992.0) return std::nullopt;  // 2^53
+  return static_cast<long long>(x);
+}
+
 KeyValue converted(const KeyDef& def, const YAML::Node& node, const std::string& origin) {
-  const std::string found = node.IsScalar() ? "'" + node.Scalar() + "'" : node.IsSequence() ? "a list" : "a section";
+  const std::string found = node.IsNull()       ? "an empty value"
+                            : node.IsScalar()   ? "'" + node.Scalar() + "'"
+                            : node.IsSequence() ? "a list"
+                                                : "a section";
   try {
     switch (def.kind) {
       case KeyKind::Real:
         if (node.IsScalar()) return node.as<double>();
         break;
       case KeyKind::Int:
-        if (node.IsScalar()) return node.as<long long>();
+        if (node.IsScalar()) {
+          long long i = 0;
+          if (YAML::convert<long long>::decode(node, i)) return i;
+          if (const auto whole = wholeNumber(node)) return *whole;
+        }
         break;
       case KeyKind::Bool:
         if (node.IsScalar()) return node.as<bool>();

@@ -52,7 +52,7 @@ MergeSummary mergeShards(const std::vector<std::string>& dirs, const std::string
     std::string missing;  // the first few, enough to find the shard
     for (size_t id = 0, n = 0; id < count && n < 10; ++id)
       if (!rows.count(id)) missing += (n++ ? ", " : "") + std::to_string(id);
-    throw InputError(fmt::format("merge: {} of {} conditions are missing (ids {}...); run their shards, or --resume them",
+    throw InputError(fmt::format("merge: {} of {} conditions are missing (ids {}...); run their shards, or resume them",
                                  count - rows.size(), count, missing));
   }
   fs::path first = fs::path(first_dir).lexically_normal();

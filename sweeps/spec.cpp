@@ -8,11 +8,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "base/errors.h"
 #include "base/random.h"
 #include "base/version.h"
+#include "biomech/unused_keys.h"
 #include "io/scenario_yaml.h"
 #include "io/yaml_keys.h"
 
@@ -30,10 +32,33 @@ namespace {
 
 struct Ctx {
   std::string origin;
+  SweepLimits limits;
   [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
     throw InputError(io::yamlPlace(origin, n.Mark()) + ": " + what);
   }
+  // Refuses a sweep of more conditions than allowed, before they are made.
+  void checkCount(const YAML::Node& n, const std::string& what, double count) const {
+    if (count > static_cast<double>(limits.max_conditions))
+      fail(n, fmt::format("{}: {:.0f} conditions, more than the {} a sweep runs unless allowed ({}); a step or "
+                          "count this large is more often a typo than a plan", what, count, limits.max_conditions,
+                          limits.how_to_allow));
+  }
 };
+
+// yaml-cpp keeps both entries of a repeated key; in a grid the second would be
+// a second column of results.csv for one value (issue 25), so every key of a
+// sweep's map is checked once, as a scenario file's are (io/yaml_keys.cpp).
+void refuseRepeats(const Ctx& c, const YAML::Node& map, const std::string& what) {
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& kv : map) {
+    const std::string raw = kv.first.as<std::string>();
+    const KeyDef* def = biomech::findKey(raw);
+    const std::string key = def ? def->key : raw;
+    if (const auto [it, fresh] = seen.emplace(key, kv.first.Mark()); !fresh)
+      c.fail(kv.first, fmt::format("{}: {}{} given twice (first at line {}); YAML 1.2 (section 3.2.1.1) requires the keys "
+                                   "of a map to be unique", what, def ? "key " : "", key, it->second.line + 1));
+  }
+}
 
 const KeyDef& knownKey(const Ctx& c, const YAML::Node& name) {
   const std::string key = name.as<std::string>();
@@ -69,24 +94,44 @@ double number(const Ctx& c, const YAML::Node& n, const std::string& what) {
   c.fail(n ? n : YAML::Node(), what + ": expected a number");
 }
 
+// A range's value for the key: an integer key takes whole numbers only, so a
+// fractional step or count cannot round into repeated conditions.
+KeyValue rangeValue(const Ctx& c, const KeyDef& def, const YAML::Node& n, double x) {
+  if (def.kind == KeyKind::Int && std::abs(x - std::round(x)) > 1e-9)
+    c.fail(n, fmt::format("key {}: an integer key, and this range gives {}; choose from, to and step (or count) "
+                          "that give whole numbers", def.key, x));
+  return checked(c, def, n, numeric(c, def, n, x));
+}
+
 std::vector<KeyValue> gridValues(const Ctx& c, const KeyDef& def, const YAML::Node& n) {
   std::vector<KeyValue> out;
   if (n.IsSequence()) {
     for (const auto& v : n) out.push_back(convert(c, def, v));
   } else if (n.IsMap() && n["from"] && n["to"] && (n["step"] || n["count"])) {
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (k != "from" && k != "to" && k != "step" && k != "count")
+        c.fail(kv.first, "key " + def.key + ": unknown entry " + k + " (from, to, and step or count)");
+    }
+    refuseRepeats(c, n, "key " + def.key);
+    if (n["step"] && n["count"])
+      c.fail(n, "key " + def.key + ": give step or count, not both (they would disagree on the values)");
     const double a = number(c, n["from"], "from"), b = number(c, n["to"], "to");
     if (n["step"]) {
       const double step = number(c, n["step"], "step");
       if (!(step > 0) || b < a) c.fail(n, "key " + def.key + ": needs from <= to and step > 0");
       // Each value from its index, not by accumulating, so 0.1 steps do not drift;
       // the tolerance keeps `to` when (to - from) / step is a whole number.
-      const auto n_steps = static_cast<long long>(std::floor((b - a) / step + 1e-9));
-      for (long long i = 0; i <= n_steps; ++i) out.push_back(checked(c, def, n, numeric(c, def, n, snapped(a + i * step))));
+      const double steps = std::floor((b - a) / step + 1e-9);
+      c.checkCount(n, "key " + def.key, steps + 1);
+      const auto n_steps = static_cast<long long>(steps);
+      for (long long i = 0; i <= n_steps; ++i) out.push_back(rangeValue(c, def, n, snapped(a + i * step)));
     } else {
       const double count = number(c, n["count"], "count");
       if (count < 1 || count != std::floor(count)) c.fail(n, "key " + def.key + ": count must be a whole number >= 1");
+      c.checkCount(n, "key " + def.key, count);
       for (long long i = 0; i < count; ++i)
-        out.push_back(checked(c, def, n, numeric(c, def, n, count == 1 ? a : snapped(a + (b - a) * i / (count - 1)))));
+        out.push_back(rangeValue(c, def, n, count == 1 ? a : snapped(a + (b - a) * i / (count - 1))));
     }
   } else {
     c.fail(n, "key " + def.key + ": expected a list of values or {from, to, step} or {from, to, count}");
@@ -97,11 +142,15 @@ std::vector<KeyValue> gridValues(const Ctx& c, const KeyDef& def, const YAML::No
 
 void expandGrid(const Ctx& c, SweepSpec& s, const YAML::Node& grid) {
   if (!grid.IsMap() || grid.size() == 0) c.fail(grid, "grid: expected a map of key: values");
+  refuseRepeats(c, grid, "grid");
   std::vector<std::vector<KeyValue>> axes;
+  double product = 1;  // as a double: a product of axes cannot overflow before it is refused
   for (const auto& kv : grid) {
     const KeyDef& def = knownKey(c, kv.first);
     s.keys.push_back(def.key);
     axes.push_back(gridValues(c, def, kv.second));
+    product *= static_cast<double>(axes.back().size());
+    c.checkCount(grid, "grid", product);
   }
   size_t total = 1;
   for (const auto& a : axes) total *= a.size();
@@ -121,6 +170,7 @@ void expandList(const Ctx& c, SweepSpec& s, const YAML::Node& list) {
   if (!list.IsSequence() || list.size() == 0) c.fail(list, "list: expected a list of maps key: value");
   for (const auto& row : list) {
     if (!row.IsMap()) c.fail(row, "list: each row is a map key: value");
+    refuseRepeats(c, row, "list");
     for (const auto& kv : row) {
       const KeyDef& def = knownKey(c, kv.first);
       if (std::find(s.keys.begin(), s.keys.end(), def.key) == s.keys.end()) s.keys.push_back(def.key);
@@ -188,6 +238,9 @@ void expandRandom(const Ctx& c, SweepSpec& s, const YAML::Node& r) {
     c.fail(r, "random: seed and count must be whole numbers >= 0");
   }
   if (count == 0) c.fail(r["count"], "random: count must be >= 1");
+  c.checkCount(r["count"], "random", static_cast<double>(count));
+  if (r["keys"].size() == 0) c.fail(r["keys"], "random: keys: expected at least one key: distribution");
+  refuseRepeats(c, r["keys"], "random: keys");
   std::vector<Draw> draws;
   for (const auto& kv : r["keys"]) {
     draws.push_back(parseDraw(c, knownKey(c, kv.first), kv.second));
@@ -215,6 +268,51 @@ std::string exactText(const KeyValue& v) {
   return biomech::formatValue(v);
 }
 
+// `bound: true` computes the bound of every condition, and the bound is the
+// bench's (bound/bound.h): refused up front, as `mrknee bound` refuses it.
+void refuseBoundOffTheBench(const Ctx& c, const SweepSpec& s, const YAML::Node& at) {
+  const auto swept = std::find(s.keys.begin(), s.keys.end(), "mode");
+  for (size_t id = 0; id < s.conditions.size(); ++id) {
+    const std::string mode = swept == s.keys.end() ? biomech::modeName(s.base.mode)
+                                                   : std::get<std::string>(s.conditions[id][swept - s.keys.begin()]);
+    if (mode != "bench")
+      c.fail(at, fmt::format("bound: true: the bound is computed on the bench (mode bench), and condition {} has "
+                             "mode {}", id, mode));
+  }
+}
+
+// Where key is given in the sweep: its entry in grid or random keys, else set's line, else the file's start.
+YAML::Node placeOf(const YAML::Node& root, const std::string& mode, const std::string& key) {
+  const YAML::Node swept = mode == "random" ? root["random"]["keys"] : root[mode];
+  if (swept.IsMap())
+    for (const auto& kv : swept)
+      if (kv.first.as<std::string>() == key) return kv.first;
+  if (mode == "list" && std::find_if(swept.begin(), swept.end(), [&](const YAML::Node& row) { return row[key]; }) != swept.end())
+    return swept;
+  return root["set"] ? root["set"] : root;
+}
+
+// A value that can never take effect in any condition (a speed with a measured
+// gait, biomech/unused_keys.h) would give rows that differ in nothing but their
+// label: refused before anything runs. A sweep where some conditions use it runs,
+// and the others are invalid rows that say why.
+void refuseSweptValuesWithoutEffect(const Ctx& c, const SweepSpec& s, const YAML::Node& root) {
+  std::string why;
+  for (size_t id = 0; id < s.conditions.size(); ++id) {
+    std::string bad;
+    try {
+      bad = biomech::valueWithoutEffect(conditionScenario(s, id));
+    } catch (const InputError&) {  // a draw out of range: that condition's own row says so
+      continue;
+    }
+    if (bad.empty()) return;
+    if (why.empty()) why = bad;
+  }
+  if (why.empty()) return;
+  const std::string key = why.substr(4, why.find(':') - 4);  // "key K: ..."
+  c.fail(placeOf(root, s.mode, key), why + " (in every condition of this sweep)");
+}
+
 std::string fnv1a(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (unsigned char ch : text) h = (h ^ ch) * 0x100000001b3ULL;
@@ -223,8 +321,9 @@ std::string fnv1a(const std::string& text) {
 
 }  // namespace
 
-SweepSpec parseSweep(const std::string& text, const std::string& origin, const std::string& base_dir) {
-  const Ctx c{origin};
+SweepSpec parseSweep(const std::string& text, const std::string& origin, const std::string& base_dir,
+                     const SweepLimits& limits) {
+  const Ctx c{origin, limits};
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -263,6 +362,8 @@ SweepSpec parseSweep(const std::string& text, const std::string& origin, const s
   if (s.mode == "grid") expandGrid(c, s, root["grid"]);
   else if (s.mode == "list") expandList(c, s, root["list"]);
   else expandRandom(c, s, root["random"]);
+  if (s.bound) refuseBoundOffTheBench(c, s, root["bound"]);
+  refuseSweptValuesWithoutEffect(c, s, root);
 
   // fmt::join is avoided: with fmt 9 it trips GCC's -Wstringop-overflow.
   std::string canon = "mrknee sweep 1\n" + scenarioToYaml(s.base) + "keys:";
@@ -277,9 +378,9 @@ SweepSpec parseSweep(const std::string& text, const std::string& origin, const s
   return s;
 }
 
-SweepSpec loadSweep(const std::string& path) {
+SweepSpec loadSweep(const std::string& path, const SweepLimits& limits) {
   const std::string text = readInputFile(path, "sweep file");
-  return parseSweep(text, path, std::filesystem::path(path).parent_path().string());
+  return parseSweep(text, path, std::filesystem::path(path).parent_path().string(), limits);
 }
 
 biomech::Scenario conditionScenario(const SweepSpec& spec, size_t id) {

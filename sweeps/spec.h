@@ -26,10 +26,24 @@ struct SweepSpec {
   bool bound = false;
 };
 
+// A sweep of more conditions than this is refused unless allowed: a grid of a
+// million conditions is a typo far more often than a plan (one file per
+// condition in DIR/conditions/; at the 15 one-cycle bench conditions per second
+// of one job, README "Speed", 100,000 are about two hours of a core).
+inline constexpr size_t kLargeSweepConditions = 100000;
+
+struct SweepLimits {
+  size_t max_conditions = kLargeSweepConditions;
+  // How the caller allows more, in its own words (the command line's flag, or
+  // the Python argument), for the message.
+  std::string how_to_allow = "--allow-large";
+};
+
 // Throws InputError naming file:line and key (with a did-you-mean for unknown
 // keys) for anything wrong; the base path is relative to the sweep file.
-SweepSpec loadSweep(const std::string& path);
-SweepSpec parseSweep(const std::string& text, const std::string& origin, const std::string& base_dir);
+SweepSpec loadSweep(const std::string& path, const SweepLimits& limits = {});
+SweepSpec parseSweep(const std::string& text, const std::string& origin, const std::string& base_dir,
+                     const SweepLimits& limits = {});
 
 // Condition id's scenario (not yet validated). Throws InputError when a random
 // draw falls outside its key's range: that condition alone is then invalid.

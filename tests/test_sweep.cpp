@@ -66,7 +66,8 @@ int program(const std::string& args, std::string* output) {
 }  // namespace
 
 TEST(SweepSpec, GridIsCartesianWithTheFirstKeySlowest) {
-  const SweepSpec s = spec("grid:\n  controller.rate_hz: [500, 1000]\n  gait.speed_mps: {from: 1.0, to: 1.2, count: 3}\n");
+  const SweepSpec s = spec("set: {gait.source: library}\n"
+                           "grid:\n  controller.rate_hz: [500, 1000]\n  gait.speed_mps: {from: 1.0, to: 1.2, count: 3}\n");
   ASSERT_EQ(s.conditions.size(), 6u);
   EXPECT_EQ(s.keys, (std::vector<std::string>{"controller.rate_hz", "gait.speed_mps"}));
   EXPECT_EQ(std::get<double>(s.conditions[1][0]), 500);
@@ -138,9 +139,9 @@ TEST(SweepSpec, WrongTypeOrRangeIsTheKeyTablesMessage) {
 }
 
 TEST(SweepRandom, DrawsDependOnSeedAndIndexOnly) {
-  const auto few = spec("random: {seed: 7, count: 3, keys: {nominal.shank_mass_factor: {normal: [1, 0.1]},"
+  const auto few = spec("set: {gait.source: library}\nrandom: {seed: 7, count: 3, keys: {nominal.shank_mass_factor: {normal: [1, 0.1]},"
                         " controller.type: {choice: [pd, smc]}, gait.speed_mps: {uniform: [1, 1.4]}}}\n");
-  const auto many = spec("random: {seed: 7, count: 50, keys: {nominal.shank_mass_factor: {normal: [1, 0.1]},"
+  const auto many = spec("set: {gait.source: library}\nrandom: {seed: 7, count: 50, keys: {nominal.shank_mass_factor: {normal: [1, 0.1]},"
                          " controller.type: {choice: [pd, smc]}, gait.speed_mps: {uniform: [1, 1.4]}}}\n");
   for (size_t i = 0; i < 3; ++i) EXPECT_EQ(few.conditions[i], many.conditions[i]) << i;
   EXPECT_NE(few.hash, many.hash);

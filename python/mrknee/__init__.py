@@ -15,6 +15,7 @@ linkage, `mrknee geometry`) and render() (`mrknee render`, as an image array).
 import csv as _csv
 import io as _io
 import json
+import operator as _operator
 import os as _os
 import warnings as _warnings
 
@@ -47,8 +48,9 @@ class Result:
         return pandas.DataFrame(self.timeseries)
 
     def save(self, dir, overwrite=False, plots=True):
-        """Write the run directory `mrknee simulate --out dir` writes."""
-        self._sim.save(str(dir), overwrite, plots)
+        """Write the run directory `mrknee simulate --out dir` writes; an
+        existing dir is refused (InputError) unless overwrite=True."""
+        self._sim.save(_os.fspath(dir), bool(overwrite), bool(plots))
 
 
 class SimulationError(RuntimeError):
@@ -72,13 +74,27 @@ def simulate(scenario):
     return result
 
 
+def _check_table(table):
+    """Refuses a table argument before any work is done."""
+    if table not in ("auto", "pandas", "numpy"):
+        raise InputError("table: expected auto, pandas or numpy, found " + repr(table))
+
+
+def _jsonable(value):
+    """numpy scalars and arrays in a sweep dict, as the Python numbers and lists
+    json writes (json.dumps' default= hook; anything else is refused by name)."""
+    if isinstance(value, (_np.generic, _np.ndarray)):
+        return value.tolist()
+    raise InputError("spec: a value of type %s is not a number, a bool, a string or a list: %r"
+                     % (type(value).__name__, value))
+
+
 def _table(csv_text, table="auto"):
     """A CSV's columns: int64 where every cell is an integer, float64 where every
     cell is a number or empty (NaN), else an array of str; as a pandas DataFrame
     (table "pandas", or "auto" when pandas imports) or a dict of numpy arrays
     (table "numpy")."""
-    if table not in ("auto", "pandas", "numpy"):
-        raise InputError("table: expected auto, pandas or numpy, found " + repr(table))
+    _check_table(table)
     rows = list(_csv.reader(_io.StringIO(csv_text)))
     names, body = rows[0], rows[1:]
     columns = {}
@@ -105,7 +121,7 @@ def _table(csv_text, table="auto"):
 
 
 def sweep(spec, jobs=None, out=None, shard=None, resume=False, force=False, keep_runs=False, plots=True,
-          progress=None, table="auto"):
+          progress=None, table="auto", allow_large=False):
     """Run a sweep as `mrknee sweep` does and return its results table.
 
     spec: a sweep file's path (str or os.PathLike), a sweep's YAML text (a str
@@ -121,7 +137,9 @@ def sweep(spec, jobs=None, out=None, shard=None, resume=False, force=False, keep
     progress: called as progress(done, total, ok) after each condition, from the
     worker threads, one call at a time; an exception it raises stops the sweep
     (the finished conditions stay, so resume=True continues) and propagates.
-    The GIL is released while conditions run.
+    The GIL is released while conditions run. A sweep of more than 100,000
+    conditions is refused unless allow_large=True. Every argument is checked
+    before anything runs. Values in a dict may be numpy scalars or arrays.
 
     Returns results.csv of `out` as a table: a pandas DataFrame when pandas is
     installed (table="auto" or "pandas"), else (or with table="numpy") a dict of
@@ -130,9 +148,13 @@ def sweep(spec, jobs=None, out=None, shard=None, resume=False, force=False, keep
     failed or invalid condition is a row, not an exception. Warnings (plots
     not made) go through warnings.warn.
     """
+    _check_table(table)
+    if progress is not None and not callable(progress):
+        raise InputError("progress: expected a callable progress(done, total, ok), found " + repr(progress))
     r = _mrknee._SweepRequest()
+    r.resume_option, r.force_option, r.allow_large_option = "resume=True", "force=True", "allow_large=True"
     if isinstance(spec, dict):
-        r.text, r.origin = json.dumps(spec) + "\n", "python"
+        r.text, r.origin = json.dumps(spec, default=_jsonable) + "\n", "python"
     elif isinstance(spec, str) and "\n" in spec:
         r.text, r.origin = spec, "python"
     elif isinstance(spec, (str, _os.PathLike)):
@@ -143,12 +165,17 @@ def sweep(spec, jobs=None, out=None, shard=None, resume=False, force=False, keep
     if out is not None:
         r.out_dir = _os.fspath(out)
     if jobs is not None:
-        if not isinstance(jobs, int) or jobs < 1:
+        try:
+            n = _operator.index(jobs)  # int and numpy integers, not 2.5 or True
+        except TypeError:
+            n = 0
+        if isinstance(jobs, bool) or n < 1:
             raise InputError("jobs: expected a positive integer, found " + repr(jobs))
-        r.jobs = jobs
+        r.jobs = n
     if shard is not None:
         r.shard = shard if isinstance(shard, str) else "%d/%d" % tuple(shard)
     r.resume, r.force, r.keep_runs, r.plots = bool(resume), bool(force), bool(keep_runs), bool(plots)
+    r.allow_large = bool(allow_large)
     csv_text, _summary, warns = _mrknee._sweep(r, progress)
     for w in warns:
         _warnings.warn(w)
@@ -160,8 +187,12 @@ def merge(dirs, out=None, table="auto"):
     the results.csv one unsharded sweep would have written, byte for byte, as
     `mrknee merge` does; out: the file (default results.csv in the first
     directory's parent). Returns the table as sweep() does. InputError for
-    shards of different sweeps or missing conditions."""
-    out_file, warns = _mrknee._merge([_os.fspath(d) for d in dirs], "" if out is None else _os.fspath(out))
+    shards of different sweeps or missing conditions. dirs: one directory (str
+    or os.PathLike) or a sequence of them."""
+    _check_table(table)
+    if isinstance(dirs, (str, bytes, _os.PathLike)):
+        dirs = [dirs]  # one directory, not its characters
+    out_file, warns = _mrknee._merge([_os.fsdecode(d) for d in dirs], "" if out is None else _os.fspath(out))
     for w in warns:
         _warnings.warn(w)
     with open(out_file) as f:
@@ -258,6 +289,7 @@ def geometry_variants(variants=None, table="auto"):
     stroke needed and available, moment arms at 10/30/60 deg, largest braking
     torques at 0 A and Imax, toggle) and curves.csv (long format: variant,
     x_name, x, y_name, y), as sweep() returns tables. The GIL is released."""
+    _check_table(table)
     if variants is None or isinstance(variants, (str, _os.PathLike)):
         summary, curves, warns = _mrknee._geometry_file("" if variants is None else _os.fspath(variants))
     else:

@@ -57,7 +57,7 @@ def test_keys_are_validated_as_the_command_line_does():
         sc["controller.rate_hz"] = -5
     with pytest.raises(mrknee.InputError, match=r"controller\.type"):
         sc["controller.type"] = "no-such-law"
-    keys = {k["key"]: k for k in mrknee.Scenario.keys()}
+    keys = {k["name"]: k for k in mrknee.Scenario.key_info()}
     assert "(Hz)" in keys["controller.rate_hz"]["help"]
     assert "pd" in keys["controller.type"]["choices"]
 

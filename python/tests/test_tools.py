@@ -122,8 +122,10 @@ def test_gait_equals_gait_show():
         assert p.stderr.startswith("%s: stride %.3f s" % (g.name, g.stride_s))
     at = mrknee.gait("library", speed=1.3, percent=numpy.array([[10.0, 62.5]]))
     assert at.knee_flexion_deg.shape == (1, 2)
-    with pytest.raises(mrknee.InputError, match=r"key gait\.source: .*speed 3 m/s is outside the data range"):
+    # In gait()'s words (issue 25): its argument, not a scenario key or a function of the library.
+    with pytest.raises(mrknee.InputError, match=r"^library: speed 3 m/s is outside the data range") as e:
         mrknee.gait("library", speed=3.0)
+    assert "gaitFor" not in str(e.value) and "key gait." not in str(e.value)
 
 
 def damper_curve(*args):
@@ -165,7 +167,7 @@ def test_damper_bad_input_raises_input_error():
 def test_geometry_equals_the_geometry_command():
     tmp = tempfile.mkdtemp(prefix="mrknee_py_geo_")
     variants = os.path.join(SOURCE, "examples", "geometry", "variants.yaml")
-    p = cli("geometry", variants, "--quiet", "--out", tmp)
+    p = cli("geometry", variants, "--quiet", "--force", "--out", tmp)  # mkdtemp made it: --force writes into it
     assert p.returncode == 0, p.stderr
     with pytest.warns(UserWarning, match="long-knee-link"):
         summary, curves = mrknee.geometry_variants(variants, table="numpy")
