@@ -59,7 +59,7 @@ const std::vector<BadCase> kCases = {
      {"bad.yaml:4", "controller.constant.current_a", "must not exceed"}},
     {"stroke limits reversed", "damper:\n  length_min_mm: 240\n", "simulate {f}", 2, {"bad.yaml:2", "damper.length_min_mm", "below"}},
     {"unknown gait", "gait:\n  source: nope\n", "simulate {f}", 2, {"bad.yaml:2", "gait.source", "camargo2021-normal"}},
-    {"gait speed outside the data", "gait:\n  source: library\n  speed_mps: 3\n", "simulate {f}", 2, {"gait.source", "outside"}},
+    {"gait speed outside the data", "gait:\n  source: library\n  speed_mps: 3\n", "simulate {f}", 2, {"bad.yaml:3: key gait.speed_mps", "outside"}},
     {"not YAML", "sim: [\n", "simulate {f}", 2, {"bad.yaml", "not valid YAML"}},
     {"not a map", "- 1\n- 2\n", "simulate {f}", 2, {"bad.yaml:1", "a scenario is a map"}},
     {"ideal actuator without a torque law", "controller:\n  type: fsm\n  actuator: ideal-torque\n", "simulate {f}", 2,

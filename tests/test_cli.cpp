@@ -200,7 +200,7 @@ TEST(Cli, CompareWritesOneRowPerControllerAndRefusesUnknownOnes) {
   EXPECT_EQ(slurp(single / "timeseries.csv"), slurp(out / "sosmc" / "timeseries.csv"));
   const Result bad = runProgram("compare --controllers sosmc,lqr --out " + (out / "bad").string());
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.output.find("controller.type"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("--controllers: no controller lqr"), std::string::npos) << bad.output;  // the option set
   fs::remove_all(out);
   fs::remove_all(single);
 }

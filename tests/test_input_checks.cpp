@@ -243,3 +243,19 @@ TEST(ArgumentsFirst, GeometryRefusesAnExistingOutWithoutForce) {
   EXPECT_EQ(forced.status, 0) << forced.output;
   EXPECT_TRUE(fs::exists(d.path / "geometry.csv"));
 }
+
+// The example sweep files pass every check above (none of them is a no-op, a
+// repeat or too large), so the checks refuse mistakes, not the documented uses.
+TEST(SweepFileChecks, EveryExampleSweepStillParses) {
+  size_t files = 0;
+  for (const auto& f : fs::directory_iterator(fs::path(MRKNEE_SOURCE_DIR) / "examples/sweeps")) {
+    if (f.path().extension() != ".yaml") continue;
+    ++files;
+    try {
+      EXPECT_GT(sweeps::loadSweep(f.path().string()).conditions.size(), 0u) << f.path();
+    } catch (const InputError& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  EXPECT_GE(files, 8u);
+}
