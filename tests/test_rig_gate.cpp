@@ -192,7 +192,7 @@ TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
 // 2018's model), so the state person's terminal catch waits for the knee below
 // the pattern's own landing knee plus a margin, not below the level 20 deg: with
 // the fixed bound the catch gave up waiting in 10 of the 12 strides. Its strides
-// still vary (stride-time SD 14 % here): docs/GAIT_RIG.md's uphill finding.
+// still vary (stride-time SD 23 % here): docs/GAIT_RIG.md, "The sound leg lifts vertically".
 TEST(RigGate, UphillTheStatePersonsCatchWaitsForThePatternsOwnLanding) {
   biomech::Scenario s = idealKneeWalk(1.1);
   s.walk.person = "state";
