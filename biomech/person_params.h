@@ -51,14 +51,17 @@ struct PersonParams {
   // and bounced (10 trips); 0.5 and 0.7 walked 0.8 to 1.8 m/s without a trip.
   double stance_hip_gain = 0.5;
   // How the sound leg restores the hip's height (walk.state.sound_lift): a
-  // vertical spring on the height error ("vertical"), or a spring along the leg
-  // whose rest length puts the hip at its height ("along-leg", the earlier model).
-  // A leg ahead of the body that lifts it along the leg also brakes it: uphill,
-  // where the straight prosthetic stance leaves the hip 60 mm low a step at +5 deg,
-  // that braking stalled the body on its next prosthetic stance (trips and falls
-  // at +7.5 and +10 deg, docs/GAIT_RIG.md). A person lifts with the knee and hip
-  // extensors, whose reaction need not pass through the hip.
-  std::string sound_lift = "vertical";
+  // spring along the leg whose rest length puts the hip at its height
+  // ("along-leg"), or a vertical spring on the height error ("vertical").
+  // Uphill a lift along the leg from a foot ahead of and above the body also
+  // brakes it, and the body stalled on its next prosthetic stance: the rig gate's
+  // trips and falls at +7.5 and +10 deg, 62 clean runs of 99 against 79 lifted
+  // vertically (docs/GAIT_RIG.md, "The sound leg lifts vertically"). But that
+  // braking is also what makes the capture-point placement slow a fast body: lifted
+  // vertically, a walk whose MR knee fails (fsm at 1.33 m/s) ran away to 2.1 m/s
+  // on an 18 % stance instead of falling, in 9 of the 70 MR runs of
+  // walking_speed.yaml and terrain_ramps.yaml. So along-leg stays the default.
+  std::string sound_lift = "along-leg";
 };
 
 }  // namespace mrknee::biomech

@@ -192,7 +192,7 @@ TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
 // 2018's model), so the state person's terminal catch waits for the knee below
 // the pattern's own landing knee plus a margin, not below the level 20 deg: with
 // the fixed bound the catch gave up waiting in 10 of the 12 strides. Its strides
-// still vary (stride-time SD 23 % here): docs/GAIT_RIG.md, "The sound leg lifts vertically".
+// still vary (stride-time SD 14 % here): docs/GAIT_RIG.md, "The sound leg lifts vertically".
 TEST(RigGate, UphillTheStatePersonsCatchWaitsForThePatternsOwnLanding) {
   biomech::Scenario s = idealKneeWalk(1.1);
   s.walk.person = "state";
@@ -215,7 +215,8 @@ TEST(RigGate, UphillTheStatePersonsCatchWaitsForThePatternsOwnLanding) {
 // (walk.state.sound_lift: along-leg, the earlier model: 2 trips here, trips at
 // +7.5 and +10 deg over the whole gate, falls at +10 deg up to 1.0 m/s). Lifted
 // vertically, as knee and hip extensors can, the same walk has no trip or fall
-// (docs/GAIT_RIG.md, "The sound leg lifts vertically").
+// (docs/GAIT_RIG.md, "The sound leg lifts vertically"; not the default, for the
+// reason given there and in person_params.h).
 TEST(RigGate, UphillTheSoundLegLiftsTheBodyWithoutBrakingIt) {
   auto uphill = [](const std::string& lift) {
     biomech::Scenario s = idealKneeWalk(1.2);
