@@ -40,6 +40,19 @@ void requireBoundable(const biomech::Scenario& s) {
 }
 }  // namespace
 
+bool atLimit(double c, double lower, double upper) {
+  if (lower <= -1e19 || upper >= 1e19) return false;  // IPOPT's "no bound": nothing to be at
+  const double tol = kAtLimitFraction * (upper - lower);
+  return c <= lower + tol || c >= upper - tol;
+}
+
+void markSaturatedSamples(const biomech::Scenario& s, biomech::RunResult& replay, double lower, double upper) {
+  const bool torque = s.controller.actuator == biomech::Actuator::IdealTorque;
+  for (biomech::SampleRow& row : replay.rows)
+    row.saturated = atLimit(torque ? row.desired_torque_nm : row.current_cmd_a, lower, upper);
+  if (replay.complete) replay.metrics.saturated_fraction = biomech::computeMetrics(s, replay.rows).saturated_fraction;
+}
+
 const std::vector<std::string>& shippedControllers() {
   static const std::vector<std::string> v{"sosmc", "smc", "pd", "pd-ct", "fsm", "constant"};
   return v;
@@ -209,6 +222,9 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
       best_cost = rep.solve.cost;
       best_feasible = rep.solve.feasible;
       out.controls = rep.solve.controls;
+      out.best_start = name;
+      // The exact words of ipopt_solve.cpp's statusName: a suffix ("the start kept") is no convergence either.
+      out.converged = rep.solve.status == "solved" || rep.solve.status == "solved to acceptable level";
     }
     rep.solve.controls.clear();
     out.starts.push_back(std::move(rep));
@@ -224,6 +240,7 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
   out.replay = biomech::run(s, &law);
   out.replay.law_label = "passivity bound's schedule";
   out.replay_cost = out.replay.complete ? costOfRun(s, out.replay) : INFINITY;
+  markSaturatedSamples(s, out.replay, opt.lower, opt.upper);
   const std::vector<State3> x = problem.rollout(out.controls);
   out.optimiser_knee_deg.resize(n);
   for (int k = 0; k < n; ++k) {

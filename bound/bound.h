@@ -63,7 +63,27 @@ struct BoundResult {
   double periodicity_gap_deg = 0, periodicity_gap_deg_s = 0;
   int segments = 0, variables = 0, constraints = 0;
   double seconds = 0;
+  // Whether the start the bound took ended where IPOPT's convergence test holds
+  // (solved, or solved to its acceptable level). When it stopped at the
+  // iteration limit the bound is a schedule no better than found so far, not a
+  // local optimum (issue 25, item 11): bound.max_iterations takes it further.
+  bool converged = false;
+  std::string best_start;  // the name of the start the bound took
 };
+
+// A command within this fraction of the command range of a limit (0 or Imax;
+// +/- bound.torque_limit_nm) is at it: IPOPT's interior point ends strictly
+// inside its bounds (by about its tolerance, scaled), never on them, so an
+// exact comparison would call a bang-bang schedule unsaturated (issue 25, item 13).
+constexpr double kAtLimitFraction = 1e-3;
+// Whether command c is at a limit of [lower, upper] within kAtLimitFraction of
+// its width (never, for an unbounded side: |limit| >= 1e19, IPOPT's "none").
+bool atLimit(double c, double lower, double upper);
+// A schedule's replay: the schedule law wants no torque, so run() marks no
+// sample saturated; here a sample is saturated when its command is atLimit of
+// [lower, upper], the box the optimiser kept it in, and metrics'
+// saturated_fraction counts them over computeMetrics' window.
+void markSaturatedSamples(const biomech::Scenario& resolved, biomech::RunResult& replay, double lower, double upper);
 
 using BoundProgress = std::function<void(const std::string& line)>;
 

@@ -7,11 +7,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <variant>
 
 #include "api/mrknee.h"
 #include "base/errors.h"
 #include "io/metric_fields.h"
 #include "io/outputs.h"
+#include "io/run_plots.h"
+#include "biomech/scenario_keys.h"
 #include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
@@ -32,13 +35,74 @@ const char* kStatement =
     "controller on this damper and geometry can beat it under this cost unless a better local optimum exists "
     "(the best of the starts listed; the spread of their results shows how local it is).";
 
+// The start the bound took, by name (the last start when none matches).
+const bound::StartReport& bestStart(const bound::BoundResult& b) {
+  for (const auto& st : b.starts)
+    if (st.name == b.best_start) return st;
+  return b.starts.back();
+}
+
+// What to do when the start the bound took did not converge: at the iteration
+// limit, more iterations (four times as many: the default bench's cost still
+// moves by 0.2 % from 200 to 400, biomech/scenario.h BoundParams); otherwise
+// more starts.
+std::string furtherHint(const bound::BoundResult& b) {
+  const bound::StartReport& st = bestStart(b);
+  if (st.solve.status.rfind("iteration limit", 0) == 0)
+    return fmt::format("raise bound.max_iterations (now {}; e.g. --set bound.max_iterations={})",
+                       b.scenario.bound.max_iterations, 4 * b.scenario.bound.max_iterations);
+  return fmt::format("try more starts (bound.starts, now {}) or another bound.seed", b.scenario.bound.starts);
+}
+
+// "iteration limit" of "iteration limit (ended above its start: the start kept)".
+std::string statusWords(const bound::StartReport& st) { return st.solve.status.substr(0, st.solve.status.find(" (")); }
+
+std::string statement(const bound::BoundResult& b) {
+  if (b.converged) return kStatement;
+  const bound::StartReport& st = bestStart(b);
+  return fmt::format("Not converged ({}): the start it took, {}, stopped after {} iterations before IPOPT's "
+                     "convergence test held, so this schedule is the best found so far, not a local optimum; "
+                     "further iterations can only lower the bound's cost, and so each controller's efficiency against it. To get "
+                     "further, {}.",
+                     statusWords(st), st.name, st.solve.iterations, furtherHint(b));
+}
+
+// Every bound.* key as the run used it (the key table's words and units).
+nlohmann::json boundSettings(const biomech::Scenario& s) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const biomech::KeyDef& def : biomech::scenarioKeys()) {
+    if (def.key.rfind("bound.", 0) != 0) continue;
+    std::visit([&](const auto& v) { j[def.key.substr(6)] = v; }, def.get(s));
+  }
+  return j;
+}
+
 // The bound's tracking figures, from the one table of metrics (io/metric_fields.h).
 nlohmann::json metricsOf(const biomech::Metrics& m) {
   nlohmann::json j;
   for (const char* name : {"rms_error_deg", "max_pos_error_deg", "max_neg_error_deg", "swing_rms_error_deg",
-                           "swing_max_pos_error_deg", "swing_max_neg_error_deg"})
+                           "swing_max_pos_error_deg", "swing_max_neg_error_deg", "saturated_fraction"})
     j[name] = m.*io::metricField(name).member;
   return j;
+}
+
+// plots/controllers/: the bound's knee angle and error beside every shipped
+// controller's on the same scenario (compare's figures). Drawn once the run
+// directory is in place, each picture whole (io/plot.h); a warning at worst.
+void writeControllerPlots(const std::string& dir, const bound::BoundResult& b) {
+  std::vector<std::string> names{"bound"};
+  std::vector<biomech::Scenario> scenarios{b.scenario};
+  std::vector<const biomech::RunResult*> results{&b.replay};
+  for (const auto& c : b.controllers) {
+    if (!c.run.complete) continue;
+    names.push_back(c.type);
+    scenarios.push_back(b.scenario);
+    scenarios.back().controller.type = c.type;
+    results.push_back(&c.run);
+  }
+  const std::string plots = (std::filesystem::path(dir) / "plots" / "controllers").string();
+  if (const std::string w = writeComparePlots(plots, names, scenarios, results); !w.empty())
+    std::cerr << "mrknee: warning: " << plots << ": " << w << "\n";
 }
 
 int boundCommand(const BoundOptions& o) {
@@ -56,7 +120,12 @@ int boundCommand(const BoundOptions& o) {
     b = api::computeBound(prepared.scenario, [&](const std::string& line) {
       if (!o.quiet) std::cerr << "mrknee bound: " << line << "\n";
     });
-    writeRunDirectory(dir, b.scenario, b.replay, start, o.force, true, {{"bound.json", boundJson(b)}});
+    // scenario.yaml and run.json replace the run directory's own (written before the extra files).
+    writeRunDirectory(dir, b.scenario, b.replay, start, o.force, true,
+                      {{"bound.json", boundJson(b)},
+                       {"scenario.yaml", boundScenarioYaml(b.scenario)},
+                       {"run.json", boundRunJson(b, start)}});
+    if (runPlotsEnabled()) writeControllerPlots(dir, b);
   } catch (const InputError& e) {
     std::cerr << "mrknee: " << locateKeyError(o.scenario_file, e.what()) << "\n";
     return 2;
@@ -90,8 +159,7 @@ std::string boundJson(const bound::BoundResult& b) {
                       {"constraint_violation", st.solve.constraint_violation},
                       {"periodicity_gap", st.solve.periodicity_gap},
                       {"feasible", st.solve.feasible},
-                      {"status", st.solve.status},
-                      {"seconds", st.solve.seconds}});
+                      {"status", st.solve.status}});
   nlohmann::json controllers = nlohmann::json::array();
   for (const auto& c : b.controllers) {
     nlohmann::json j{{"controller", c.type}, {"complete", c.run.complete}};
@@ -103,7 +171,10 @@ std::string boundJson(const bound::BoundResult& b) {
   double spread = 0;
   for (const auto& st : b.starts) spread = std::max(spread, st.solve.cost - b.cost);
   const nlohmann::json j{
-      {"statement", kStatement},
+      {"statement", statement(b)},
+      {"converged", b.converged},
+      {"rerun", "mrknee bound DIR/scenario.yaml, DIR the run directory of this bound, writes this file again; "
+                "mrknee simulate of that file runs controller.type instead"},
       {"cost", "sum over the evaluated samples of w e^2 dt (deg^2 s; w = 1 in swing, bound.stance_weight in stance) "
                "+ bound.current_change_weight * sum (c[k+1] - c[k])^2"},
       {"bound",
@@ -113,7 +184,17 @@ std::string boundJson(const bound::BoundResult& b) {
         {"replay_max_deviation_deg", b.replay_max_deviation_deg},
         {"periodic", b.scenario.bound.periodic},
         {"periodicity_gap_deg", b.periodicity_gap_deg},
-        {"periodicity_gap_deg_s", b.periodicity_gap_deg_s}}},
+        {"periodicity_gap_deg_s", b.periodicity_gap_deg_s},
+        {"saturated_fraction_tolerance",
+         "a sample is saturated when its command is within " + fmt::format("{:g}", bound::kAtLimitFraction) +
+             " of the command range of a limit"}}},
+      {"weights",
+       {{"swing", 1.0},
+        {"stance", b.scenario.bound.stance_weight},
+        {"command_change", b.scenario.bound.current_change_weight},
+        {"units", "swing and stance: per deg^2 s of squared error; command_change: deg^2 s per A^2 of each change "
+                  "(ideal torque: per (N m)^2)"}}},
+      {"settings", boundSettings(b.scenario)},
       {"optimiser",
        {{"solver", "IPOPT (interior point), limited-memory quasi-Newton Hessian"},
         {"method", b.segments > 1 ? "multiple shooting" : "single shooting"},
@@ -122,12 +203,12 @@ std::string boundJson(const bound::BoundResult& b) {
         {"constraints", b.constraints},
         {"rk4_substeps_per_sample", b.scenario.bound.substeps},
         {"starts", starts},
+        {"best_start", b.best_start},
         {"worst_start_above_best_deg2_s", spread},
         {"gradient_check",
          {{"components", b.gradient.components},
           {"max_abs_error", b.gradient.max_abs_error},
-          {"max_rel_error", b.gradient.max_rel_error}}},
-        {"seconds", b.seconds}}},
+          {"max_rel_error", b.gradient.max_rel_error}}}}},
       {"controllers", controllers}};
   return j.dump(2) + "\n";
 }
@@ -156,10 +237,32 @@ std::string boundTable(const bound::BoundResult& b) {
   out += fmt::format("  optimiser: IPOPT, {} ({} segments), {} starts:", b.segments > 1 ? "multiple shooting" : "single shooting",
                      b.segments, b.starts.size());
   for (const auto& st : b.starts) out += fmt::format(" {} {:.4f};", st.name, st.solve.cost);
-  out += fmt::format("\n  a local optimum (best of the starts); replay through Simbody within {:.4f} deg; gradient check "
-                     "max rel. error {:.1e}; {:.1f} s\n",
-                     b.replay_max_deviation_deg, b.gradient.max_rel_error, b.seconds);
+  const std::string checks = fmt::format("replay through Simbody within {:.4f} deg; gradient check max rel. error {:.1e}; "
+                                         "{:.1f} s\n",
+                                         b.replay_max_deviation_deg, b.gradient.max_rel_error, b.seconds);
+  if (b.converged)
+    out += "\n  a local optimum (best of the starts); " + checks;
+  else
+    out += fmt::format("\n  NOT CONVERGED ({}): the best schedule found so far, not a local optimum;\n  to get further, {}\n  {}",
+                       statusWords(bestStart(b)), furtherHint(b), checks);
   return out;
+}
+
+std::string boundScenarioYaml(const biomech::Scenario& resolved) {
+  return "# The scenario of a passivity bound (mrknee bound), every key resolved. Rerun the bound with\n"
+         "#   mrknee bound scenario.yaml\n"
+         "# which writes the same bound.json. `mrknee simulate scenario.yaml` runs controller.type instead.\n" +
+         scenarioToYaml(resolved);
+}
+
+std::string boundRunJson(const bound::BoundResult& b, const std::string& start_time_utc) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(runJson(b.replay, start_time_utc));
+  // What depends on the machine and the clock stays out of bound.json (docs/ARCHITECTURE.md, "What a run writes").
+  j["bound_seconds"] = b.seconds;
+  nlohmann::ordered_json starts = nlohmann::ordered_json::array();
+  for (const auto& st : b.starts) starts.push_back({{"start", st.name}, {"seconds", st.solve.seconds}});
+  j["bound_start_seconds"] = starts;
+  return j.dump(2) + "\n";
 }
 
 void addBoundCommand(CLI::App& app, std::function<int()>& action) {

@@ -217,10 +217,15 @@ std::string shownSpan(const biomech::Scenario& s) {
                                          : fmt::format("over the last {} of {} cycles", kLastCycles, s.sim.cycles);
 }
 
-// What the shade means (none when every cycle shown is evaluated).
+// What the shade means (none when every cycle shown is evaluated), and what the
+// cycles before it are: the run settling from its initial state, which the
+// metrics leave out (biomech/metrics.cpp; for a bound, the schedule that
+// brings the knee onto its periodic orbit, whose error the cost does not count).
 std::string evalNote(const biomech::Scenario& s) {
   const double a = (s.sim.cycles - s.sim.eval_cycles) * cycleSeconds(s);
-  return a <= shownFrom(s) ? "; every cycle shown is evaluated" : "; shaded: the evaluated cycles";
+  if (a <= shownFrom(s)) return "; every cycle shown is evaluated";
+  return fmt::format("; shaded: the evaluated cycle{}; before, the run settles (not evaluated)",
+                     s.sim.eval_cycles == 1 ? "" : "s");
 }
 
 // The time axis (what shownFrom says) and the evaluated cycles shaded.
