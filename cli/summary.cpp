@@ -10,6 +10,11 @@
 namespace mrknee::cli {
 
 namespace {
+// The labels' column, as wide as the longest label (the walk's "compensation (sound leg + regulator, J)"),
+// and the values', as the longest value ("+146.9/-158.0", "6.25 +/- 0.00" and one more): a longer one
+// would push what follows out of its column.
+constexpr int kLabelWidth = 40, kValueWidth = 14;
+
 // The peak flexion of the gait the run followed (not always the default's
 // Camargo normal), over 1000 points of its cycle.
 std::string referencePeak(const biomech::Scenario& s, const biomech::RunResult& r) {
@@ -51,7 +56,7 @@ std::string summaryTable(const biomech::Scenario& s, const biomech::RunResult& r
                                 s.name, s.sim.cycles, s.sim.eval_cycles, m.eval_start_s, m.eval_end_s,
                                 s.controller.type, s.controller.rate_hz);
   auto row = [&out](const std::string& what, const std::string& ours, const std::string& seed) {
-    out += fmt::format("  {:<34} {:>12}   {}\n", what, ours, seed);
+    out += fmt::format("  {:<{}} {:>{}}   {}\n", what, kLabelWidth, ours, kValueWidth, seed);
   };
   row("metric", "mrknee", "seed (Zuo et al. 2021)");
   row("max positive knee error (deg)", fmt::format("{:+.2f}", m.max_pos_error_deg), "+9.4 at 62 % (Fig. 21)");
