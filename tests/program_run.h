@@ -17,8 +17,11 @@ struct ProgramRun {
   std::string output;
 };
 
-inline ProgramRun runProgram(const std::string& args) {
-  const std::string cmd = std::string(MRKNEE_BINARY) + " " + args + " 2>&1";
+// timeout_s > 0: coreutils' timeout(1) stops the program after that many
+// seconds (status 124; 137 when it had to be killed 10 s later).
+inline ProgramRun runProgram(const std::string& args, long timeout_s = 0) {
+  const std::string limit = timeout_s > 0 ? "timeout -k 10 " + std::to_string(timeout_s) + " " : "";
+  const std::string cmd = limit + std::string(MRKNEE_BINARY) + " " + args + " 2>&1";
   ProgramRun r{-1, ""};
   FILE* p = popen(cmd.c_str(), "r");
   char buf[4096];
