@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 namespace mrknee::biomech {
 
@@ -608,19 +610,43 @@ std::vector<KeyDef> makeKeys() {
   return k;
 }
 
-size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
-      diag = up;
-    }
+// The edit distance of a and b when it is below `limit`, else `limit`: the
+// callers only ask whether a distance beats the best so far. A cell (i, j) is
+// at least |i - j|, so only the band |i - j| < limit is computed (Ukkonen 1985,
+// "Algorithms for approximate string matching"), each cell capped at limit, and
+// a row whose minimum reaches limit ends it (a row's minimum never falls). The
+// row lives on the stack for keys of up to 127 characters. Without all this a
+// mistyped key cost a full distance, and an allocation, against every key of the
+// table: 90 % of the scenario fuzzer's time under the sanitizers (issue 25, item 19).
+size_t editDistance(std::string_view a, std::string_view b, size_t limit) {
+  const size_t gap = a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
+  if (gap >= limit) return limit;
+  // No distance exceeds the longer length: a larger limit changes nothing (and cannot overflow below).
+  limit = std::min(limit, std::max(a.size(), b.size()) + 1);
+  const size_t n = b.size();
+  size_t stack_row[128];
+  std::vector<size_t> heap_row;
+  size_t* row = stack_row;
+  if (n + 1 > std::size(stack_row)) {
+    heap_row.resize(n + 1);
+    row = heap_row.data();
   }
-  return row[b.size()];
+  for (size_t j = 0; j <= n; ++j) row[j] = std::min(j, limit);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    const size_t lo = i >= limit ? i - limit + 1 : 1, hi = std::min(n, i + limit - 1);
+    size_t diag = row[lo - 1];
+    row[lo - 1] = lo == 1 ? std::min(i, limit) : limit;  // left of the band: at least limit
+    size_t least = row[lo - 1];
+    for (size_t j = lo; j <= hi; ++j) {
+      const size_t up = row[j];
+      const size_t cell = std::min(std::min(up, row[j - 1]) + 1, diag + (a[i - 1] != b[j - 1]));
+      row[j] = std::min(cell, limit);
+      diag = up;
+      least = std::min(least, row[j]);
+    }
+    if (least >= limit) return limit;
+  }
+  return row[n];
 }
 
 }  // namespace
@@ -640,7 +666,7 @@ std::string closestChoice(const std::string& word, const std::vector<std::string
   std::string best;
   size_t best_d = std::max<size_t>(2, word.size() / 3) + 1;
   for (const auto& c : choices) {
-    const size_t dist = editDistance(word, c);
+    const size_t dist = editDistance(word, c, best_d);
     if (dist < best_d) {
       best_d = dist;
       best = c;
@@ -654,8 +680,9 @@ std::string closestKey(const std::string& key) {
   size_t best_d = std::max<size_t>(3, key.size() / 3) + 1;
   for (const auto& d : scenarioKeys()) {
     // Compare the whole key and its last part, so "cycle" finds "sim.cycles".
-    const std::string tail = d.key.substr(d.key.rfind('.') + 1);
-    const size_t dist = std::min(editDistance(key, d.key), editDistance(key, tail) + 1);
+    const std::string_view whole = d.key, tail = whole.substr(whole.rfind('.') + 1);
+    // The tail's limit is one less: it counts one more.
+    const size_t dist = std::min(editDistance(key, whole, best_d), editDistance(key, tail, best_d - 1) + 1);
     if (dist < best_d) {
       best_d = dist;
       best = d.key;

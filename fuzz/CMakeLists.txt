@@ -21,7 +21,14 @@ target_link_libraries(mrknee_fuzz_gait_mot PRIVATE mrknee_gaits)
 add_executable(mrknee_fuzz_damper_record fuzz_damper_record.cpp)
 target_link_libraries(mrknee_fuzz_damper_record PRIVATE mrknee_io mrknee_simbody)
 
-foreach(t mrknee_fuzz_scenario mrknee_fuzz_gait_csv mrknee_fuzz_gait_mot mrknee_fuzz_damper_record)
+add_executable(mrknee_fuzz_sweep fuzz_sweep_file.cpp)
+target_link_libraries(mrknee_fuzz_sweep PRIVATE mrknee_sweeps mrknee_simbody)
+
+add_executable(mrknee_fuzz_variants fuzz_variants_file.cpp)
+target_link_libraries(mrknee_fuzz_variants PRIVATE mrknee_io mrknee_simbody)
+
+foreach(t mrknee_fuzz_scenario mrknee_fuzz_gait_csv mrknee_fuzz_gait_mot mrknee_fuzz_damper_record mrknee_fuzz_sweep
+          mrknee_fuzz_variants)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 endforeach()

@@ -15,6 +15,7 @@
 #include "biomech/scenario.h"
 #include "bound/bound.h"
 #include "controllers/laws.h"
+#include "io/plot.h"
 #include "io/scenario_yaml.h"
 #include "program_run.h"
 
@@ -126,7 +127,8 @@ TEST(BoundReport, ABangBangScheduleIsSaturated) {
 }
 
 // The swing-alone bound of the bench is almost bang-bang (README, "The passivity
-// bound": 98 % of its samples at 0 A or Imax): its saturated_fraction says so.
+// bound": 81 % of its evaluated samples within 2 mA of 0 A or Imax): its
+// saturated_fraction says so (0.0 before issue 25).
 TEST(BoundReport, TheSwingBoundIsMostlySaturated) {
   const fs::path out = tempDir("bound-saturated");
   const auto r = runProgram("bound --quiet " + kShort + "--set bound.max_iterations=60 --set bound.stance_weight=0 --out " +
@@ -136,6 +138,27 @@ TEST(BoundReport, TheSwingBoundIsMostlySaturated) {
   EXPECT_GT(m["saturated_fraction"].get<double>(), 0.5) << m.dump();
   const auto j = nlohmann::json::parse(slurp(out / "bound.json"));
   EXPECT_EQ(j["bound"]["metrics"]["saturated_fraction"].get<double>(), m["saturated_fraction"].get<double>());
+  fs::remove_all(out);
+}
+
+// The bound's pictures show the controllers beside it (plots/controllers/, one
+// line per controller and the bound), and the current's figure says what the
+// unshaded cycle before the evaluated one is.
+TEST(BoundReport, ItsPlotsShowTheControllersBesideIt) {
+  if (!mrknee::io::gnuplotAvailable()) GTEST_SKIP() << "gnuplot is not installed";
+  const fs::path out = tempDir("bound-plots");
+  const std::string saved = std::getenv("MRKNEE_NO_PLOTS") ? std::getenv("MRKNEE_NO_PLOTS") : "";
+  ::unsetenv("MRKNEE_NO_PLOTS");
+  const auto r = runProgram("bound --quiet --set sim.cycles=2 --set bound.starts=1 --set bound.max_iterations=5 --out " +
+                            out.string());
+  if (!saved.empty()) ::setenv("MRKNEE_NO_PLOTS", saved.c_str(), 1);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"knee_angle.png", "knee_error.svg"}) EXPECT_TRUE(fs::exists(out / "plots" / "controllers" / f)) << f;
+  const std::string gp = slurp(out / "plots" / "controllers" / "compare_plots.gp");
+  for (const char* name : {"\"bound\"", "\"sosmc\"", "\"smc\"", "\"constant\""})
+    EXPECT_NE(gp.find(std::string("title ") + name), std::string::npos) << name;
+  const std::string run_gp = slurp(out / "plots" / "run_plots.gp");
+  EXPECT_NE(run_gp.find("before, the run settles (not evaluated)"), std::string::npos);
   fs::remove_all(out);
 }
 

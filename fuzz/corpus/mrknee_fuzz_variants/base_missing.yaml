@@ -1,0 +1,3 @@
+base: nofile.yaml
+variants:
+  - {name: a, linkage.psi0_deg: 5}
