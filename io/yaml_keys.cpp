@@ -59,8 +59,10 @@ KeyValue converted(const KeyDef& def, const YAML::Node& node, const std::string&
 
 // The first key of the table inside section `key` ("" when `key` is no section).
 std::string firstKeyIn(const std::string& key) {
+  // The prefix built once, not once per key of the table (an allocation each: issue 25, item 19).
+  const std::string section = key + ".";
   for (const KeyDef& d : biomech::scenarioKeys())
-    if (d.key.compare(0, key.size() + 1, key + ".") == 0) return d.key;
+    if (d.key.compare(0, section.size(), section) == 0) return d.key;
   return "";
 }
 
