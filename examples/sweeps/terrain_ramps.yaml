@@ -1,6 +1,7 @@
 # Whole-cycle walking on ramps from -10 to +10 deg by controller, at Camargo's
 # normal speed; the library gait follows the incline (Embry 2018 model):
-# 9 x 5 = 45 runs, about 4 minutes on 2 cores.
+# 9 x 5 = 45 runs: 34 s of CPU time, about 17 s with --jobs 2 on 2 free cores (measured
+# December 2026 on the Release Simbody).
 #   mrknee sweep examples/sweeps/terrain_ramps.yaml --jobs 2 --out runs/terrain_ramps
 set:
   mode: walk

@@ -1,7 +1,8 @@
 # Whole-cycle walking onto 4 stairs (17 cm by 28 cm, from x = 1 m), up and down,
 # by controller. No stair kinematics are in the data: the library gait walks the
 # nearest measured incline, so this asks what a level-walking pattern does at a
-# staircase (README: what walking shows). 10 runs, about a minute on 2 cores.
+# staircase (README: what walking shows). 10 runs, about a second: each falls at the first
+# step (0.65 s of CPU time, measured December 2026).
 #   mrknee sweep examples/sweeps/terrain_stairs.yaml --jobs 2 --out runs/terrain_stairs
 set:
   mode: walk
