@@ -52,7 +52,11 @@ void applyYaml(biomech::Scenario& s, const std::string& text, const std::string&
     return;
   }
   if (!root.IsMap()) throw InputError(yamlPlace(origin, root.Mark()) + ": a scenario is a map of keys");
-  applyKeyMap(s, root, origin);
+  try {
+    applyKeyMap(s, root, origin);
+  } catch (const YAML::Exception& e) {  // e.g. a key that is a list (found by fuzz/fuzz_scenario_yaml.cpp)
+    failWrongKind(origin, e);
+  }
 }
 
 std::string keyLocation(const std::string& path, const std::string& key) {

@@ -13,6 +13,7 @@
 #include "biomech/scenario_keys.h"
 #include "io/input_file.h"
 #include "io/scenario_yaml.h"
+#include "io/yaml_keys.h"
 
 namespace fs = std::filesystem;
 
@@ -75,8 +76,21 @@ VariantsFile scenarioVariant(const biomech::Scenario& s) {
   return f;
 }
 
+namespace {
+VariantsFile parseVariantsFile(const std::string& path, const std::string& text);
+}  // namespace
+
 VariantsFile loadVariantsFile(const std::string& path) {
   const std::string text = readInputFile(path, "variants file");
+  try {
+    return parseVariantsFile(path, text);
+  } catch (const YAML::Exception& e) {  // e.g. a key that is a list (found by fuzz/fuzz_variants_file.cpp)
+    failWrongKind(path, e);
+  }
+}
+
+namespace {
+VariantsFile parseVariantsFile(const std::string& path, const std::string& text) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -130,6 +144,7 @@ VariantsFile loadVariantsFile(const std::string& path) {
   }
   return f;
 }
+}  // namespace
 
 std::string variantsAsSweepList(const VariantsFile& f) {
   // Every row gives every key any variant sets, with the value its analysed

@@ -23,6 +23,10 @@ void failUnknownKey(const std::string& origin, const YAML::Node& node, const std
   failAtKey(origin, node, key, "unknown key" + (hint.empty() ? std::string() : " (did you mean " + hint + "?)"));
 }
 
+void failWrongKind(const std::string& origin, const YAML::Exception& e) {
+  throw InputError(yamlPlace(origin, e.mark) + ": a list or a section where a word belongs (a key, a name, a file name)");
+}
+
 namespace {
 
 KeyValue converted(const KeyDef& def, const YAML::Node& node, const std::string& origin) {

@@ -24,6 +24,11 @@ std::string yamlPlace(const std::string& origin, const YAML::Mark& mark);
 // Throws InputError for a key the table does not have, with a did-you-mean.
 [[noreturn]] void failUnknownKey(const std::string& origin, const YAML::Node& node, const std::string& key);
 
+// A yaml-cpp conversion error (a list or a section where a key, a name or a file
+// name, a word, belongs: `[1, 2]: 3`) as the InputError of bad input, naming the
+// place; the parsers catch it at their door so that it never escapes as exit 1.
+[[noreturn]] void failWrongKind(const std::string& origin, const YAML::Exception& e);
+
 // A YAML value as the key's kind (number, integer, bool, word, list), checked
 // against the key's range.
 biomech::KeyValue keyValueOf(const biomech::KeyDef& def, const YAML::Node& node, const std::string& origin);

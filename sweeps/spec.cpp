@@ -223,7 +223,20 @@ std::string fnv1a(const std::string& text) {
 
 }  // namespace
 
+namespace {
+SweepSpec parseSweepText(const std::string& text, const std::string& origin, const std::string& base_dir);
+}  // namespace
+
 SweepSpec parseSweep(const std::string& text, const std::string& origin, const std::string& base_dir) {
+  try {
+    return parseSweepText(text, origin, base_dir);
+  } catch (const YAML::Exception& e) {  // e.g. a key that is a list (found by fuzz/fuzz_sweep_file.cpp)
+    io::failWrongKind(origin, e);
+  }
+}
+
+namespace {
+SweepSpec parseSweepText(const std::string& text, const std::string& origin, const std::string& base_dir) {
   const Ctx c{origin};
   YAML::Node root;
   try {
@@ -276,6 +289,7 @@ SweepSpec parseSweep(const std::string& text, const std::string& origin, const s
   s.hash = fnv1a(canon);
   return s;
 }
+}  // namespace
 
 SweepSpec loadSweep(const std::string& path) {
   const std::string text = readInputFile(path, "sweep file");
