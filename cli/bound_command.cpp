@@ -11,10 +11,10 @@
 
 #include "api/mrknee.h"
 #include "base/errors.h"
+#include "biomech/scenario_keys.h"
 #include "io/metric_fields.h"
 #include "io/outputs.h"
 #include "io/run_plots.h"
-#include "biomech/scenario_keys.h"
 #include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
