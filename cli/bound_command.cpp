@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "biomech/scenario_keys.h"
 #include "io/metric_fields.h"
 #include "io/outputs.h"
+#include "io/plot.h"
 #include "io/run_plots.h"
 #include "io/scenario_yaml.h"
 
@@ -87,7 +89,9 @@ nlohmann::json metricsOf(const biomech::Metrics& m) {
 }
 
 // plots/controllers/: the bound's knee angle and error beside every shipped
-// controller's on the same scenario (compare's figures). Drawn once the run
+// controller's on the same scenario (compare's figures), and the command held
+// (command.png: the bound's current beside the scenario's controller's and the
+// cheapest controller's). Drawn once the run
 // directory is in place, each picture whole (io/plot.h); a warning at worst.
 void writeControllerPlots(const std::string& dir, const bound::BoundResult& b) {
   std::vector<std::string> names{"bound"};
@@ -101,8 +105,40 @@ void writeControllerPlots(const std::string& dir, const bound::BoundResult& b) {
     results.push_back(&c.run);
   }
   const std::string plots = (std::filesystem::path(dir) / "plots" / "controllers").string();
-  if (const std::string w = writeComparePlots(plots, names, scenarios, results); !w.empty())
+  if (const std::string w = writeComparePlots(plots, names, scenarios, results); !w.empty()) {
     std::cerr << "mrknee: warning: " << plots << ": " << w << "\n";
+    return;
+  }
+  // The command held over the last evaluated cycle, against gait percent: the bound's, the scenario's own
+  // controller's and the cheapest controller's (all six on one figure are a solid band of switching).
+  const biomech::Scenario& s = b.scenario;
+  const bound::ControllerRun* cheapest = nullptr;
+  for (const auto& c : b.controllers)
+    if (std::isfinite(c.cost) && (!cheapest || c.cost < cheapest->cost)) cheapest = &c;
+  const bool torque = s.controller.actuator == biomech::Actuator::IdealTorque;
+  const double end = s.sim.cycles * s.gait.cycle_s, from = end - s.gait.cycle_s, slack = 0.5 / s.controller.rate_hz;
+  PlotSpec spec(fmt::format("The command of the bound's schedule and of the controllers over the last evaluated cycle\n"
+                            "{} (bench mode), t = {:g} to {:g} s",
+                            s.name, from, end),
+                "gait cycle (%, 0 = heel strike of the reference)",
+                torque ? "commanded knee torque (N m)" : "commanded coil current (A)");
+  spec.style = PlotStyle::Lines;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (i > 0 && names[i] != s.controller.type && !(cheapest && names[i] == cheapest->type)) continue;
+    PlotSeries line;
+    line.label = i == 0 ? "bound" : names[i] + (cheapest && names[i] == cheapest->type ? " (the cheapest controller)" : "");
+    for (const biomech::SampleRow& row : results[i]->rows)
+      if (row.time_s >= from - slack && row.time_s < end - slack) {
+        line.x.push_back(row.gait_percent);
+        line.y.push_back(torque ? row.desired_torque_nm : row.current_cmd_a);
+      }
+    spec.series.push_back(std::move(line));
+  }
+  try {
+    plotLines(spec, (std::filesystem::path(plots) / "command").string());
+  } catch (const PlotError& e) {
+    std::cerr << "mrknee: warning: " << plots << ": " << e.what() << "\n";
+  }
 }
 
 int boundCommand(const BoundOptions& o) {

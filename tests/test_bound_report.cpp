@@ -153,7 +153,12 @@ TEST(BoundReport, ItsPlotsShowTheControllersBesideIt) {
                             out.string());
   if (!saved.empty()) ::setenv("MRKNEE_NO_PLOTS", saved.c_str(), 1);
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* f : {"knee_angle.png", "knee_error.svg"}) EXPECT_TRUE(fs::exists(out / "plots" / "controllers" / f)) << f;
+  for (const char* f : {"knee_angle.png", "knee_error.svg", "command.png", "command.svg"})
+    EXPECT_TRUE(fs::exists(out / "plots" / "controllers" / f)) << f;
+  // The command figure: the bound's current beside the scenario's own controller's (sosmc).
+  const std::string command = slurp(out / "plots" / "controllers" / "command.gp");
+  EXPECT_NE(command.find("\"bound\""), std::string::npos) << command;
+  EXPECT_NE(command.find("sosmc"), std::string::npos) << command;
   const std::string gp = slurp(out / "plots" / "controllers" / "compare_plots.gp");
   for (const char* name : {"\"bound\"", "\"sosmc\"", "\"smc\"", "\"constant\""})
     EXPECT_NE(gp.find(std::string("title ") + name), std::string::npos) << name;
