@@ -229,7 +229,9 @@ TEST(BoundCli, WritesARunDirectoryAndTheOptimisersReport) {
   EXPECT_EQ(j["optimiser"]["starts"].size(), 1u);
   EXPECT_LT(j["bound"]["replay_max_deviation_deg"].get<double>(), 0.05);
   EXPECT_LT(j["optimiser"]["gradient_check"]["max_rel_error"].get<double>(), 1e-4);
-  EXPECT_NE(j["statement"].get<std::string>().find("local optimum"), std::string::npos);
+  // A local optimum only when the start it took converged (issue 25, item 11).
+  EXPECT_EQ(j["statement"].get<std::string>().rfind(j["converged"].get<bool>() ? "A local optimum" : "Not converged", 0), 0u)
+      << j["statement"];
   for (const auto& c : j["controllers"]) {
     if (!c["cost_deg2_s"].is_null()) {
       EXPECT_LE(c["efficiency"].get<double>(), 1.0 + 1e-6) << c["controller"];
