@@ -223,8 +223,9 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
       best_feasible = rep.solve.feasible;
       out.controls = rep.solve.controls;
       out.best_start = name;
-      // The exact words of ipopt_solve.cpp's statusName: a suffix ("the start kept") is no convergence either.
-      out.converged = rep.solve.status == "solved" || rep.solve.status == "solved to acceptable level";
+      // ipopt_solve.cpp's statusName: "solved" or "solved to acceptable level", also when IPOPT's point
+      // ended a rounding above its start and the start was kept ("solved (ended above its start: ...)").
+      out.converged = rep.solve.status.rfind("solved", 0) == 0;
     }
     rep.solve.controls.clear();
     out.starts.push_back(std::move(rep));

@@ -64,7 +64,8 @@ struct BoundResult {
   int segments = 0, variables = 0, constraints = 0;
   double seconds = 0;
   // Whether the start the bound took ended where IPOPT's convergence test holds
-  // (solved, or solved to its acceptable level). When it stopped at the
+  // (solved, or solved to its acceptable level; also when its start, no worse,
+  // was kept in place of the solution). When it stopped at the
   // iteration limit the bound is a schedule no better than found so far, not a
   // local optimum (issue 25, item 11): bound.max_iterations takes it further.
   bool converged = false;

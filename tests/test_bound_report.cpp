@@ -53,6 +53,20 @@ TEST(BoundReport, AnIterationLimitIsNotALocalOptimum) {
   fs::remove_all(out);
 }
 
+// With Imax near 0 the problem is flat and IPOPT converges at once: then, and
+// only then, the bound is called a local optimum.
+TEST(BoundReport, AConvergedBoundIsALocalOptimum) {
+  const fs::path out = tempDir("bound-converged");
+  const auto r = runProgram("bound " + kShort + "--set damper.i_max_a=1e-6 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("a local optimum (best of the starts)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("NOT CONVERGED"), std::string::npos) << r.output;
+  const auto j = nlohmann::json::parse(slurp(out / "bound.json"));
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_EQ(j["statement"].get<std::string>().rfind("A local optimum", 0), 0u);
+  fs::remove_all(out);
+}
+
 // The bound directory's scenario.yaml reruns the bound: `mrknee bound` of it
 // writes the same bound.json, byte for byte (the wall times are in run.json),
 // and bound.json records the weights it used.
