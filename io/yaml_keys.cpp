@@ -26,6 +26,10 @@ void failUnknownKey(const std::string& origin, const YAML::Node& node, const std
   failAtKey(origin, node, key, "unknown key" + (hint.empty() ? std::string() : " (did you mean " + hint + "?)"));
 }
 
+void failWrongKind(const std::string& origin, const YAML::Exception& e) {
+  throw InputError(yamlPlace(origin, e.mark) + ": a list or a section where a word belongs (a key, a name, a file name)");
+}
+
 namespace {
 
 // A number written with a point (2.0, or a float from Python or JSON) is an
@@ -78,8 +82,10 @@ KeyValue converted(const KeyDef& def, const YAML::Node& node, const std::string&
 
 // The first key of the table inside section `key` ("" when `key` is no section).
 std::string firstKeyIn(const std::string& key) {
+  // The prefix built once, not once per key of the table (an allocation each: issue 25, item 19).
+  const std::string section = key + ".";
   for (const KeyDef& d : biomech::scenarioKeys())
-    if (d.key.compare(0, key.size() + 1, key + ".") == 0) return d.key;
+    if (d.key.compare(0, section.size(), section) == 0) return d.key;
   return "";
 }
 

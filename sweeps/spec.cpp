@@ -321,8 +321,23 @@ std::string fnv1a(const std::string& text) {
 
 }  // namespace
 
+namespace {
+SweepSpec parseSweepText(const std::string& text, const std::string& origin, const std::string& base_dir,
+                         const SweepLimits& limits);
+}  // namespace
+
 SweepSpec parseSweep(const std::string& text, const std::string& origin, const std::string& base_dir,
                      const SweepLimits& limits) {
+  try {
+    return parseSweepText(text, origin, base_dir, limits);
+  } catch (const YAML::Exception& e) {  // e.g. a key that is a list (found by fuzz/fuzz_sweep_file.cpp)
+    io::failWrongKind(origin, e);
+  }
+}
+
+namespace {
+SweepSpec parseSweepText(const std::string& text, const std::string& origin, const std::string& base_dir,
+                         const SweepLimits& limits) {
   const Ctx c{origin, limits};
   YAML::Node root;
   try {
@@ -377,6 +392,7 @@ SweepSpec parseSweep(const std::string& text, const std::string& origin, const s
   s.hash = fnv1a(canon);
   return s;
 }
+}  // namespace
 
 SweepSpec loadSweep(const std::string& path, const SweepLimits& limits) {
   const std::string text = readInputFile(path, "sweep file");
