@@ -70,7 +70,8 @@ endif()
 message(STATUS "Simbody ${Simbody_VERSION} from ${Simbody_DIR}: ${MRKNEE_SIMBODY_BUILD} (imported ${_simbody_configs})")
 # A Simbody outside the system's directories (the Release build in the cache) is
 # found at run time through the RPATH that CMake gives the build tree's programs
-# and the Python module; the tests run from there. Nothing is installed.
+# and the Python module; the tests run from there. cmake/install.cmake says how
+# an install carries it.
 
 # Simbody.h costs about 2 s a file; one precompiled header shared by every
 # Simbody-using target (they must all compile with the same flags).
@@ -118,3 +119,5 @@ option(MRKNEE_PYTHON "Build the Python module" ON)
 if(MRKNEE_PYTHON)
   add_subdirectory(python)
 endif()
+# cmake --install and the Debian package (issue 27).
+include(cmake/install.cmake)

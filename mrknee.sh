@@ -4,6 +4,7 @@
 #   ./mrknee.sh simulate [ARGS]   build, then run a scenario (default: the seed's bench test)
 #   ./mrknee.sh test              build, then run the whole test suite with ctest
 #   ./mrknee.sh deps              only install the packages
+#   ./mrknee.sh package           build, then the Debian package build/mrknee_VERSION_ARCH.deb (cpack)
 #   ./mrknee.sh ARGS              build, then run build/mrknee ARGS
 # Simbody: built once, in Release with NDEBUG, from Debian's own source package
 # of the installed libsimbody-dev (Debian's patches included), into
@@ -140,6 +141,11 @@ case "${1:-}" in
   test)
     shift
     exec ctest --test-dir build --output-on-failure -j2 "$@"
+    ;;
+  package)
+    # cmake/package.cmake; dpkg-shlibdeps (dpkg-dev) names the libraries' packages.
+    (cd build && cpack -G DEB >cpack.log 2>&1) || { tail -n 20 build/cpack.log >&2; exit 1; }
+    ls build/mrknee_*.deb
     ;;
   "")
     exec build/mrknee --help

@@ -30,9 +30,15 @@ target_include_directories(mrknee_viz SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS}
                            $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(mrknee_viz PUBLIC mrknee_geometry Eigen3::Eigen
                       PRIVATE mrknee_base ${CMAKE_DL_LIBS} PNG::PNG Freetype::Freetype fmt::fmt mrknee_warnings)
-# Where the built-in meshes are when the program runs from its build tree.
-target_compile_definitions(mrknee_viz PRIVATE MRKNEE_SOURCE_MESH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/meshes")
-install(DIRECTORY meshes/ DESTINATION share/mrknee/meshes)
+# The built-in meshes are found relative to the code's file (viz/mesh.cpp,
+# builtInMeshDir), never through the source tree: the build tree gets a copy at
+# the place an install has them, PREFIX/share/mrknee/meshes.
+file(GLOB mrknee_meshes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/meshes/*.obj)
+foreach(m ${mrknee_meshes})
+  get_filename_component(name ${m} NAME)
+  configure_file(${m} ${PROJECT_BINARY_DIR}/share/mrknee/meshes/${name} COPYONLY)
+endforeach()
+install(FILES ${mrknee_meshes} DESTINATION share/mrknee/meshes COMPONENT runtime)
 
 # Regenerates viz/meshes/ (run by hand: build/viz/mrknee_make_meshes viz/meshes).
 add_executable(mrknee_make_meshes tools/make_meshes.cpp)

@@ -2,7 +2,7 @@
 // triangulated, with normals (generated when the file has none).
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <unistd.h>
+#include <dlfcn.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -54,24 +54,36 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Affine3d& transform)
   return out;
 }
 
+// The file holding this code: the program, the Python module or libmrknee.so
+// (dladdr, not /proc/self/exe, which is python3 for the module).
+static fs::path codeFile() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&builtInMeshDir), &info) == 0 || !info.dli_fname) return {};
+  std::error_code ec;
+  const fs::path p = fs::canonical(info.dli_fname, ec);
+  return ec ? fs::path() : p;
+}
+
+// Found relative to the file of the code, never through a compiled-in path, so
+// that an installed mrknee does not depend on the checkout it was built from
+// (issue 27). The build tree holds a copy at build/share/mrknee/meshes
+// (viz/CMakeLists.txt), an install at PREFIX/share/mrknee/meshes.
 std::string builtInMeshDir() {
   std::vector<fs::path> candidates;
   if (const char* env = std::getenv("MRKNEE_MESH_DIR")) candidates.emplace_back(env);
-#ifdef MRKNEE_SOURCE_MESH_DIR
-  candidates.emplace_back(MRKNEE_SOURCE_MESH_DIR);  // the source tree this program was built from
-#endif
-  // An installed program: PREFIX/bin/mrknee and PREFIX/share/mrknee/meshes.
-  char exe[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n > 0) {
-    const fs::path bin = fs::path(std::string(exe, static_cast<size_t>(n))).parent_path();
-    candidates.push_back(bin / "../share/mrknee/meshes");
-    candidates.push_back(bin / "meshes");
+  const fs::path file = codeFile();
+  if (!file.empty()) {
+    const fs::path dir = file.parent_path();
+    const fs::path share = "share/mrknee/meshes";
+    candidates.push_back(dir / ".." / share);              // PREFIX/bin/mrknee, PREFIX/lib/libmrknee.so; build/tests/, build/bench/
+    candidates.push_back(dir / "../../../.." / share);     // PREFIX/lib/python3/dist-packages/mrknee/_mrknee.so
+    candidates.push_back(dir / share);                     // build/mrknee
+    candidates.push_back(dir / "../.." / share);           // build/python/mrknee/_mrknee.so
   }
   std::string tried;
   for (const auto& c : candidates) {
     if (fs::is_regular_file(c / "thigh.obj")) return c.lexically_normal().string();
-    tried += " " + c.string();
+    tried += " " + c.lexically_normal().string();
   }
   throw BadInput("the built-in meshes (thigh.obj, ...) are not in any of:" + tried +
                  "; set MRKNEE_MESH_DIR to the viz/meshes folder of the source");

@@ -117,9 +117,9 @@ struct MeshSource {
 };
 Eigen::Affine3d userPlacement(const MeshSource& m);
 
-// The folder of the built-in meshes: $MRKNEE_MESH_DIR, the source tree's
-// viz/meshes, or share/mrknee/meshes beside the program. Throws BadInput when
-// none holds them.
+// The folder of the built-in meshes: $MRKNEE_MESH_DIR, else share/mrknee/meshes
+// relative to the program or library holding this code (an install, or the
+// build tree's copy). Throws BadInput when none holds them.
 std::string builtInMeshDir();
 
 struct Rgb {
