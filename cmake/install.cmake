@@ -120,6 +120,6 @@ if(MRKNEE_TESTS AND TARGET _mrknee)
   set_tests_properties(install.setup PROPERTIES FIXTURES_SETUP mrknee_prefix)
   set_tests_properties(install.prefix install.slurm PROPERTIES FIXTURES_REQUIRED mrknee_prefix)
   set_tests_properties(install.deb PROPERTIES FIXTURES_SETUP mrknee_deb)
-  # As root only (skipped otherwise, or when a mrknee package is installed already); it removes the package.
+  # As root only (skipped otherwise, or when a mrknee package is installed already); it purges the package.
   set_tests_properties(install.dpkg PROPERTIES FIXTURES_REQUIRED mrknee_deb SKIP_RETURN_CODE 77)
 endif()

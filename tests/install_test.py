@@ -4,7 +4,7 @@
     install_test.py BUILD SOURCE prefix   the program, the Python package and the C++ example from it
     install_test.py BUILD SOURCE slurm    the README's job-array script against it, shards merged
     install_test.py BUILD SOURCE deb      cpack -G DEB: what the package holds and needs
-    install_test.py BUILD SOURCE dpkg     dpkg -i of it, mrknee simulate and import mrknee, dpkg -r (as root)
+    install_test.py BUILD SOURCE dpkg     dpkg -i of it, mrknee simulate and import mrknee, dpkg --purge (as root)
 
 Every run is from a working directory of its own, with no PYTHONPATH,
 LD_LIBRARY_PATH or MRKNEE_MESH_DIR: what the install needs must be in it.
@@ -222,9 +222,11 @@ def dpkg():
                 "print(mrknee.simulate(mrknee.Scenario()).metrics['swing_rms_error_deg'])\n")
         run([PYTHON, "-s", "-c", code], cwd=work)
     finally:
-        run(["dpkg", "-r", "mrknee"], cwd=ROOT)
-    check(not pathlib.Path("/usr/bin/mrknee").exists(), "dpkg -r left /usr/bin/mrknee")
-    print("dpkg -i, mrknee simulate, render, import mrknee, dpkg -r: done")
+        run(["dpkg", "--purge", "mrknee"], cwd=ROOT)  # -r would leave its record (config-files)
+    check(not pathlib.Path("/usr/bin/mrknee").exists(), "dpkg --purge left /usr/bin/mrknee")
+    q = subprocess.run(["dpkg-query", "-W", "-f=${Status}", "mrknee"], capture_output=True, text=True)
+    check(q.returncode != 0 or "not-installed" in q.stdout, "dpkg --purge left " + q.stdout)
+    print("dpkg -i, mrknee simulate, render, import mrknee, dpkg --purge: done")
 
 
 {"deb": deb, "dpkg": dpkg, "setup": setup, "prefix": prefix, "slurm": slurm}[WHAT]()
