@@ -116,7 +116,7 @@ if(MRKNEE_TESTS AND TARGET _mrknee)
   endforeach()
   # The bundled Simbody's directory: no installed file may name it.
   set_tests_properties(install.setup install.prefix install.slurm install.deb install.dpkg PROPERTIES TIMEOUT 600
-                       ENVIRONMENT "MRKNEE_SIMBODY_PREFIX=$<$<BOOL:${MRKNEE_BUNDLE_SIMBODY}>:${_simtk_dir}>")
+                       ENVIRONMENT "MRKNEE_SIMBODY_LIBDIR=$<$<BOOL:${MRKNEE_BUNDLE_SIMBODY}>:${_simtk_dir}>")
   set_tests_properties(install.setup PROPERTIES FIXTURES_SETUP mrknee_prefix)
   set_tests_properties(install.prefix install.slurm PROPERTIES FIXTURES_REQUIRED mrknee_prefix)
   set_tests_properties(install.deb PROPERTIES FIXTURES_SETUP mrknee_deb)

@@ -52,6 +52,22 @@ def check(cond, msg):
         sys.exit("FAIL: " + msg)
 
 
+def no_machine_paths(tree):
+    """Nothing installed names the checkout (the build tree is inside it) or
+    Simbody's build directory: a path of this machine would break a copy."""
+    # (The bundled libSimTKsimbody keeps one string under Simbody's prefix,
+    # PREFIX/libexec/, where Simbody's Visualizer would be looked for: not
+    # built, never used by mrknee. The library directory itself, as a RUNPATH
+    # would name it, must not remain.)
+    simbody_lib = os.environ.get("MRKNEE_SIMBODY_LIBDIR", "").encode()
+    needles = [str(SOURCE).encode()] + ([simbody_lib + end for end in (b"\0", b"/", b":")] if simbody_lib else [])
+    for f in tree.rglob("*"):
+        if f.is_file() and not f.is_symlink():
+            data = f.read_bytes()
+            for n in needles:
+                check(n not in data, f"{f} contains the path {n.decode(errors='replace')!r}")
+
+
 def setup():
     shutil.rmtree(PREFIX, ignore_errors=True)
     run(["cmake", "--install", BUILD, "--prefix", PREFIX], cwd=BUILD)
@@ -64,19 +80,7 @@ def setup():
     # The API's headers, nothing internal: no command-line, file-format or picture code.
     for internal in ["cli", "io/outputs.h", "render", "python"]:
         check(not (PREFIX / "include" / internal).exists(), f"internal {internal} is installed")
-    # Nothing installed names the checkout (the build tree is inside it) or
-    # Simbody's build directory: a path of this machine would break a copy.
-    # (The bundled libSimTKsimbody keeps one string under Simbody's prefix,
-    # PREFIX/libexec/, where Simbody's Visualizer would be looked for: not
-    # built, never used by mrknee. The library directory itself, as a RUNPATH
-    # would name it, must not remain.)
-    simbody_lib = os.environ.get("MRKNEE_SIMBODY_PREFIX", "").encode()
-    needles = [str(SOURCE).encode()] + ([simbody_lib + end for end in (b"\0", b"/", b":")] if simbody_lib else [])
-    for f in PREFIX.rglob("*"):
-        if f.is_file() and not f.is_symlink():
-            data = f.read_bytes()
-            for n in needles:
-                check(n not in data, f"{f} contains the path {n.decode(errors='replace')!r}")
+    no_machine_paths(PREFIX)
     print(f"installed into {PREFIX}")
 
 
@@ -101,7 +105,7 @@ def prefix():
     finally:
         hidden.rename(meshes)
     # Simbody's libraries resolve inside the prefix or the system, never the build machine's cache.
-    bundled = bool(os.environ.get("MRKNEE_SIMBODY_PREFIX"))
+    bundled = bool(os.environ.get("MRKNEE_SIMBODY_LIBDIR"))
     ldd = run(["ldd", mrknee], cwd=work).stdout
     simtk = [l for l in ldd.splitlines() if "SimTK" in l]
     check(len(simtk) == 3, "ldd lists no three Simbody libraries:\n" + ldd)
@@ -190,7 +194,7 @@ def deb():
     check(any(n.startswith("./usr/lib/python3/dist-packages/mrknee/_mrknee") for n in names),
           f"{pkg.name} lacks the compiled Python module")
     depends = run(["dpkg-deb", "-f", pkg, "Depends"], cwd=ROOT).stdout
-    bundled = bool(os.environ.get("MRKNEE_SIMBODY_PREFIX"))
+    bundled = bool(os.environ.get("MRKNEE_SIMBODY_LIBDIR"))
     # dlopened (a hand list), linked (dpkg-shlibdeps), and the bundled Simbody's LAPACK.
     for want in ["libosmesa6", "python3-numpy", "fonts-dejavu-core", "libyaml-cpp"] + (["liblapack3"] * bundled):
         check(want in depends, f"Depends lacks {want}: {depends}")
@@ -198,6 +202,9 @@ def deb():
     check(bundled == any(n.startswith("./usr/lib/mrknee/libSimTKsimbody") for n in names),
           "the bundled Simbody is missing or unexpected")
     check(bundled != ("libsimbody" in depends), f"Depends and the bundled Simbody disagree: {depends}")
+    unpacked = DEB_DIR / "unpacked"
+    run(["dpkg-deb", "-x", pkg, unpacked], cwd=ROOT)
+    no_machine_paths(unpacked)
     print(pkg.name, "Depends:", depends.strip())
 
 
