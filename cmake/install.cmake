@@ -99,9 +99,9 @@ install(FILES ${PROJECT_BINARY_DIR}/cmake/mrkneeConfig.cmake ${PROJECT_BINARY_DI
 # (/usr/lib/python3/dist-packages in the Debian package).
 if(TARGET _mrknee)
   install(TARGETS _mrknee LIBRARY DESTINATION lib/python3/dist-packages/mrknee COMPONENT runtime)
-  install(FILES ${PROJECT_SOURCE_DIR}/python/mrknee/__init__.py ${PROJECT_SOURCE_DIR}/python/mrknee/__init__.pyi
-                ${PROJECT_SOURCE_DIR}/python/mrknee/py.typed
-          DESTINATION lib/python3/dist-packages/mrknee COMPONENT runtime)
+  # The package's Python files and stubs, whichever there are (python/mrknee/).
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/mrknee/ DESTINATION lib/python3/dist-packages/mrknee COMPONENT runtime
+          FILES_MATCHING PATTERN "*.py" PATTERN "*.pyi" PATTERN "py.typed" PATTERN "__pycache__" EXCLUDE)
 endif()
 
 include(${CMAKE_CURRENT_LIST_DIR}/package.cmake)
