@@ -117,7 +117,11 @@ if(MRKNEE_TESTS AND TARGET _mrknee)
   # The bundled Simbody's directory: no installed file may name it.
   set_tests_properties(install.setup install.prefix install.slurm install.deb install.dpkg PROPERTIES TIMEOUT 600
                        ENVIRONMENT "MRKNEE_SIMBODY_LIBDIR=$<$<BOOL:${MRKNEE_BUNDLE_SIMBODY}>:${_simtk_dir}>")
-  set_tests_properties(install.setup PROPERTIES FIXTURES_SETUP mrknee_prefix)
+  # install.setup compares the installed headers with what api/mrknee.h includes (the compiler's -MM).
+  get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  string(REPLACE ";" ":" _system_inc "${Simbody_INCLUDE_DIR};${_eigen_inc}")
+  set_tests_properties(install.setup PROPERTIES FIXTURES_SETUP mrknee_prefix
+                       ENVIRONMENT "MRKNEE_SIMBODY_LIBDIR=$<$<BOOL:${MRKNEE_BUNDLE_SIMBODY}>:${_simtk_dir}>;MRKNEE_CXX=${CMAKE_CXX_COMPILER};MRKNEE_SYSTEM_INCLUDES=${_system_inc}")
   set_tests_properties(install.prefix install.slurm PROPERTIES FIXTURES_REQUIRED mrknee_prefix)
   set_tests_properties(install.deb PROPERTIES FIXTURES_SETUP mrknee_deb)
   # As root only (skipped otherwise, or when a mrknee package is installed already); it purges the package.

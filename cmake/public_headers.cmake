@@ -1,7 +1,8 @@
 # api/mrknee.h and every project header it includes, directly or not, and
 # base/errors.h, the exceptions it throws (InputError, SimulationError) (issue 27):
-# what `cmake --install` puts in P/include. The C++ example (examples/cpp/), built
-# against an installed prefix by the test install.prefix, fails when one is missing.
+# what `cmake --install` puts in P/include. The test install.setup compares it with
+# the compiler's list (-MM), and the C++ example (examples/cpp/), built against the
+# installed prefix by install.prefix, fails when one is missing.
 # Regenerate after an include change in them:
 #   echo '#include "api/mrknee.h"' | g++ -std=c++17 -I. -I/usr/include/eigen3 -isystem /usr/include/simbody -MM -x c++ -
 set(MRKNEE_PUBLIC_HEADERS

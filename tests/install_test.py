@@ -80,6 +80,16 @@ def setup():
     # The API's headers, nothing internal: no command-line, file-format or picture code.
     for internal in ["cli", "io/outputs.h", "render", "python"]:
         check(not (PREFIX / "include" / internal).exists(), f"internal {internal} is installed")
+    # Exactly the headers api/mrknee.h includes, directly or not, and base/errors.h
+    # (cmake/public_headers.cmake), as the compiler finds them in the source tree.
+    inc = PREFIX / "include"
+    installed = {str(f.relative_to(inc)) for f in inc.rglob("*.h") if not f.is_relative_to(inc / "mrknee")}
+    cmd = [os.environ["MRKNEE_CXX"], "-std=c++17", "-MM", f"-I{SOURCE}"]
+    cmd += [f"-isystem{d}" for d in os.environ["MRKNEE_SYSTEM_INCLUDES"].split(":") if d]
+    deps = run(cmd + [SOURCE / "api/mrknee.h"], cwd=ROOT).stdout.replace("\\\n", " ").split()[1:]
+    wanted = {str(pathlib.Path(d).resolve().relative_to(SOURCE)) for d in deps} | {"base/errors.h"}
+    check(installed == wanted, f"installed headers differ from api/mrknee.h's includes (cmake/public_headers.cmake): "
+          f"missing {sorted(wanted - installed)}, not included {sorted(installed - wanted)}")
     no_machine_paths(PREFIX)
     print(f"installed into {PREFIX}")
 
