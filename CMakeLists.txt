@@ -97,6 +97,8 @@ add_subdirectory(studies)
 add_subdirectory(sweeps)
 add_subdirectory(api)
 add_subdirectory(cli)
+# The example C controller plugin (issue 26), which tests and the README's runs load.
+add_subdirectory(examples/plugin)
 
 # Debian's interpreter, whose dist-packages hold Debian's numpy, scipy and pandas
 # (a python3 earlier on PATH, e.g. pyenv's, would not see them): the Python

@@ -4,6 +4,7 @@
 
 #include "base/errors.h"
 #include "base/parallel.h"
+#include "biomech/knee_model.h"
 #include "io/outputs.h"
 #include "io/scenario_yaml.h"
 
@@ -25,6 +26,20 @@ PreparedScenario prepareScenario(const biomech::Scenario& input, const std::stri
 Simulation simulate(const PreparedScenario& p) {
   Simulation sim{p.scenario, {}, io::utcNow()};
   sim.result = p.model ? biomech::run(p.model) : biomech::run(p.scenario);
+  return sim;
+}
+
+Simulation simulate(const PreparedScenario& p, std::shared_ptr<controllers::ExternalController> controller,
+                    const std::string& label) {
+  Simulation sim{p.scenario, {}, io::utcNow()};
+  const std::shared_ptr<const biomech::ModelDescription> model = p.model ? p.model : biomech::describe(p.scenario);
+  // The inverse the scenario's torque laws would use (biomech/knee_model.cpp).
+  const std::unique_ptr<actuators::BpnnInverse> bpnn =
+      p.scenario.controller.inverse == "bpnn" ? biomech::makeBpnn(p.scenario) : nullptr;
+  const controllers::ExternalLaw law(std::move(controller), biomech::nominalModel(p.scenario),
+                                     controllers::InverseModel{bpnn.get()});
+  sim.result = biomech::run(model, &law);
+  sim.result.law_label = label;
   return sim;
 }
 

@@ -27,6 +27,7 @@
 #include "biomech/run.h"
 #include "biomech/scenario.h"
 #include "studies/geometry_study.h"
+#include "controllers/external_law.h"
 #include "sweeps/engine.h"
 #include "viz/viz.h"
 
@@ -52,6 +53,16 @@ struct Simulation {
 };
 
 Simulation simulate(const PreparedScenario& p);
+
+// The same with an outside controller (controllers/external_law.h: Python's
+// controller=) in place of the scenario's controller.type, which scenario.yaml
+// still records; `label` names it in the plots' titles (RunResult::law_label).
+// Its wanted torques go through the scenario's controller.inverse, its currents
+// the coil's clamp, as the built-in laws'. It is reset before the run and called
+// on the calling thread, once per sample. A controller that fails ends the run
+// (RunResult::complete false, failure "at t = ... s: the controller failed: ...").
+Simulation simulate(const PreparedScenario& p, std::shared_ptr<controllers::ExternalController> controller,
+                    const std::string& label);
 
 // Simulates each prepared scenario on up to `jobs` threads (base/parallel.h),
 // the results in the same order (compare's controllers). A failed simulation is

@@ -1,6 +1,7 @@
 #include "biomech/controller_registry.h"
 
 #include "controllers/fsm_law.h"
+#include "controllers/plugin_law.h"
 #include "controllers/tracking_laws.h"
 
 namespace mrknee::biomech {
@@ -32,6 +33,10 @@ std::unique_ptr<ControlLaw> makeImpedanceCt(const Scenario& s, const NominalMode
 std::unique_ptr<ControlLaw> makeFsm(const Scenario& s, const NominalModel&, const InverseModel&) {
   return std::make_unique<controllers::FsmLaw>(s.controller.fsm);
 }
+// One instance of the plugin per run (controllers/include/mrknee_controller.h).
+std::unique_ptr<ControlLaw> makePlugin(const Scenario& s, const NominalModel& nominal, const InverseModel& inverse) {
+  return std::make_unique<controllers::ExternalLaw>(controllers::loadPlugin(pluginSetup(s)), nominal, inverse);
+}
 std::unique_ptr<ControlLaw> makeConstant(const Scenario& s, const NominalModel&, const InverseModel&) {
   return std::make_unique<controllers::ConstantCurrentLaw>(s.controller.constant_current_a);
 }
@@ -48,8 +53,15 @@ const std::vector<ControllerEntry>& controllerRegistry() {
       {"impedance-ct", O::Torque, false, "the rig's control knee: a stiff stance impedance, swing as pd-ct", makeImpedanceCt},
       {"fsm", O::Current, true, "open-loop finite-state machine: a damping level per gait state", makeFsm},
       {"constant", O::Current, false, "a fixed coil current (passive runs)", makeConstant},
+      // Torque: the plugin chooses per sample (a current is clamped, a torque inverted);
+      // an ideal actuator applies only its torques.
+      {"plugin", O::Torque, false, "a C shared library, controller.plugin.path (controllers/include/mrknee_controller.h)", makePlugin},
   };
   return table;
+}
+
+controllers::PluginSetup pluginSetup(const Scenario& s) {
+  return {s.controller.plugin_path, s.controller.plugin_params, nominalModel(s), 1.0 / s.controller.rate_hz};
 }
 
 const ControllerEntry* findController(const std::string& name) {

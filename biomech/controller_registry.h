@@ -10,6 +10,7 @@
 
 #include "biomech/scenario.h"
 #include "controllers/laws.h"
+#include "controllers/plugin_law.h"
 
 namespace mrknee::biomech {
 
@@ -33,5 +34,8 @@ const ControllerEntry* findController(const std::string& name);
 std::vector<std::string> controllerNames();
 std::vector<std::string> controllerNames(ControllerOutput output);
 std::vector<std::string> comparedByDefault();
+
+// What controller.type plugin loads: the scenario's path and params, its nominal model and period.
+controllers::PluginSetup pluginSetup(const Scenario& s);
 
 }  // namespace mrknee::biomech

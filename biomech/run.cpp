@@ -9,6 +9,7 @@
 #include "base/units.h"
 #include "biomech/fixed_step.h"
 #include "biomech/knee_model.h"
+#include "controllers/external_law.h"
 
 namespace mrknee::biomech {
 
@@ -229,6 +230,15 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Multib
 
 }  // namespace
 
+namespace {
+// An outside controller (controllers/external_law.h) raised, returned NaN or an error status.
+std::string controllerFailure(double t, const std::exception& e) {
+  std::ostringstream o;
+  o << "at t = " << t << " s: the controller failed: " << e.what();
+  return o.str();
+}
+}  // namespace
+
 RunResult run(const Scenario& input) { return run(describe(input)); }
 
 RunResult run(const Scenario& input, const controllers::ControlLaw* law) { return run(describe(input), law); }
@@ -270,6 +280,9 @@ RunResult run(std::shared_ptr<const ModelDescription> description, const control
       FixedStepStats stats;
       try {
         integrateFixed(model, *fixed, scenario.sim.fixed_step_s, intervals[i].second, s, stats);
+      } catch (const controllers::ExternalControllerError& e) {
+        out.complete = false;
+        out.failure = controllerFailure(s.getTime(), e);
       } catch (const std::exception& e) {
         out.complete = false;
         std::ostringstream o;
@@ -290,6 +303,9 @@ RunResult run(std::shared_ptr<const ModelDescription> description, const control
     stepper.initialize(start);
     try {
       stepper.stepTo(intervals[i].second);
+    } catch (const controllers::ExternalControllerError& e) {
+      out.complete = false;
+      out.failure = controllerFailure(stepper.getState().getTime(), e);
     } catch (const std::exception& e) {
       // Simbody throws when the integrator fails (step size underflow, NaN).
       out.complete = false;

@@ -123,6 +123,9 @@ static void validateBeforeGait(const Scenario& s) {
     require(s.controller.actuator == Actuator::MrDamper, "controller.actuator",
             actuatorName(s.controller.actuator) + " needs a torque law (" + torque_laws + "), not " + s.controller.type);
   }
+  // A plugin's file, symbols, version and parameters are refused here, before
+  // anything runs or is written (controllers/plugin_law.h).
+  if (s.controller.type == "plugin") controllers::checkPlugin(pluginSetup(s));
 }
 
 // A sampled controller needs the integrator to stop at every sample; far above

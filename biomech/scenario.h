@@ -72,7 +72,7 @@ struct HipParams {
 enum class Actuator { MrDamper, IdealTorque, IdealDamper };
 
 struct ControllerParams {
-  std::string type = "sosmc";  // sosmc | smc | pd | pd-ct | impedance-ct | fsm | constant
+  std::string type = "sosmc";  // sosmc | smc | pd | pd-ct | impedance-ct | fsm | constant | plugin
   std::string inverse = "exact";       // exact | bpnn (the seed's network, section 3.4)
   // mr-damper | ideal-torque (applies the wanted torque exactly) | ideal-damper
   // (a damper of any damping from 0 to ideal_damper_max_nms_per_rad, set at each
@@ -111,6 +111,10 @@ struct ControllerParams {
   // thresholds are the load sensor's (load_sensor.h).
   controllers::ImpedanceCtGains impedance_ct{400.0, 40.0, 1000.0, 25.0, 0.10, 0.05};
   controllers::FsmParams fsm;
+  // controller.type plugin: a C shared library against controllers/include/mrknee_controller.h
+  // (controllers/plugin_law.h), and the "k=v;k2=v2" string handed to its init.
+  std::string plugin_path;
+  std::string plugin_params;
 };
 
 // An external torque on the knee (positive toward extension), for robustness studies.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace mrknee::biomech {
 
@@ -446,6 +447,22 @@ std::vector<KeyDef> makeKeys() {
                       [](Scenario& s) -> bool& { return s.controller.lag_compensation; }));
   k.push_back(real("controller.constant.current_a", "the current of controller.type constant (A)", 0, 100, 1,
                    [](Scenario& s) -> double& { return s.controller.constant_current_a; }));
+  // A string rather than a YAML map, so that --set, sweeps and scenario.yaml take it as any text key.
+  k.push_back(text("controller.plugin.path",
+                   "controller.type plugin: the shared library (relative: to the working directory), "
+                   "controllers/include/mrknee_controller.h",
+                   {}, [](Scenario& s) -> std::string& { return s.controller.plugin_path; }));
+  KeyDef params = text("controller.plugin.params", "controller.type plugin: what its init gets, \"k=v;k2=v2\"", {},
+                       [](Scenario& s) -> std::string& { return s.controller.plugin_params; });
+  params.check = [](const KeyValue& v) -> std::string {
+    try {
+      controllers::parsePluginParams(std::get<std::string>(v));
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  k.push_back(std::move(params));
   k.push_back(real("controller.sosmc.lambda_per_s", "sliding surface S = lambda e + e' (1/s)", 0, 1e4, 1,
                    [](Scenario& s) -> double& { return s.controller.sosmc.lambda_per_s; }));
   k.push_back(real("controller.sosmc.eps_rad_s2", "switching gain eps of eq. 17 (rad/s^2)", 0, 1e6, 1,

@@ -80,12 +80,18 @@ std::string controllersProblem(const std::vector<std::string>& names) {
   std::string choices;
   for (const std::string& n : biomech::controllerNames()) choices += (choices.empty() ? "" : ", ") + n;
   for (size_t i = 0; i < names.size(); ++i) {
-    if (!biomech::findController(names[i])) {
+    const bool plugin = names[i].rfind(kPluginPrefix, 0) == 0;
+    if (plugin && names[i].size() == kPluginPrefix.size()) return names[i] + ": expected plugin:PATH, a shared library";
+    if (!plugin && !biomech::findController(names[i])) {
       const std::string hint = biomech::closestChoice(names[i], biomech::controllerNames());
-      return "no controller " + names[i] + (hint.empty() ? "" : " (did you mean " + hint + "?)") + "; expected " + choices;
+      return "no controller " + names[i] + (hint.empty() ? "" : " (did you mean " + hint + "?)") + "; expected " + choices +
+             " or plugin:PATH";
     }
-    for (size_t j = 0; j < i; ++j)
+    for (size_t j = 0; j < i; ++j) {
       if (names[j] == names[i]) return names[i] + " given twice; each controller is one row of the table";
+      if (compareRowName(names[j]) == compareRowName(names[i]))
+        return names[j] + " and " + names[i] + " would both be the row " + compareRowName(names[i]) + "; rename one";
+    }
   }
   return "";
 }
@@ -123,7 +129,7 @@ int run(int argc, char** argv) {
   compare->add_option("scenario", cmp.scenario_file, "scenario YAML file")->check(CLI::ExistingFile);
   std::string law_names;
   for (const std::string& n : biomech::controllerNames()) law_names += (law_names.empty() ? "" : ",") + n;
-  compare->add_option("--controllers", cmp.controllers, "comma-separated: " + law_names)
+  compare->add_option("--controllers", cmp.controllers, "comma-separated: " + law_names + ", plugin:PATH (a C plugin)")
       ->delimiter(',');
   compare->add_option("--set", cmp.sets, "override a key for every controller (repeatable)");
   compare->add_option("--out", cmp.out_dir, "directory (default runs/compare-<scenario name>)");

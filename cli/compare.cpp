@@ -84,6 +84,19 @@ std::string walkTable(const std::vector<CompareRow>& rows) {
 }
 }  // namespace
 
+std::string compareRowName(const std::string& entry) {
+  if (entry.rfind(kPluginPrefix, 0) != 0) return entry;
+  std::string stem = std::filesystem::path(entry.substr(kPluginPrefix.size())).stem().string();
+  if (stem.rfind("lib", 0) == 0 && stem.size() > 3) stem = stem.substr(3);
+  return "plugin-" + stem;
+}
+
+void applyCompareEntry(biomech::Scenario& s, const std::string& entry) {
+  if (entry.rfind(kPluginPrefix, 0) != 0) return applySet(s, "controller.type=" + entry);
+  s.controller.type = "plugin";
+  s.controller.plugin_path = entry.substr(kPluginPrefix.size());
+}
+
 std::string compareTitle(const biomech::Scenario& s) {
   const std::string what = s.mode == biomech::Mode::Walk ? "strides" : "cycles";
   return fmt::format("{} ({} mode): the last {} of {} {} evaluated, {}\n", s.name, biomech::modeName(s.mode),
@@ -159,7 +172,7 @@ int compareCommand(const CompareOptions& o) {
     std::vector<std::string> warned;
     for (const auto& c : o.controllers) {
       biomech::Scenario s = base;
-      applySet(s, "controller.type=" + c);
+      applyCompareEntry(s, c);
       // Checked as simulate checks it (the stroke against the gait among it).
       const api::PreparedScenario p = api::prepareScenario(s, o.scenario_file);
       for (const auto& w : p.warnings)
@@ -180,14 +193,15 @@ int compareCommand(const CompareOptions& o) {
   // a result of the law, so it ends the command once every worker has stopped.
   try {
     const std::vector<api::Simulation> sims = api::simulateAll(prepared, std::max(1, o.jobs));
-    for (size_t i = 0; i < sims.size(); ++i) rows.push_back({o.controllers[i], sims[i].result});
+    for (size_t i = 0; i < sims.size(); ++i) rows.push_back({compareRowName(o.controllers[i]), sims[i].result});
   } catch (const std::exception& e) {
     std::cerr << "mrknee: compare: " << e.what() << "\n";
     return 3;
   }
 
   // The bound: its row first, and every controller's cost and efficiency against it.
-  std::vector<std::string> names = o.controllers;
+  std::vector<std::string> names;
+  for (const CompareRow& r : rows) names.push_back(r.controller);
   std::string bound_json;
   if (o.bound) {
     try {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "biomech/controller_registry.h"
@@ -32,6 +33,14 @@ struct CompareRow {
 
 // The first line: the scenario's name, its mode and the evaluated cycles or strides.
 std::string compareTitle(const biomech::Scenario& s);
+// A --controllers entry is a law's name or plugin:PATH, controller.type plugin
+// with that library (its params those of the base scenario's
+// controller.plugin.params). Its row's name, in the table and as its run
+// directory: the law's, or plugin-STEM (the file's stem without "lib").
+inline constexpr std::string_view kPluginPrefix = "plugin:";
+std::string compareRowName(const std::string& entry);
+// The base scenario under one entry.
+void applyCompareEntry(biomech::Scenario& s, const std::string& entry);
 // Whole-cycle walking (rows with stride figures): the walking columns instead of the bench's.
 std::string compareCsv(const std::vector<CompareRow>& rows);
 std::string compareTable(const std::vector<CompareRow>& rows);

@@ -142,6 +142,61 @@ struct PyProgress {
   }
 };
 
+// A Python controller (controller= of simulate): called at every sample on the
+// run's thread, which holds the GIL only for the call. The callable is held
+// borrowed (the caller's argument keeps it alive for the run), so that the run,
+// which ends and destroys it without the GIL, touches no reference count. A
+// Python exception is kept, ends the run (controllers/external_law.h) and its
+// message becomes the run's failure.
+class PyController : public controllers::ExternalController {
+ public:
+  explicit PyController(PyObject* fn) : fn_(fn) {}
+  void reset() override {
+    py::gil_scoped_acquire gil;
+    const py::handle f(fn_);
+    try {
+      if (py::hasattr(f, "reset")) f.attr("reset")();
+    } catch (py::error_already_set& e) {
+      throw controllers::ExternalControllerError(std::string("reset() raised ") + e.what());
+    }
+  }
+  controllers::ExternalCommand step(const controllers::Measurement& m) override {
+    py::gil_scoped_acquire gil;
+    controllers::ExternalCommand c;
+    try {
+      const py::object r = py::handle(fn_)(m);  // a copy: the controller may keep it
+      if (PyDict_Check(r.ptr())) {
+        const py::dict d = py::reinterpret_borrow<py::dict>(r);
+        if (d.size() != 1 || !d.contains("torque_nm")) throw wrongReturn(r);
+        c.kind = controllers::ExternalCommand::Kind::Torque;
+        c.value = asDouble(d["torque_nm"], r);
+      } else {
+        c.value = asDouble(r, r);
+      }
+    } catch (py::error_already_set& e) {
+      throw controllers::ExternalControllerError(std::string("it raised ") + e.what());
+    }
+    return c;
+  }
+
+ private:
+  static controllers::ExternalControllerError wrongReturn(const py::handle& r) {
+    return controllers::ExternalControllerError("it returned " + py::repr(r).cast<std::string>() +
+                                                ": expected a float (the current, A) or {\"torque_nm\": float}");
+  }
+  // A Python float, int or numpy scalar (anything with __float__ but bool and str).
+  static double asDouble(const py::handle& v, const py::handle& whole) {
+    if (PyBool_Check(v.ptr()) || PyUnicode_Check(v.ptr())) throw wrongReturn(whole);
+    const double x = PyFloat_AsDouble(v.ptr());
+    if (x == -1.0 && PyErr_Occurred()) {
+      PyErr_Clear();
+      throw wrongReturn(whole);
+    }
+    return x;
+  }
+  PyObject* fn_;
+};
+
 py::dict summaryDict(const api::SweepOutcome& o) {
   const sweeps::SweepSummary& s = o.summary;
   py::dict d;
@@ -282,11 +337,42 @@ PYBIND11_MODULE(_mrknee, m) {
 
   m.def(
       "_simulate",
-      [](const biomech::Scenario& s) {
+      [](const biomech::Scenario& s, const py::object& controller) {
+        if (!controller.is_none() && !PyCallable_Check(controller.ptr()))
+          throw InputError("controller: expected a callable f(m) or None, found " +
+                           py::repr(controller).cast<std::string>());
+        PyObject* fn = controller.is_none() ? nullptr : controller.ptr();
+        py::gil_scoped_release release;
         const api::PreparedScenario p = api::prepareScenario(s);
-        return std::make_pair(api::simulate(p), p.warnings);
+        if (!fn) return std::make_pair(api::simulate(p), p.warnings);
+        return std::make_pair(api::simulate(p, std::make_shared<PyController>(fn), "Python controller"), p.warnings);
       },
-      py::arg("scenario"), py::call_guard<py::gil_scoped_release>());
+      py::arg("scenario"), py::arg("controller") = py::none());
+
+  // What a Python controller gets at each sample: controllers::Measurement's fields by their names.
+  using controllers::Measurement;
+  py::class_<Measurement>(m, "Measurement",
+                          "What the controller knows at one sample (controllers/laws.h): SI units, angles in rad.")
+      .def_readonly("t_s", &Measurement::t_s)
+      .def_readonly("dt_s", &Measurement::dt_s)
+      .def_readonly("gait_percent", &Measurement::gait_percent)
+      .def_readonly("thigh_rad", &Measurement::thigh_rad)
+      .def_readonly("thigh_d", &Measurement::thigh_d)
+      .def_readonly("thigh_dd", &Measurement::thigh_dd)
+      .def_readonly("knee_rad", &Measurement::knee_rad)
+      .def_readonly("knee_d", &Measurement::knee_d)
+      .def_readonly("shank_ref_rad", &Measurement::shank_ref_rad)
+      .def_readonly("shank_ref_d", &Measurement::shank_ref_d)
+      .def_readonly("shank_ref_dd", &Measurement::shank_ref_dd)
+      .def_readonly("hip_ax", &Measurement::hip_ax)
+      .def_readonly("hip_ay", &Measurement::hip_ay)
+      .def_readonly("has_load", &Measurement::has_load)
+      .def_readonly("pylon_axial_n", &Measurement::pylon_axial_n)
+      .def_readonly("pylon_moment_nm", &Measurement::pylon_moment_nm)
+      .def_readonly("body_weight_n", &Measurement::body_weight_n)
+      .def_readonly("gait_event", &Measurement::gait_event)
+      .def_property_readonly("shank_rad", &Measurement::shank_rad)
+      .def_property_readonly("shank_d", &Measurement::shank_d);
 
   m.def(
       "_sweep",

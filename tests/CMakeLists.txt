@@ -20,6 +20,24 @@ target_compile_definitions(mrknee_tests PRIVATE
 set_source_files_properties(test_simbody_libraries.cpp PROPERTIES
   COMPILE_DEFINITIONS "MRKNEE_OTHER_PROGRAM=\"${MRKNEE_COMPARE_PROGRAM}\"")
 add_dependencies(mrknee_tests mrknee)
+# Controller plugins (issue 26): the example SOSMC, and faulty ones built from
+# tests/plugins/fault_plugin.c, one per fault; the tests that load them get their paths.
+enable_language(C)
+set(MRKNEE_FAULT_PLUGINS no_step wrong_version nan_late status_late over_range)
+set(MRKNEE_PLUGIN_DEFINITIONS "MRKNEE_SOSMC_PLUGIN=\"$<TARGET_FILE:mrknee_sosmc_plugin>\"")
+foreach(fault IN LISTS MRKNEE_FAULT_PLUGINS)
+  list(FIND MRKNEE_FAULT_PLUGINS ${fault} index)
+  math(EXPR number "${index} + 1")
+  add_library(mrknee_fault_${fault} MODULE plugins/fault_plugin.c)
+  target_include_directories(mrknee_fault_${fault} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/include)
+  target_compile_definitions(mrknee_fault_${fault} PRIVATE FAULT=${number})
+  add_dependencies(mrknee_tests mrknee_fault_${fault})
+  string(TOUPPER ${fault} upper)
+  list(APPEND MRKNEE_PLUGIN_DEFINITIONS "MRKNEE_PLUGIN_${upper}=\"$<TARGET_FILE:mrknee_fault_${fault}>\"")
+endforeach()
+add_dependencies(mrknee_tests mrknee_sosmc_plugin)
+set_source_files_properties(test_plugin.cpp test_controller_registry.cpp PROPERTIES
+  COMPILE_DEFINITIONS "${MRKNEE_PLUGIN_DEFINITIONS}")
 # The run plots (a gnuplot process per simulate or compare) are tested in
 # test_run_plots.cpp, which turns them back on; elsewhere they would add about a
 # sixth to the suite's time.

@@ -13,12 +13,20 @@
 namespace mrknee {
 namespace {
 
+// A scenario of the law `name`; plugin's the example SOSMC (examples/plugin/sosmc.c), a torque law.
+biomech::Scenario withController(const std::string& name) {
+  biomech::Scenario s;
+  s.controller.type = name;
+  if (name == "plugin") s.controller.plugin_path = MRKNEE_SOSMC_PLUGIN;
+  return s;
+}
+
 TEST(ControllerRegistry, IsTheScenarioKeysChoices) {
   const biomech::KeyDef* key = biomech::findKey("controller.type");
   ASSERT_NE(key, nullptr);
   EXPECT_EQ(key->choices, biomech::controllerNames());
   EXPECT_EQ(key->choices,
-            (std::vector<std::string>{"sosmc", "smc", "pd", "pd-ct", "impedance-ct", "fsm", "constant"}));
+            (std::vector<std::string>{"sosmc", "smc", "pd", "pd-ct", "impedance-ct", "fsm", "constant", "plugin"}));
   EXPECT_EQ(cli::CompareOptions{}.controllers, (std::vector<std::string>{"sosmc", "smc", "pd", "pd-ct", "fsm"}));
   EXPECT_EQ(biomech::findController("nonsense"), nullptr);
 }
@@ -27,8 +35,7 @@ TEST(ControllerRegistry, EachFactoryMakesALawOfItsOutput) {
   for (const biomech::ControllerEntry& e : biomech::controllerRegistry()) {
     SCOPED_TRACE(e.name);
     EXPECT_FALSE(std::string(e.description).empty());
-    biomech::Scenario s;
-    s.controller.type = e.name;
+    const biomech::Scenario s = withController(e.name);
     const auto law = biomech::makeControlLaw(s, controllers::InverseModel{});
     ASSERT_NE(law, nullptr);
     // A torque law wants a torque at some instant; a current law never does.
@@ -43,14 +50,12 @@ TEST(ControllerRegistry, EachFactoryMakesALawOfItsOutput) {
 
 TEST(ControllerRegistry, AnIdealActuatorRefusesEveryCurrentLaw) {
   for (const std::string& name : biomech::controllerNames(biomech::ControllerOutput::Current)) {
-    biomech::Scenario s;
-    s.controller.type = name;
+    biomech::Scenario s = withController(name);
     s.controller.actuator = biomech::Actuator::IdealTorque;
     EXPECT_THROW(biomech::validate(s), InputError) << name;
   }
   for (const std::string& name : biomech::controllerNames(biomech::ControllerOutput::Torque)) {
-    biomech::Scenario s;
-    s.controller.type = name;
+    biomech::Scenario s = withController(name);
     s.controller.actuator = biomech::Actuator::IdealTorque;
     EXPECT_NO_THROW(biomech::validate(s)) << name;
   }

@@ -22,9 +22,9 @@ import warnings as _warnings
 import numpy as _np
 
 from . import _mrknee
-from ._mrknee import InputError, Scenario, _simulate
+from ._mrknee import InputError, Measurement, Scenario, _simulate
 
-__all__ = ["Scenario", "InputError", "SimulationError", "Result", "simulate", "sweep", "merge", "Gait", "gait",
+__all__ = ["Scenario", "Measurement", "InputError", "SimulationError", "Result", "simulate", "sweep", "merge", "Gait", "gait",
            "damper_force", "damper_current", "geometry", "geometry_variants", "render"]
 
 
@@ -62,10 +62,17 @@ class SimulationError(RuntimeError):
         self.result = result
 
 
-def simulate(scenario):
+def simulate(scenario, controller=None):
     """Run a scenario; returns a Result, or raises SimulationError (with the
-    partial result) or InputError (bad input, naming the key)."""
-    sim, warns = _simulate(scenario)
+    partial result) or InputError (bad input, naming the key).
+
+    controller: a callable f(m) in place of the scenario's controller.type,
+    called at every controller sample with an mrknee.Measurement (t_s, knee_rad,
+    shank_rad, shank_ref_rad, ...); it returns the coil current (A, a float) or
+    {"torque_nm": x}, a wanted torque the scenario's inverse turns into a current
+    as for the built-in torque laws. An object's optional reset() is called before
+    the run. An exception or a NaN ends the run: SimulationError with the time."""
+    sim, warns = _simulate(scenario, controller)
     for w in warns:
         _warnings.warn(w)
     result = Result(sim)

@@ -47,7 +47,33 @@ class Result:
 class SimulationError(RuntimeError):
     result: Result
 
-def simulate(scenario: Scenario) -> Result: ...
+class Measurement:
+    """What a controller knows at one sample (controllers::Measurement): SI units, angles in rad."""
+    t_s: float
+    dt_s: float
+    gait_percent: float
+    thigh_rad: float
+    thigh_d: float
+    thigh_dd: float
+    knee_rad: float
+    knee_d: float
+    shank_ref_rad: float
+    shank_ref_d: float
+    shank_ref_dd: float
+    hip_ax: float
+    hip_ay: float
+    has_load: bool
+    pylon_axial_n: float
+    pylon_moment_nm: float
+    body_weight_n: float
+    gait_event: int
+    shank_rad: float
+    shank_d: float
+
+# A float: the coil current (A); {"torque_nm": x}: a wanted torque on the shank (N m, + extending).
+Command = Union[float, Dict[str, float]]
+
+def simulate(scenario: Scenario, controller: Optional[Callable[[Measurement], Command]] = ...) -> Result: ...
 
 def sweep(spec: Union[str, os.PathLike, Dict[str, Any]], jobs: Optional[int] = ..., out: Optional[Union[str, os.PathLike]] = ...,
           shard: Optional[Union[str, Tuple[int, int]]] = ..., resume: bool = ..., force: bool = ..., keep_runs: bool = ...,
