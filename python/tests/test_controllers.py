@@ -29,7 +29,7 @@ def test_a_python_pd_gives_the_built_in_pds_metrics():
             assert mine.metrics[k] == pytest.approx(v, rel=0, abs=1e-9), k
         else:
             assert mine.metrics[k] == v, k
-    assert (mine.timeseries["current_cmd_a"] == builtin.timeseries["current_cmd_a"]).all()
+    assert (mine.timeseries["current_cmd_A"] == builtin.timeseries["current_cmd_A"]).all()
 
 
 def test_a_current_is_clamped_and_recorded_as_a_built_in_current_laws():
@@ -37,7 +37,7 @@ def test_a_current_is_clamped_and_recorded_as_a_built_in_current_laws():
     mine = mrknee.simulate(mrknee.Scenario(), controller=lambda m: 0.5)
     assert mine.metrics == builtin.metrics
     over = mrknee.simulate(mrknee.Scenario(), controller=lambda m: 7.0)  # a 2 A coil
-    assert set(over.timeseries["current_cmd_a"]) == {2.0}
+    assert set(over.timeseries["current_cmd_A"]) == {2.0}
 
 
 class Counter:
