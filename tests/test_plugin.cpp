@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -69,6 +70,17 @@ TEST(Plugin, ItsParametersReachInit) {
   builtin.controller.sosmc.lambda_per_s = 12.0;
   builtin.controller.sosmc.mu2_nm = 0.35;
   expectSameRun(builtin, withPlugin(MRKNEE_SOSMC_PLUGIN, "lambda=12; mu2 = 0.35"));
+}
+
+TEST(Plugin, WalkingItIsTheBuiltInToo) {
+  // Whole strides: the plugin sees the hip's acceleration and the pylon load.
+  biomech::Scenario builtin;
+  builtin.mode = biomech::Mode::Walk;
+  builtin.sim.cycles = 3, builtin.sim.eval_cycles = 1;
+  biomech::Scenario plugin = withPlugin(MRKNEE_SOSMC_PLUGIN);
+  plugin.mode = builtin.mode;
+  plugin.sim.cycles = 3, plugin.sim.eval_cycles = 1;
+  expectSameRun(builtin, plugin);
 }
 
 TEST(Plugin, BadPluginsAreRefusedUpFrontNamingWhatIsWrong) {
@@ -199,6 +211,42 @@ TEST(Plugin, CompareTakesAPluginBesideTheBuiltInLaws) {
   EXPECT_EQ(builtin.substr(builtin.find(',')), plugin.substr(plugin.find(',')));  // the same figures
   EXPECT_TRUE(fs::exists(out / "plugin-mrknee_sosmc_plugin" / "metrics.json"));
   fs::remove_all(out);
+}
+
+// The metrics of a results.csv row: the columns after the swept keys (the first
+// metric is evaluated_cycles, io/metric_fields.h).
+std::string metricsOf(const std::string& header, const std::string& row) {
+  size_t commas = 0;
+  for (size_t i = 0; i < header.find(",evaluated_cycles"); ++i) commas += header[i] == ',';
+  size_t at = 0;
+  for (size_t k = 0; k <= commas; ++k) at = row.find(',', at) + 1;
+  return row.substr(at);
+}
+
+TEST(Plugin, ASweepRunsOneInstancePerJobAndResumesToTheSameResults) {
+  const fs::path dir = fs::temp_directory_path() / "mrknee-plugin-sweep";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "set: {sim.cycles: 1, sim.eval_cycles: 1, controller.plugin.path: " << MRKNEE_SOSMC_PLUGIN
+                                << "}\nlist:\n  - {controller.type: sosmc, controller.sosmc.lambda_per_s: 12}\n"
+                                   "  - {controller.type: plugin, controller.plugin.params: \"lambda=12\"}\n"
+                                   "  - {controller.type: sosmc}\n  - {controller.type: plugin}\n";
+  const std::string args = "sweep " + (dir / "s.yaml").string() + " --jobs 2 --quiet --no-plots --out " + (dir / "out").string();
+  const testing::ProgramRun r = testing::runProgram(args);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string results = testing::slurp(dir / "out" / "results.csv");
+  std::istringstream csv(results);
+  std::string header, row[4];
+  std::getline(csv, header);
+  for (std::string& x : row) std::getline(csv, x);
+  // Two plugin instances ran beside the built-in on two threads, each its own state.
+  EXPECT_EQ(metricsOf(header, row[0]), metricsOf(header, row[1]));
+  EXPECT_EQ(metricsOf(header, row[2]), metricsOf(header, row[3]));
+  EXPECT_NE(metricsOf(header, row[0]), metricsOf(header, row[2]));  // the parameter took effect
+  const testing::ProgramRun again = testing::runProgram(args + " --resume");
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(testing::slurp(dir / "out" / "results.csv"), results);
+  fs::remove_all(dir);
 }
 
 }  // namespace
