@@ -41,3 +41,9 @@ def test_the_swing_strobe_is_saved_as_a_png():
     image = numpy.asarray(Image.open(out).convert("RGB"))
     assert image.shape == (540, 960, 3)
     assert 0.02 < (image != 255).any(axis=2).mean() < 0.8
+
+
+def test_the_python_pd_is_the_built_in_pd():
+    text = run("python_pd.py")
+    assert "largest metric difference 0\n" in text, text
+    assert "differencing pd: swing RMS" in text
