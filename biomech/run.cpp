@@ -228,15 +228,13 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Multib
   return std::make_unique<RungeKuttaMersonIntegrator>(sys);
 }
 
-}  // namespace
-
-namespace {
 // An outside controller (controllers/external_law.h) raised, returned NaN or an error status.
 std::string controllerFailure(double t, const std::exception& e) {
   std::ostringstream o;
   o << "at t = " << t << " s: the controller failed: " << e.what();
   return o.str();
 }
+
 }  // namespace
 
 RunResult run(const Scenario& input) { return run(describe(input)); }

@@ -20,7 +20,9 @@
  * end, mrknee_controller_destroy.
  *
  * Units are SI; angles in radians. The plugin's command is clamped to the coil's
- * [0, damper.i_max_a] and recorded like every built-in law's.
+ * [0, damper.i_max_a] and recorded like every built-in law's. With
+ * controller.actuator ideal-torque (no damper) only its torque commands act; a
+ * current gives that actuator no torque.
  */
 #ifndef MRKNEE_CONTROLLER_H
 #define MRKNEE_CONTROLLER_H
