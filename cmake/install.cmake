@@ -81,6 +81,10 @@ endif()
 install(TARGETS mrknee RUNTIME DESTINATION bin COMPONENT runtime)
 install(TARGETS mrknee_lib EXPORT mrkneeTargets LIBRARY DESTINATION lib COMPONENT runtime)
 include(${CMAKE_CURRENT_LIST_DIR}/public_headers.cmake)
+# The C plugin controllers' header (issue 26; README "Bring your own controller"),
+# beside the bundled Simbody's headers: P/include/mrknee/mrknee_controller.h. A
+# plugin needs nothing else of mrknee.
+install(FILES ${PROJECT_SOURCE_DIR}/controllers/include/mrknee_controller.h DESTINATION include/mrknee COMPONENT runtime)
 foreach(h ${MRKNEE_PUBLIC_HEADERS})
   get_filename_component(d ${h} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/${h} DESTINATION include/${d} COMPONENT runtime)

@@ -30,6 +30,7 @@ set(MRKNEE_PUBLIC_HEADERS
   bound/ipopt_solve.h
   bound/plant.h
   bound/shooting.h
+  controllers/external_law.h
   controllers/fsm_law.h
   controllers/laws.h
   controllers/load_sensor.h

@@ -76,6 +76,7 @@ def setup():
     shutil.rmtree(PREFIX, ignore_errors=True)
     run(["cmake", "--install", BUILD, "--prefix", PREFIX], cwd=BUILD)
     for f in ["bin/mrknee", "lib/libmrknee.so", "include/api/mrknee.h", "include/base/errors.h",
+              "include/mrknee/mrknee_controller.h",
               "lib/cmake/mrknee/mrkneeConfig.cmake", "lib/cmake/mrknee/mrkneeConfigVersion.cmake",
               "lib/cmake/mrknee/mrkneeTargets.cmake", "lib/python3/dist-packages/mrknee/__init__.py",
               "share/mrknee/meshes/thigh.obj"]:
