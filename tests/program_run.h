@@ -3,6 +3,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -37,6 +38,12 @@ inline std::string slurp(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A path in the temporary directory that is this process's own: two suites on
+// one machine (a developer's and CI's) must not rename each other's files away.
+inline std::filesystem::path scratchPath(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("mrknee-" + name + "-" + std::to_string(::getpid()));
 }
 
 }  // namespace mrknee::testing

@@ -28,7 +28,7 @@ using mrknee::testing::slurp;
 namespace {
 
 fs::path tempDir(const std::string& what) {
-  const fs::path p = fs::temp_directory_path() / ("mrknee-" + what + "-" + std::to_string(::getpid()));
+  const fs::path p = mrknee::testing::scratchPath(what);
   fs::remove_all(p);
   return p;
 }

@@ -23,7 +23,7 @@ namespace {
 constexpr double kStrideS = 1.147;
 
 fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / ("mrknee_gait_strides_" + std::to_string(::getpid()));
+  const fs::path d = mrknee::testing::scratchPath("gait-strides");
   fs::create_directories(d);
   return d;
 }

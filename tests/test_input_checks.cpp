@@ -24,7 +24,7 @@ namespace {
 struct TempDir {
   fs::path path;
   explicit TempDir(const std::string& name)
-      : path(fs::temp_directory_path() / ("mrknee_inputs_" + name + "_" + std::to_string(::getpid()))) {
+      : path(mrknee::testing::scratchPath("inputs-" + name)) {
     fs::remove_all(path);
     fs::create_directories(path);
   }

@@ -64,7 +64,7 @@ Table readTable(const std::string& text, char sep, bool storage) {
 class LoadsSto : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / ("mrknee_loads_sto_" + std::to_string(::getpid())));
+    dir_ = new fs::path(mrknee::testing::scratchPath("loads-sto"));
     fs::remove_all(*dir_);
     const auto r = runProgram("simulate --quiet --set mode=walk --set sim.cycles=3 --set sim.eval_cycles=1 --out " +
                               (*dir_ / "run").string());
