@@ -3,12 +3,15 @@
 #include "base/units.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <iterator>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+#include <unordered_map>
 
 namespace mrknee::biomech {
 
@@ -670,6 +673,55 @@ size_t editDistance(std::string_view a, std::string_view b, size_t limit) {
   return row[n];
 }
 
+// A lower bound of the edit distance that costs a few additions: one edit
+// changes the counts of at most two characters, by one each (a substitution),
+// so half the L1 distance of two strings' character counts never exceeds their
+// edit distance. Characters share 64 buckets; a shared bucket only lowers the
+// bound. Most keys of the table are ruled out by it before the banded distance,
+// whose every comparison the fuzzer also traces (issue 25, item 19).
+struct KeyCounts {  // a key of the table: its length and its counts per bucket (keys are far below 255 characters)
+  size_t length = 0;
+  std::array<unsigned char, 64> n{};
+};
+
+KeyCounts keyCounts(std::string_view s) {
+  if (s.size() > 255) throw std::logic_error("scenario key longer than 255 characters: " + std::string(s));
+  KeyCounts c;
+  c.length = s.size();
+  for (const unsigned char ch : s) ++c.n[ch % c.n.size()];
+  return c;
+}
+
+// The word looked for, as the buckets it uses: the sum over the other buckets is
+// the key's remaining length, so only these are visited.
+struct WordCounts {
+  std::vector<std::pair<unsigned char, size_t>> used;  // (bucket, count)
+  explicit WordCounts(std::string_view s) {
+    std::array<size_t, 64> n{};
+    for (const unsigned char ch : s) ++n[ch % n.size()];
+    for (size_t b = 0; b < n.size(); ++b)
+      if (n[b]) used.emplace_back(static_cast<unsigned char>(b), n[b]);
+  }
+};
+
+size_t editDistanceBound(const WordCounts& word, const KeyCounts& key) {
+  size_t l1 = key.length;  // the key's characters in buckets the word does not use
+  const unsigned char* k = key.n.data();
+  for (const auto& [bucket, count] : word.used) {
+    const size_t in_key = k[bucket];
+    l1 += (count > in_key ? count - in_key : in_key - count);
+    l1 -= in_key;  // counted in key.length already
+  }
+  return (l1 + 1) / 2;
+}
+
+// The edit distance when it is below `limit`, else `limit`, as editDistance, with
+// the counts' bound tried first.
+size_t editDistanceBelow(std::string_view word, const WordCounts& word_counts, std::string_view key,
+                         const KeyCounts& key_counts, size_t limit) {
+  return editDistanceBound(word_counts, key_counts) >= limit ? limit : editDistance(word, key, limit);
+}
+
 }  // namespace
 
 const std::vector<KeyDef>& scenarioKeys() {
@@ -678,9 +730,16 @@ const std::vector<KeyDef>& scenarioKeys() {
 }
 
 const KeyDef* findKey(const std::string& key) {
-  for (const auto& d : scenarioKeys())
-    if (d.key == key) return &d;
-  return nullptr;
+  // Every key of a scenario file is looked up here: an index built once, not a scan of the table per key
+  // (a scan was 8 % of the scenario fuzzer's time on a whole scenario file; issue 25, item 19). The first
+  // of two equal names wins, as the scan's did.
+  static const std::unordered_map<std::string_view, const KeyDef*> index = [] {
+    std::unordered_map<std::string_view, const KeyDef*> by_name;
+    for (const auto& d : scenarioKeys()) by_name.emplace(d.key, &d);
+    return by_name;
+  }();
+  const auto it = index.find(key);
+  return it == index.end() ? nullptr : it->second;
 }
 
 std::string closestChoice(const std::string& word, const std::vector<std::string>& choices) {
@@ -697,19 +756,32 @@ std::string closestChoice(const std::string& word, const std::vector<std::string
 }
 
 std::string closestKey(const std::string& key) {
-  std::string best;
+  // Each key of the table is compared whole and by its last part, so "cycle" finds "sim.cycles".
+  struct Candidate {
+    std::string_view whole, tail;
+    KeyCounts whole_counts, tail_counts;
+  };
+  static const std::vector<Candidate> candidates = [] {
+    std::vector<Candidate> c;
+    for (const auto& d : scenarioKeys()) {
+      const std::string_view whole = d.key, tail = whole.substr(whole.rfind('.') + 1);
+      c.push_back({whole, tail, keyCounts(whole), keyCounts(tail)});
+    }
+    return c;
+  }();
+  const WordCounts counts(key);
+  std::string_view best;
   size_t best_d = std::max<size_t>(3, key.size() / 3) + 1;
-  for (const auto& d : scenarioKeys()) {
-    // Compare the whole key and its last part, so "cycle" finds "sim.cycles".
-    const std::string_view whole = d.key, tail = whole.substr(whole.rfind('.') + 1);
+  for (const Candidate& c : candidates) {
     // The tail's limit is one less: it counts one more.
-    const size_t dist = std::min(editDistance(key, whole, best_d), editDistance(key, tail, best_d - 1) + 1);
+    const size_t dist = std::min(editDistanceBelow(key, counts, c.whole, c.whole_counts, best_d),
+                                 editDistanceBelow(key, counts, c.tail, c.tail_counts, best_d - 1) + 1);
     if (dist < best_d) {
       best_d = dist;
-      best = d.key;
+      best = c.whole;
     }
   }
-  return best;
+  return std::string(best);
 }
 
 std::string formatValue(const KeyValue& v) {

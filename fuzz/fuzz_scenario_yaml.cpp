@@ -10,7 +10,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  mrknee::biomech::Scenario scenario;
+  // A copy of the defaults, built once: the default constructor derives the damper's parameters (a
+  // twentieth of the target's time under the sanitizers; fuzz/README.md, "Speed").
+  static const mrknee::biomech::Scenario defaults;
+  mrknee::biomech::Scenario scenario = defaults;
   try {
     mrknee::io::applyYaml(scenario, text, "fuzz");
   } catch (const mrknee::InputError&) {

@@ -1,8 +1,11 @@
 #include "io/yaml_keys.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "base/errors.h"
 
@@ -42,10 +45,6 @@ std::optional<long long> wholeNumber(const YAML::Node& node) {
 }
 
 KeyValue converted(const KeyDef& def, const YAML::Node& node, const std::string& origin) {
-  const std::string found = node.IsNull()       ? "an empty value"
-                            : node.IsScalar()   ? "'" + node.Scalar() + "'"
-                            : node.IsSequence() ? "a list"
-                                                : "a section";
   try {
     switch (def.kind) {
       case KeyKind::Real:
@@ -71,6 +70,12 @@ KeyValue converted(const KeyDef& def, const YAML::Node& node, const std::string&
     }
   } catch (const YAML::Exception&) {
   }
+  // Described only on the way out: most values convert, and these strings were a tenth of a whole file's
+  // allocations (issue 25, item 19).
+  const std::string found = node.IsNull()       ? "an empty value"
+                            : node.IsScalar()   ? "'" + node.Scalar() + "'"
+                            : node.IsSequence() ? "a list"
+                                                : "a section";
   static const std::map<KeyKind, std::string> expected{{KeyKind::Real, "a number"},
                                                        {KeyKind::Int, "an integer"},
                                                        {KeyKind::Bool, "true or false"},
@@ -101,13 +106,19 @@ KeyValue keyValueOf(const KeyDef& def, const YAML::Node& node, const std::string
 void applyKeyMap(biomech::Scenario& s, const YAML::Node& node, const std::string& origin, const std::string& prefix) {
   // yaml-cpp keeps both entries of a repeated key and the later would silently
   // win; YAML 1.2 (section 3.2.1.1) requires the keys of a map to be unique.
-  std::map<std::string, YAML::Mark> seen;
+  // A map of a dozen keys is searched faster than a std::map is built (issue 25, item 19).
+  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  seen.reserve(node.size());
   for (const auto& kv : node) {
-    const std::string name = kv.first.as<std::string>();
+    // A key that is no plain scalar: yaml-cpp's own text for it ("null"), or its conversion error, as before.
+    std::string other;
+    const std::string& name = kv.first.IsScalar() ? kv.first.Scalar() : (other = kv.first.as<std::string>());
     const std::string key = prefix.empty() ? name : prefix + "." + name;
-    if (const auto [it, fresh] = seen.emplace(name, kv.first.Mark()); !fresh)
+    const auto first = std::find_if(seen.begin(), seen.end(), [&](const auto& earlier) { return earlier.first == name; });
+    if (first != seen.end())
       failAtKey(origin, kv.first, key,
-                "given twice (first at line " + std::to_string(it->second.line + 1) + "); a YAML map needs unique keys");
+                "given twice (first at line " + std::to_string(first->second.line + 1) + "); a YAML map needs unique keys");
+    seen.emplace_back(name, kv.first.Mark());
     if (key == kVersionKey) continue;
     const KeyDef* def = biomech::findKey(key);
     if (!def && kv.second.IsMap()) {

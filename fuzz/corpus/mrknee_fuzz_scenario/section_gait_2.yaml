@@ -1,0 +1,2 @@
+gait:
+  toe_off_pct: 60

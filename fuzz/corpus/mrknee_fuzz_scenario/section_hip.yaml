@@ -1,0 +1,3 @@
+hip:
+  motion: gait
+  locked_angle_deg: 0

@@ -1,0 +1,13 @@
+render:
+  thigh:
+    file: ""
+    offset_mm: [0, 0, 0]
+    rotation_deg: [0, 0, 0]
+    scale: 1
+    color: ""
+  knee_link:
+    file: ""
+    offset_mm: [0, 0, 0]
+    rotation_deg: [0, 0, 0]
+    scale: 1
+    color: ""

@@ -1,0 +1,2 @@
+world:
+  gravity_m_s2: 9.81
