@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # mrknee quick start: installs what is missing (Debian, as root), configures,
 # builds with -j2, then runs the program or the test suite.
-#   ./mrknee.sh simulate [ARGS]   build, then run a scenario (default: the seed's bench test)
-#   ./mrknee.sh test              build, then run the whole test suite with ctest
+#   ./mrknee.sh simulate [ARGS]   build the program, then run a scenario (default: the seed's bench test)
+#   ./mrknee.sh test              build everything, then run the whole test suite with ctest
 #   ./mrknee.sh deps              only install the packages
 #   ./mrknee.sh package           build, then the Debian package build/mrknee_VERSION_ARCH.deb (cpack)
-#   ./mrknee.sh ARGS              build, then run build/mrknee ARGS
+#   ./mrknee.sh ARGS              build the program, then run build/mrknee ARGS
 # Simbody: built once, in Release with NDEBUG, from Debian's own source package
 # of the installed libsimbody-dev (Debian's patches included), into
 # ${MRKNEE_CACHE_DIR:-~/.cache/mrknee}/simbody-<Debian version>-release, which
@@ -119,6 +119,8 @@ select_simbody() {
   SIMBODY_DIR="$prefix/lib/cmake/simbody"
 }
 
+# build [TARGET...]: the whole tree (tests, benchmarks, the Python module) without targets; running the
+# program needs only `mrknee`, which skips the 60-odd test and benchmark files, about 40 % of a first build.
 build() {
   select_simbody
   # (Re)configure when there is no build yet or it was configured with another Simbody.
@@ -127,7 +129,9 @@ build() {
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "-DSimbody_DIR:PATH=$SIMBODY_DIR" >/dev/null
   fi
   # The compiler's chatter goes to a log; it is shown only when the build fails.
-  if ! cmake --build build -j2 >build/build.log 2>&1; then
+  local targets=()
+  [ $# -gt 0 ] && targets=(--target "$@")
+  if ! cmake --build build -j2 "${targets[@]}" >build/build.log 2>&1; then
     grep -E 'error|Error' build/build.log | head -n 40 >&2
     echo "mrknee.sh: the build failed; the whole log is build/build.log" >&2
     exit 1
@@ -136,7 +140,10 @@ build() {
 
 install_missing
 if [ "${1:-}" = deps ]; then exit 0; fi  # only the packages (used by .ci/sanitize)
-build
+case "${1:-}" in
+  test | package) build ;;
+  *) build mrknee ;;
+esac
 case "${1:-}" in
   test)
     shift
