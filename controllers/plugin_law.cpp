@@ -54,9 +54,13 @@ std::shared_ptr<Library> openLibrary(const std::string& path) {
   }
   bindSymbol(*lib, path, "mrknee_controller_api_version", lib->api_version);
   const int version = lib->api_version();
+  // The structs' layouts differ between versions: an older plugin would read past its measurement's end.
   if (version != MRKNEE_CONTROLLER_API_VERSION)
     throw InputError(kPathKey + path + ": the plugin is built for mrknee_controller.h version " + std::to_string(version) +
-                     ", this program has version " + std::to_string(MRKNEE_CONTROLLER_API_VERSION));
+                     ", this program has version " + std::to_string(MRKNEE_CONTROLLER_API_VERSION) +
+                     (version < MRKNEE_CONTROLLER_API_VERSION
+                          ? "; rebuild it against this program's header (version 2 added mrknee_measurement.damper_state)"
+                          : ""));
   bindSymbol(*lib, path, "mrknee_controller_init", lib->init);
   bindSymbol(*lib, path, "mrknee_controller_step", lib->step);
   bindSymbol(*lib, path, "mrknee_controller_reset", lib->reset);
@@ -86,6 +90,7 @@ mrknee_measurement toC(const Measurement& m) {
   c.pylon_moment_nm = m.pylon_moment_nm;
   c.body_weight_n = m.body_weight_n;
   c.gait_event = m.gait_event;
+  c.damper_state = {m.damper_state.y_mm, m.damper_state.z_mm};
   return c;
 }
 

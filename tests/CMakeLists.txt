@@ -23,7 +23,7 @@ add_dependencies(mrknee_tests mrknee)
 # Controller plugins (issue 26): the example SOSMC, and faulty ones built from
 # tests/plugins/fault_plugin.c, one per fault; the tests that load them get their paths.
 enable_language(C)
-set(MRKNEE_FAULT_PLUGINS no_step wrong_version nan_late status_late over_range)
+set(MRKNEE_FAULT_PLUGINS no_step wrong_version nan_late status_late over_range old_version echo_damper)
 set(MRKNEE_PLUGIN_DEFINITIONS "MRKNEE_SOSMC_PLUGIN=\"$<TARGET_FILE:mrknee_sosmc_plugin>\"")
 foreach(fault IN LISTS MRKNEE_FAULT_PLUGINS)
   list(FIND MRKNEE_FAULT_PLUGINS ${fault} index)

@@ -95,8 +95,13 @@ TEST(Plugin, BadPluginsAreRefusedUpFrontNamingWhatIsWrong) {
   EXPECT_NE(no_step.find(MRKNEE_PLUGIN_NO_STEP), std::string::npos) << no_step;
   EXPECT_NE(no_step.find("no symbol mrknee_controller_step"), std::string::npos) << no_step;
   const std::string version = refusal(withPlugin(MRKNEE_PLUGIN_WRONG_VERSION));
-  EXPECT_NE(version.find("version 2"), std::string::npos) << version;
-  EXPECT_NE(version.find("version 1"), std::string::npos) << version;
+  EXPECT_NE(version.find("built for mrknee_controller.h version 3, this program has version 2"), std::string::npos)
+      << version;
+  // A plugin of version 1 reads a measurement without damper_state: refused, saying to rebuild.
+  const std::string old = refusal(withPlugin(MRKNEE_PLUGIN_OLD_VERSION));
+  EXPECT_NE(old.find("built for mrknee_controller.h version 1, this program has version 2; rebuild it"),
+            std::string::npos)
+      << old;
   const std::string params = refusal(withPlugin(MRKNEE_SOSMC_PLUGIN, "lambda=12;gain=3"));
   EXPECT_NE(params.find("controller.plugin.params"), std::string::npos) << params;
   EXPECT_NE(params.find("unknown parameter gain"), std::string::npos) << params;
@@ -163,6 +168,37 @@ TEST(ExternalLaw, ATorqueGoesThroughTheInverseAsATorqueLawsDoes) {
   EXPECT_EQ(out.current_cmd_a, want.current_cmd_a);
   EXPECT_EQ(out.desired_torque_nm, 1.5);
   EXPECT_TRUE(std::isnan(out.sliding_surface));
+}
+
+// Records the damper state each sample's measurement carries.
+class DamperStates : public controllers::ExternalController {
+ public:
+  void reset() override { z_mm.clear(); }
+  controllers::ExternalCommand step(const controllers::Measurement& m) override {
+    z_mm.push_back(m.damper_state.z_mm);
+    return {controllers::ExternalCommand::Kind::Current, 0.5};
+  }
+  std::vector<double> z_mm;
+};
+
+TEST(Plugin, ItGetsTheBoucWenStateTheBuiltInLawsGet) {
+  // Header version 2: the measurement's damper_state, which the built-in torque
+  // laws' inverse reads (controllers/laws.cpp), reaches the plugin as it is.
+  biomech::Scenario s = withPlugin(MRKNEE_PLUGIN_ECHO_DAMPER);  // 0.5 A, z as its sliding surface
+  s.damper.model = actuators::DamperModel::BoucWen;
+  s.sim.cycles = 1, s.sim.eval_cycles = 1;
+  const api::PreparedScenario p = api::prepareScenario(s);
+  const api::Simulation plugin = api::simulate(p);
+  auto recorded = std::make_shared<DamperStates>();
+  const api::Simulation in_process = api::simulate(p, recorded, "recorder");
+  ASSERT_TRUE(plugin.result.complete && in_process.result.complete);
+  ASSERT_EQ(plugin.result.rows.size(), recorded->z_mm.size());
+  double largest = 0;
+  for (size_t i = 0; i < recorded->z_mm.size(); ++i) {
+    ASSERT_EQ(plugin.result.rows[i].sliding_surface, recorded->z_mm[i]) << "row " << i;
+    largest = std::max(largest, std::abs(recorded->z_mm[i]));
+  }
+  EXPECT_GT(largest, 0.0);  // the hysteresis variable moves: a zero field would pass the loop above
 }
 
 TEST(ExternalLaw, NanIsAFailureNotACommand) {

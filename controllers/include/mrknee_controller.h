@@ -33,8 +33,9 @@
 extern "C" {
 #endif
 
-/* Raised whenever a struct below changes; the simulator refuses any other. */
-#define MRKNEE_CONTROLLER_API_VERSION 1
+/* Raised whenever a struct below changes; the simulator refuses any other.
+ * Version 2 added mrknee_measurement.damper_state at the struct's end. */
+#define MRKNEE_CONTROLLER_API_VERSION 2
 
 /* The nominal model a model-based law believes in (the scenario's nominal.*
  * factors applied): MODEL.md's shank equation M22 th2'' + M21 th1'' + C2 + G2 = Q2. */
@@ -58,6 +59,15 @@ typedef struct mrknee_controller_setup {
   const char* const* param_values;
 } mrknee_controller_setup;
 
+/* The damper's internal states for damper.model bouc-wen, zero for the other
+ * laws: actuators::BoucWenState (actuators/bouc_wen.h), Spencer et al.'s
+ * internal displacement y and evolutionary variable z, both in mm. A law with
+ * memory has no force at a point without them: the built-in torque laws'
+ * inverse reads them, and an own inverse would too. */
+typedef struct mrknee_damper_state {
+  double y_mm, z_mm;
+} mrknee_damper_state;
+
 /* What the controller knows at one sample: controllers::Measurement
  * (controllers/laws.h), field by field under the same names. */
 typedef struct mrknee_measurement {
@@ -72,6 +82,7 @@ typedef struct mrknee_measurement {
   double pylon_axial_n, pylon_moment_nm;   /* compression +; moment flexing the knee + */
   double body_weight_n;
   int gait_event;                          /* controllers::GaitEvent of this sample (0: none) */
+  mrknee_damper_state damper_state;        /* version 2 */
 } mrknee_measurement;
 
 enum mrknee_command_kind {

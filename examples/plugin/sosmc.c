@@ -8,6 +8,11 @@
  * (biomech/scenario.h, controller.sosmc.*): lambda (1/s), eps (rad/s^2),
  * mu1 (N m/s), mu2 (N m per sqrt(rad/s)).
  *
+ * It asks for torques (MRKNEE_COMMAND_TORQUE), which the simulator's inverse
+ * turns into currents, so it leaves mrknee_measurement.damper_state (header
+ * version 2: Bouc-Wen's y and z) to that inverse; a plugin that commands
+ * currents through an inverse of its own reads it there.
+ *
  * All state is in the handle, so instances may run on several threads at once
  * (re-entrant). */
 #include <math.h>
