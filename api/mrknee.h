@@ -119,6 +119,14 @@ struct SweepRequest {
   std::string resume_option = "--resume", force_option = "--force", allow_large_option = "--allow-large";
   // Called after each condition (sweeps::SweepRunOptions::progress).
   std::function<void(size_t done, size_t total, bool ok)> progress;
+  // An outside controller in place of every condition's controller.type, run
+  // as simulate(p, controller, label) runs one (Python's sweep(controller=)).
+  // Called once per condition, on the worker thread about to run it: each call
+  // gives that condition's own instance, never one another run is using.
+  // controller_label names it: results.csv's `controller` column, the
+  // sweep_hash (sweeps::SweepRunOptions::controller) and the kept runs' plots.
+  std::function<std::shared_ptr<controllers::ExternalController>()> controller;
+  std::string controller_label = "outside controller";
 };
 
 struct SweepOutcome {

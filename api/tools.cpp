@@ -39,6 +39,13 @@ SweepOutcome sweep(const SweepRequest& r) {
   // stroke too short when stroke limits are reported) are the table's to show
   // (status stroke-limit), not printed per condition.
   o.prepare = [](const biomech::Scenario& s) { return prepareScenario(s).model; };
+  if (r.controller) {
+    o.controller = r.controller_label;
+    o.run = [&r](std::shared_ptr<const biomech::ModelDescription> model) {
+      PreparedScenario p{model->scenario, {}, model};
+      return simulate(p, r.controller(), r.controller_label).result;
+    };
+  }
   out.summary = sweeps::runSweep(spec, o);
   out.results_csv = io::readInputFile((fs::path(out.out_dir) / "results.csv").string(), "sweep results");
   return out;

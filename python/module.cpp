@@ -142,15 +142,28 @@ struct PyProgress {
   }
 };
 
-// A Python controller (controller= of simulate): called at every sample on the
-// run's thread, which holds the GIL only for the call. The callable is held
-// borrowed (the caller's argument keeps it alive for the run), so that the run,
-// which ends and destroys it without the GIL, touches no reference count. A
-// Python exception is kept, ends the run (controllers/external_law.h) and its
-// message becomes the run's failure.
+// A Python controller (controller= of simulate and sweep): called at every
+// sample on the run's thread, which holds the GIL only for the call. simulate's
+// is held borrowed (the caller's argument keeps it alive for the run), so that
+// the run, which ends and destroys it without the GIL, touches no reference
+// count; a sweep's is a condition's own copy, owned, let go with the GIL taken
+// by whichever thread ends the run. A Python exception is kept, ends the run
+// (controllers/external_law.h) and its message becomes the run's failure.
 class PyController : public controllers::ExternalController {
  public:
   explicit PyController(PyObject* fn) : fn_(fn) {}
+  static std::shared_ptr<PyController> owning(py::object fn) {
+    auto c = std::make_shared<PyController>(fn.release().ptr());
+    c->owned_ = true;
+    return c;
+  }
+  ~PyController() override {
+    if (!owned_) return;
+    py::gil_scoped_acquire gil;
+    Py_DECREF(fn_);
+  }
+  PyController(const PyController&) = delete;
+  PyController& operator=(const PyController&) = delete;
   void reset() override {
     py::gil_scoped_acquire gil;
     const py::handle f(fn_);
@@ -195,7 +208,33 @@ class PyController : public controllers::ExternalController {
     return x;
   }
   PyObject* fn_;
+  bool owned_ = false;
 };
+
+// What names a Python controller in place of controller.type: the plots' titles
+// (RunResult::law_label) and a sweep's controller column.
+const char* const kPythonControllerLabel = "Python controller";
+
+// The one check of a controller= argument, as simulate and sweep word it.
+void checkController(const py::object& controller) {
+  if (!controller.is_none() && !PyCallable_Check(controller.ptr()))
+    throw InputError("controller: expected a callable f(m) or None, found " + py::repr(controller).cast<std::string>());
+}
+
+// sweep(controller=f): each condition's own copy.deepcopy(f), made with the GIL
+// taken on the worker thread about to run it, so that no two runs share a
+// stateful controller. Both objects are held borrowed: the caller keeps them
+// alive for the sweep, and the engine copies this function without the GIL.
+std::function<std::shared_ptr<controllers::ExternalController>()> controllerCopies(PyObject* fn, PyObject* deepcopy) {
+  return [fn, deepcopy]() -> std::shared_ptr<controllers::ExternalController> {
+    py::gil_scoped_acquire gil;
+    try {
+      return PyController::owning(py::handle(deepcopy)(py::handle(fn)));
+    } catch (py::error_already_set& e) {
+      throw controllers::ExternalControllerError(std::string("copy.deepcopy(controller) raised ") + e.what());
+    }
+  };
+}
 
 py::dict summaryDict(const api::SweepOutcome& o) {
   const sweeps::SweepSummary& s = o.summary;
@@ -338,18 +377,21 @@ PYBIND11_MODULE(_mrknee, m) {
   m.def(
       "_simulate",
       [](const biomech::Scenario& s, const py::object& controller) {
-        if (!controller.is_none() && !PyCallable_Check(controller.ptr()))
-          throw InputError("controller: expected a callable f(m) or None, found " +
-                           py::repr(controller).cast<std::string>());
+        checkController(controller);
         PyObject* fn = controller.is_none() ? nullptr : controller.ptr();
         py::gil_scoped_release release;
         const api::PreparedScenario p = api::prepareScenario(s);
         if (!fn) return std::make_pair(api::simulate(p), p.warnings);
-        return std::make_pair(api::simulate(p, std::make_shared<PyController>(fn), "Python controller"), p.warnings);
+        return std::make_pair(api::simulate(p, std::make_shared<PyController>(fn), kPythonControllerLabel), p.warnings);
       },
       py::arg("scenario"), py::arg("controller") = py::none());
 
   // What a Python controller gets at each sample: controllers::Measurement's fields by their names.
+  py::class_<actuators::BoucWenState>(m, "DamperState",
+                                      "The Bouc-Wen damper's internal states (actuators/bouc_wen.h), zero for the other "
+                                      "damper laws: the internal displacement y_mm and the evolutionary variable z_mm.")
+      .def_readonly("y_mm", &actuators::BoucWenState::y_mm)
+      .def_readonly("z_mm", &actuators::BoucWenState::z_mm);
   using controllers::Measurement;
   py::class_<Measurement>(m, "Measurement",
                           "What the controller knows at one sample (controllers/laws.h): SI units, angles in rad.")
@@ -371,14 +413,21 @@ PYBIND11_MODULE(_mrknee, m) {
       .def_readonly("pylon_moment_nm", &Measurement::pylon_moment_nm)
       .def_readonly("body_weight_n", &Measurement::body_weight_n)
       .def_readonly("gait_event", &Measurement::gait_event)
+      .def_readonly("damper_state", &Measurement::damper_state)
       .def_property_readonly("shank_rad", &Measurement::shank_rad)
       .def_property_readonly("shank_d", &Measurement::shank_d);
 
   m.def(
       "_sweep",
-      [](api::SweepRequest r, const py::object& progress) {
+      [](api::SweepRequest r, const py::object& progress, const py::object& controller) {
         std::optional<PyProgress> p;
         if (!progress.is_none()) r.progress = *(p = PyProgress{progress.ptr()});
+        checkController(controller);
+        const py::object deepcopy = py::module_::import("copy").attr("deepcopy");
+        if (!controller.is_none()) {
+          r.controller = controllerCopies(controller.ptr(), deepcopy.ptr());
+          r.controller_label = kPythonControllerLabel;
+        }
         api::SweepOutcome out;
         try {
           py::gil_scoped_release release;
@@ -389,7 +438,7 @@ PYBIND11_MODULE(_mrknee, m) {
         }
         return py::make_tuple(out.results_csv, summaryDict(out), out.summary.warnings);
       },
-      py::arg("request"), py::arg("progress"));
+      py::arg("request"), py::arg("progress"), py::arg("controller") = py::none());
   py::class_<api::SweepRequest>(m, "_SweepRequest")
       .def(py::init<>())
       .def_readwrite("path", &api::SweepRequest::path)

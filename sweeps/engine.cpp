@@ -79,13 +79,13 @@ void setBoundColumns(ConditionRecord& c, const biomech::Scenario& s, const biome
 }  // namespace
 
 ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario* scenario, biomech::RunResult* result,
-                             const PrepareScenario& prepare) {
+                             const PrepareScenario& prepare, const RunModel& run) {
   ConditionRecord c{id, "ok", "", spec.keys, spec.conditions.at(id), {}};
   try {
     biomech::Scenario s = conditionScenario(spec, id);
     const auto model = prepare ? prepare(s) : biomech::describe(s);  // the gait resolved once
     s = model->scenario;
-    biomech::RunResult r = biomech::run(model);
+    biomech::RunResult r = run ? run(model) : biomech::run(model);
     if (r.complete) {
       c.metrics = sweepMetricValues(s, r);
       // A complete run that hit the stroke end or tripped has metrics, but not of
@@ -115,6 +115,17 @@ ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario
 }
 
 namespace {
+// The sweep as its files record it when an outside controller runs every
+// condition (SweepRunOptions::controller): its name one more column, a value
+// of every condition, and part of the hash.
+SweepSpec withControllerColumn(const SweepSpec& spec, const std::string& controller) {
+  SweepSpec files = spec;
+  files.hash += " with " + controller;
+  files.keys.push_back("controller");
+  for (auto& values : files.conditions) values.push_back(controller);
+  return files;
+}
+
 // A fall counts as a failure (exit status 3), as it did before it had a status of its own.
 bool failedStatus(const std::string& status) { return status == "failed" || status == "fell"; }
 
@@ -130,20 +141,23 @@ std::string storedHash(const fs::path& sweep_yaml) {
 SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(o.out_dir);
+  const std::optional<SweepSpec> with_controller =
+      o.controller.empty() ? std::nullopt : std::optional<SweepSpec>(withControllerColumn(spec, o.controller));
+  const SweepSpec& files = with_controller ? *with_controller : spec;  // what the files say; `spec` is what runs
   fs::create_directories(dir / "conditions");
   // A directory is one sweep's: resuming or overwriting another's would mix them.
-  if (fs::exists(dir / "sweep.yaml") && storedHash(dir / "sweep.yaml") != spec.hash)
-    throw InputError(o.out_dir + ": holds the results of a different sweep (sweep.yaml's sweep_hash is not " + spec.hash +
+  if (fs::exists(dir / "sweep.yaml") && storedHash(dir / "sweep.yaml") != files.hash)
+    throw InputError(o.out_dir + ": holds the results of a different sweep (sweep.yaml's sweep_hash is not " + files.hash +
                      "); choose another --out or remove it");
   // sweep.yaml (the resolved base scenario, about 4 % of a 16-condition one-cycle sweep's instructions) is
   // written by the calling thread while the other workers start on their first conditions; no condition
   // file is written before it, so a directory with results always says whose they are.
   std::promise<void> yaml_written;
   std::shared_future<void> yaml_ready = yaml_written.get_future().share();
-  auto write_yaml = [&] { writeFileAtomically((dir / "sweep.yaml").string(), resolvedSweepYaml(spec)); };
+  auto write_yaml = [&] { writeFileAtomically((dir / "sweep.yaml").string(), resolvedSweepYaml(files)); };
 
   SweepSummary sum;
-  const auto done = o.resume ? readConditions(o.out_dir, spec.hash) : std::map<size_t, ConditionRecord>{};
+  const auto done = o.resume ? readConditions(o.out_dir, files.hash) : std::map<size_t, ConditionRecord>{};
   std::vector<size_t> todo;
   for (size_t id = 0; id < spec.conditions.size(); ++id) {
     if (!o.shard.contains(id)) continue;
@@ -160,11 +174,12 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
       [&](size_t i) {
         biomech::Scenario s;
         biomech::RunResult r;
-        const ConditionRecord c = runCondition(spec, todo[i], &s, &r, o.prepare);
+        ConditionRecord c = runCondition(spec, todo[i], &s, &r, o.prepare, o.run);
+        c.keys = files.keys, c.values = files.conditions[c.id];
         yaml_ready.get();  // throws, as the writer did, if sweep.yaml could not be written
         if (o.keep_runs && c.status != "invalid")
           writeRunDirectory((dir / "runs" / std::to_string(c.id)).string(), s, r, "", false, false);
-        writeFileAtomically(conditionPath(o.out_dir, c.id), conditionJson(c, spec.hash).dump(2) + "\n");
+        writeFileAtomically(conditionPath(o.out_dir, c.id), conditionJson(c, files.hash).dump(2) + "\n");
         if (o.progress) {
           std::lock_guard<std::mutex> lock(progress_mutex);
           o.progress(++finished, limit, !failedStatus(c.status) && c.status != "invalid");
@@ -183,13 +198,17 @@ SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o) {
 
   // The table from the files alone: the same however the work was scheduled or interrupted.
   std::map<size_t, ConditionRecord> rows;
-  for (auto& [id, c] : readConditions(o.out_dir, spec.hash))
+  for (auto& [id, c] : readConditions(o.out_dir, files.hash))
     if (id < spec.conditions.size() && o.shard.contains(id)) rows.emplace(id, std::move(c));
-  writeFileAtomically((dir / "results.csv").string(), resultsCsv(spec.keys, rows));
+  writeFileAtomically((dir / "results.csv").string(), resultsCsv(files.keys, rows));
   for (const auto& [id, c] : rows)
     (c.status == "ok" ? sum.ok : failedStatus(c.status) ? sum.failed : c.status == "invalid" ? sum.invalid : sum.warned)++;
   if (o.plots) {
-    const std::string warning = writeSweepPlots((dir / "plots").string(), spec.keys, rows, spec.mode);
+    // Against the swept keys alone: the controller column has one value.
+    std::map<size_t, ConditionRecord> swept = with_controller ? rows : std::map<size_t, ConditionRecord>{};
+    for (auto& [id, c] : swept) c.values.pop_back();
+    const std::string warning =
+        writeSweepPlots((dir / "plots").string(), spec.keys, with_controller ? swept : rows, spec.mode);
     if (!warning.empty()) sum.warnings.push_back(warning);
   }
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -32,6 +32,11 @@ std::optional<Shard> shardFromSlurm();
 // InputError from it makes the condition invalid.
 using PrepareScenario = std::function<std::shared_ptr<const biomech::ModelDescription>(const biomech::Scenario&)>;
 
+// How a condition's resolved model is run; empty: biomech::run(model). The
+// library API gives one that runs an outside controller (Python's
+// sweep(controller=), issue 26) with a fresh instance for each condition.
+using RunModel = std::function<biomech::RunResult(std::shared_ptr<const biomech::ModelDescription>)>;
+
 struct SweepRunOptions {
   std::string out_dir;
   int jobs = 0;  // 0: std::thread::hardware_concurrency()
@@ -46,6 +51,12 @@ struct SweepRunOptions {
   // (the conditions already written stay, so --resume continues).
   std::function<void(size_t done, size_t total, bool ok)> progress;
   PrepareScenario prepare;
+  RunModel run;
+  // What `run` puts in place of the scenarios' controller.type ("" = nothing):
+  // results.csv gets a column `controller` with it after the swept keys, and
+  // the sweep_hash gets it too, so that a directory never mixes conditions of
+  // two controllers (a resume or a merge with another refuses it).
+  std::string controller;
 };
 
 struct SweepSummary {
@@ -59,7 +70,8 @@ struct SweepSummary {
 // Runs one condition; a bad combination or a failing simulation is recorded in
 // the record, never thrown. `scenario` and `result` are filled for --keep-runs.
 ConditionRecord runCondition(const SweepSpec& spec, size_t id, biomech::Scenario* scenario = nullptr,
-                             biomech::RunResult* result = nullptr, const PrepareScenario& prepare = {});
+                             biomech::RunResult* result = nullptr, const PrepareScenario& prepare = {},
+                             const RunModel& run = {});
 // Writes DIR/sweep.yaml, DIR/conditions/<id>.json, DIR/results.csv (and
 // DIR/runs/, DIR/plots/). Throws InputError when DIR holds a different sweep.
 SweepSummary runSweep(const SweepSpec& spec, const SweepRunOptions& o);

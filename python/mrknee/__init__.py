@@ -12,6 +12,7 @@ Beside runs: sweep() and merge() (`mrknee sweep`, `mrknee merge`), gait()
 its inverse, over numpy arrays), geometry() and geometry_variants() (the
 linkage, `mrknee geometry`) and render() (`mrknee render`, as an image array).
 """
+import copy as _copy
 import csv as _csv
 import io as _io
 import json
@@ -22,9 +23,9 @@ import warnings as _warnings
 import numpy as _np
 
 from . import _mrknee
-from ._mrknee import InputError, Measurement, Scenario, _simulate
+from ._mrknee import DamperState, InputError, Measurement, Scenario, _simulate
 
-__all__ = ["Scenario", "Measurement", "InputError", "SimulationError", "Result", "simulate", "sweep", "merge", "Gait", "gait",
+__all__ = ["Scenario", "Measurement", "DamperState", "InputError", "SimulationError", "Result", "simulate", "sweep", "merge", "Gait", "gait",
            "damper_force", "damper_current", "geometry", "geometry_variants", "render"]
 
 
@@ -68,9 +69,9 @@ def simulate(scenario, controller=None):
 
     controller: a callable f(m) in place of the scenario's controller.type,
     called at every controller sample with an mrknee.Measurement (t_s, knee_rad,
-    shank_rad, shank_ref_rad, ...); it returns the coil current (A, a float) or
-    {"torque_nm": x}, a wanted torque the scenario's inverse turns into a current
-    as for the built-in torque laws. An object's optional reset() is called before
+    shank_rad, shank_ref_rad, damper_state for Bouc-Wen, ...); it returns the
+    coil current (A, a float) or {"torque_nm": x}, a wanted torque the
+    scenario's inverse turns into a current as for the built-in torque laws. An object's optional reset() is called before
     the run. An exception or a NaN ends the run: SimulationError with the time."""
     sim, warns = _simulate(scenario, controller)
     for w in warns:
@@ -79,6 +80,18 @@ def simulate(scenario, controller=None):
     if not result.complete:
         raise SimulationError(result)
     return result
+
+
+def _check_copyable(controller):
+    """Refuses, before any work, a sweep's controller that copy.deepcopy cannot
+    copy (each condition runs a copy); _sweep refuses one that is not callable."""
+    if not callable(controller):
+        return
+    try:
+        _copy.deepcopy(controller)
+    except Exception as e:
+        raise InputError("controller: copy.deepcopy(%r) failed (%s: %s); sweep() runs a copy per condition"
+                         % (controller, type(e).__name__, e)) from e
 
 
 def _check_table(table):
@@ -128,7 +141,7 @@ def _table(csv_text, table="auto"):
 
 
 def sweep(spec, jobs=None, out=None, shard=None, resume=False, force=False, keep_runs=False, plots=True,
-          progress=None, table="auto", allow_large=False):
+          progress=None, table="auto", allow_large=False, controller=None):
     """Run a sweep as `mrknee sweep` does and return its results table.
 
     spec: a sweep file's path (str or os.PathLike), a sweep's YAML text (a str
@@ -148,6 +161,21 @@ def sweep(spec, jobs=None, out=None, shard=None, resume=False, force=False, keep
     conditions is refused unless allow_large=True. Every argument is checked
     before anything runs. Values in a dict may be numpy scalars or arrays.
 
+    controller: a callable f(m) in place of every condition's controller.type,
+    called at every controller sample as simulate(sc, controller=f) calls it.
+    Each condition runs its own copy.deepcopy(f), made just before its run
+    (a plain function copies to itself, having no state): a stateful object
+    is never shared by two conditions, whichever jobs run them, and f itself
+    is never called or changed. A copy's reset(), if it has one, is called
+    before its run. Only the calls into Python hold the GIL, so jobs > 1 still
+    overlaps the simulations (though Python's own work does not overlap). An
+    exception or a NaN from a copy fails its condition alone (status failed,
+    the time and message in error), as a failing simulation does. results.csv
+    gets a column `controller` ("Python controller") after the swept keys, and
+    the sweep's hash says it too, so a sweep with a controller and one without
+    never share a directory. resume=True cannot tell whether f is the function
+    the finished conditions ran: resuming with another mixes the two.
+
     Returns results.csv of `out` as a table: a pandas DataFrame when pandas is
     installed (table="auto" or "pandas"), else (or with table="numpy") a dict of
     numpy arrays by column: condition, the swept keys, the metrics (NaN where
@@ -158,6 +186,7 @@ def sweep(spec, jobs=None, out=None, shard=None, resume=False, force=False, keep
     _check_table(table)
     if progress is not None and not callable(progress):
         raise InputError("progress: expected a callable progress(done, total, ok), found " + repr(progress))
+    _check_copyable(controller)
     r = _mrknee._SweepRequest()
     r.resume_option, r.force_option, r.allow_large_option = "resume=True", "force=True", "allow_large=True"
     if isinstance(spec, dict):
@@ -183,7 +212,7 @@ def sweep(spec, jobs=None, out=None, shard=None, resume=False, force=False, keep
         r.shard = shard if isinstance(shard, str) else "%d/%d" % tuple(shard)
     r.resume, r.force, r.keep_runs, r.plots = bool(resume), bool(force), bool(keep_runs), bool(plots)
     r.allow_large = bool(allow_large)
-    csv_text, _summary, warns = _mrknee._sweep(r, progress)
+    csv_text, _summary, warns = _mrknee._sweep(r, progress, controller)
     for w in warns:
         _warnings.warn(w)
     return _table(csv_text, table)

@@ -47,6 +47,11 @@ class Result:
 class SimulationError(RuntimeError):
     result: Result
 
+class DamperState:
+    """The Bouc-Wen damper's internal states (mm); zero for the other damper laws."""
+    y_mm: float
+    z_mm: float
+
 class Measurement:
     """What a controller knows at one sample (controllers::Measurement): SI units, angles in rad."""
     t_s: float
@@ -67,6 +72,7 @@ class Measurement:
     pylon_moment_nm: float
     body_weight_n: float
     gait_event: int
+    damper_state: DamperState
     shank_rad: float
     shank_d: float
 
@@ -78,7 +84,7 @@ def simulate(scenario: Scenario, controller: Optional[Callable[[Measurement], Co
 def sweep(spec: Union[str, os.PathLike, Dict[str, Any]], jobs: Optional[int] = ..., out: Optional[Union[str, os.PathLike]] = ...,
           shard: Optional[Union[str, Tuple[int, int]]] = ..., resume: bool = ..., force: bool = ..., keep_runs: bool = ...,
           plots: bool = ..., progress: Optional[Callable[[int, int, bool], None]] = ..., table: str = ...,
-          allow_large: bool = ...) -> Table: ...
+          allow_large: bool = ..., controller: Optional[Callable[[Measurement], Command]] = ...) -> Table: ...
 def merge(dirs: Union[str, os.PathLike, Sequence[Union[str, os.PathLike]]], out: Optional[Union[str, os.PathLike]] = ...,
           table: str = ...) -> Table: ...
 

@@ -47,3 +47,4 @@ def test_the_python_pd_is_the_built_in_pd():
     text = run("python_pd.py")
     assert "largest metric difference 0\n" in text, text
     assert "differencing pd: swing RMS" in text
+    assert "differencing pd at 1000 Hz: swing RMS" in text  # and equal to the run alone, or the example exits 1
