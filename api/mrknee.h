@@ -121,8 +121,9 @@ struct SweepRequest {
   std::function<void(size_t done, size_t total, bool ok)> progress;
   // An outside controller in place of every condition's controller.type, run
   // as simulate(p, controller, label) runs one (Python's sweep(controller=)).
-  // Called once per condition, on the worker thread about to run it: each call
-  // gives that condition's own instance, never one another run is using.
+  // Called once per condition, on the worker thread about to run it, which also
+  // lets the instance go when the run ends: each call gives that condition's
+  // own instance, never one another run is using.
   // controller_label names it: results.csv's `controller` column, the
   // sweep_hash (sweeps::SweepRunOptions::controller) and the kept runs' plots.
   std::function<std::shared_ptr<controllers::ExternalController>()> controller;

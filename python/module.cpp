@@ -146,21 +146,28 @@ struct PyProgress {
 // sample on the run's thread, which holds the GIL only for the call. simulate's
 // is held borrowed (the caller's argument keeps it alive for the run), so that
 // the run, which ends and destroys it without the GIL, touches no reference
-// count; a sweep's is a condition's own copy, owned, let go with the GIL taken
-// by whichever thread ends the run. A Python exception is kept, ends the run
-// (controllers/external_law.h) and its message becomes the run's failure.
+// count; a sweep's is a condition's own copy, owned, made and let go on the
+// worker thread that runs the condition (api::SweepRequest::controller). A
+// Python exception is kept, ends the run (controllers/external_law.h) and its
+// message becomes the run's failure.
 class PyController : public controllers::ExternalController {
  public:
   explicit PyController(PyObject* fn) : fn_(fn) {}
-  static std::shared_ptr<PyController> owning(py::object fn) {
+  // Made with the GIL held by `gil`, on the thread that will run and end it.
+  // The copy also keeps that thread's Python thread state for the run: without
+  // it a worker thread, which has none, would make and delete one at every
+  // sample's GIL acquire (about 5 us a sample measured, the README's sweep cost).
+  static std::shared_ptr<PyController> owning(py::object fn, py::gil_scoped_acquire& gil) {
     auto c = std::make_shared<PyController>(fn.release().ptr());
     c->owned_ = true;
+    gil.inc_ref();
     return c;
   }
   ~PyController() override {
     if (!owned_) return;
     py::gil_scoped_acquire gil;
     Py_DECREF(fn_);
+    gil.dec_ref();  // owning()'s: the thread state goes when this acquire ends
   }
   PyController(const PyController&) = delete;
   PyController& operator=(const PyController&) = delete;
@@ -229,7 +236,7 @@ std::function<std::shared_ptr<controllers::ExternalController>()> controllerCopi
   return [fn, deepcopy]() -> std::shared_ptr<controllers::ExternalController> {
     py::gil_scoped_acquire gil;
     try {
-      return PyController::owning(py::handle(deepcopy)(py::handle(fn)));
+      return PyController::owning(py::handle(deepcopy)(py::handle(fn)), gil);
     } catch (py::error_already_set& e) {
       throw controllers::ExternalControllerError(std::string("copy.deepcopy(controller) raised ") + e.what());
     }
