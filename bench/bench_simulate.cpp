@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "biomech/fixed_step.h"
 #include "biomech/knee_model.h"
 #include "biomech/noise_floor.h"
 #include "biomech/run.h"
@@ -76,14 +77,14 @@ static void Sosmc50Hz(benchmark::State& st) {
 }
 BENCHMARK(Sosmc50Hz)->Unit(benchmark::kMillisecond);
 
-static void Integrator(benchmark::State& st, const char* name, double accuracy) {
+static void Integrator(benchmark::State& st, biomech::IntegratorKind integrator, double accuracy) {
   auto s = base();
-  s.sim.integrator = name;
+  s.sim.integrator = integrator;
   s.sim.accuracy = accuracy;
   runScenario(st, s);
 }
-BENCHMARK_CAPTURE(Integrator, rk3_1e-6, "rk3", 1e-6)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Integrator, fixed_rk2, "fixed-rk2", 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Integrator, rk3_1e-6, biomech::IntegratorKind::Rk3, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Integrator, fixed_rk2, biomech::IntegratorKind::FixedRk2, 1e-6)->Unit(benchmark::kMillisecond);
 
 // Each integrator side by side against RK-Merson at 1e-8 on the same scenario:
 // speed, realizations per simulated ms, and the largest knee deviation over the
@@ -102,7 +103,7 @@ double maxKneeDeviation(const biomech::RunResult& a, const biomech::RunResult& b
   return a.rows.size() == b.rows.size() ? d : INFINITY;
 }
 biomech::Scenario referenceOf(biomech::Scenario s) {
-  s.sim.integrator = "rk-merson";
+  s.sim.integrator = biomech::IntegratorKind::RkMerson;
   s.sim.accuracy = 1e-8;
   return s;
 }
@@ -151,19 +152,20 @@ void sideBySide(benchmark::State& st, biomech::Scenario s, const std::string& la
   else g_rows.push_back(row);
 }
 }  // namespace
-static void VsReference(benchmark::State& st, const char* name, double accuracy) {
+static void VsReference(benchmark::State& st, biomech::IntegratorKind integrator, double accuracy) {
   auto s = base();
-  s.sim.integrator = name;
+  s.sim.integrator = integrator;
   s.sim.accuracy = accuracy;
-  const std::string label = std::string("bench 3 s, ") + name + (std::string(name).rfind("fixed-", 0) == 0 ? "" : " 1e-6");
+  const std::string name = biomech::integratorName(integrator);
+  const std::string label = "bench 3 s, " + name + (biomech::fixedSchemeOf(integrator) ? "" : " 1e-6");
   sideBySide(st, s, label);
 }
-BENCHMARK_CAPTURE(VsReference, rk_merson_1e-6, "rk-merson", 1e-6)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(VsReference, rk3_1e-6, "rk3", 1e-6)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(VsReference, fixed_euler, "fixed-euler", 1e-6)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(VsReference, fixed_rk2, "fixed-rk2", 1e-6)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(VsReference, fixed_rk3, "fixed-rk3", 1e-6)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(VsReference, fixed_rk4, "fixed-rk4", 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, rk_merson_1e-6, biomech::IntegratorKind::RkMerson, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, rk3_1e-6, biomech::IntegratorKind::Rk3, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, fixed_euler, biomech::IntegratorKind::FixedEuler, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, fixed_rk2, biomech::IntegratorKind::FixedRk2, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, fixed_rk3, biomech::IntegratorKind::FixedRk3, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(VsReference, fixed_rk4, biomech::IntegratorKind::FixedRk4, 1e-6)->Unit(benchmark::kMillisecond);
 // The default walk (12 strides, RK-Merson 1e-6), against RK-Merson at 1e-8.
 static void VsReferenceWalk(benchmark::State& st) {
   biomech::Scenario s;
@@ -171,8 +173,8 @@ static void VsReferenceWalk(benchmark::State& st) {
   sideBySide(st, s, "walk 12 strides, rk-merson 1e-6");
 }
 BENCHMARK(VsReferenceWalk)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(Integrator, verlet_1e-3, "verlet", 1e-3)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Integrator, rk_merson_1e-3, "rk-merson", 1e-3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Integrator, verlet_1e-3, biomech::IntegratorKind::Verlet, 1e-3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Integrator, rk_merson_1e-3, biomech::IntegratorKind::RkMerson, 1e-3)->Unit(benchmark::kMillisecond);
 
 // Whole-cycle walking at its defaults (12 strides of Camargo normal, 13.4 s):
 // issue 12's target is 10x real time on one core.

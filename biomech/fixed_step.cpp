@@ -11,12 +11,14 @@ namespace mrknee::biomech {
 
 using namespace SimTK;
 
-std::optional<FixedScheme> fixedSchemeOf(const std::string& name) {
-  if (name == "fixed-euler") return FixedScheme::SemiEuler;
-  if (name == "fixed-rk2") return FixedScheme::Rk2;
-  if (name == "fixed-rk3") return FixedScheme::Rk3;
-  if (name == "fixed-rk4") return FixedScheme::Rk4;
-  return std::nullopt;
+std::optional<FixedScheme> fixedSchemeOf(IntegratorKind integrator) {
+  switch (integrator) {
+    case IntegratorKind::FixedEuler: return FixedScheme::SemiEuler;
+    case IntegratorKind::FixedRk2: return FixedScheme::Rk2;
+    case IntegratorKind::FixedRk3: return FixedScheme::Rk3;
+    case IntegratorKind::FixedRk4: return FixedScheme::Rk4;
+    default: return std::nullopt;
+  }
 }
 
 namespace {

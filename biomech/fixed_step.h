@@ -11,7 +11,8 @@
 #include <Simbody.h>
 
 #include <optional>
-#include <string>
+
+#include "biomech/scenario.h"
 
 namespace mrknee::biomech {
 
@@ -24,9 +25,9 @@ class KneeModel;
 // (Hairer, Norsett, Wanner, Solving ODEs I, 1993, sec. II.1), 2, 3, 4 a step.
 enum class FixedScheme { SemiEuler, Rk2, Rk3, Rk4 };
 
-// The scheme of a sim.integrator name (fixed-euler, fixed-rk2, fixed-rk3,
-// fixed-rk4), or none for Simbody's integrators.
-std::optional<FixedScheme> fixedSchemeOf(const std::string& integrator);
+// The scheme of a sim.integrator (fixed-euler, fixed-rk2, fixed-rk3, fixed-rk4),
+// or none for Simbody's integrators.
+std::optional<FixedScheme> fixedSchemeOf(IntegratorKind integrator);
 
 struct FixedStepStats {
   long long steps = 0, realizations = 0;

@@ -196,7 +196,7 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
                                             scenario.damper.i_max_a,
                                             damper_};
   if (scenario.mode == Mode::Walk) {
-    if (scenario.walk.person == "state") parts.clock = [this](const State& s) { return referenceClock(s); };
+    if (scenario.walk.person == Person::State) parts.clock = [this](const State& s) { return referenceClock(s); };
     parts.body_weight_n = bodyWeight(scenario);
     parts.load_sensor = scenario.load_sensor;
     parts.walk = [this](State& s) {
@@ -231,7 +231,7 @@ void KneeModel::setUpRig() {
   const Scenario& sc = scenario_;
   rig_ = RigSetup{sc.rig, sc.gait.cycle_s, sc.walk.speed_mps, measuredStanceFraction(sc.walk.speed_mps),
                   bodyWeight(sc), sc.gait.toe_off_pct / 100.0, sc.gravity_m_s2};
-  const bool state_person = sc.walk.person == "state";
+  const bool state_person = sc.walk.person == Person::State;
   if (state_person) rig_.p.regulator = "height";  // speed from placement and push-off (person.h)
   auto* socket = new SocketElement(body_, carrier_, sc.rig);
   Force::Custom(forces_, socket);
@@ -310,7 +310,7 @@ gaits::FourierSeries::Eval KneeModel::hipDriveThigh(double t) const {
 }
 
 bool KneeModel::torqueDrivenHip() const {
-  return scenario_.mode == Mode::Walk && (scenario_.walk.hip_drive == "torque" || scenario_.walk.person == "state");
+  return scenario_.mode == Mode::Walk && (scenario_.walk.hip_drive == HipDrive::Torque || scenario_.walk.person == Person::State);
 }
 
 gaits::FourierSeries::Eval KneeModel::thighTruth(State& s) const {

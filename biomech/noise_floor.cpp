@@ -38,14 +38,14 @@ MetricNoiseFloor metricNoiseFloor(const Scenario& base) {
   std::vector<Metrics> ens;
   for (double acc : {1e-6, 1e-7, 1e-8, 1e-9, 1e-10}) {
     Scenario s = base;
-    s.sim.integrator = "rk-merson";
+    s.sim.integrator = IntegratorKind::RkMerson;
     s.sim.accuracy = acc;
     ens.push_back(run(s).metrics);
   }
   for (double off_deg : {1e-6, 1e-5, 1e-4, 3e-4, 1e-3})
     for (double sign : {-1.0, 1.0}) {
       Scenario s = base;
-      s.sim.integrator = "rk-merson";
+      s.sim.integrator = IntegratorKind::RkMerson;
       s.sim.accuracy = 1e-8;
       s.initial_knee_offset_rad = base.initial_knee_offset_rad + sign * off_deg * M_PI / 180;
       ens.push_back(run(s).metrics);

@@ -46,7 +46,7 @@ PersonElement::PersonElement(const GeneralForceSubsystem& forces, const Mobilize
                              const ProstheticThigh& pattern, double friction, double leg_length_m, PersonParams p)
     : forces_(forces), body_(body), thigh_(thigh), shank_(shank), rig_(rig), path_(path), terrain_(terrain),
       foot_(foot), pattern_(pattern), friction_(friction), leg_length_m_(leg_length_m), p_(p),
-      lift_vertical_(p_.sound_lift == "vertical") {
+      lift_vertical_(p_.sound_lift == SoundLift::Vertical) {
   const double T = rig_.cycle_s;
   psi_contra_ref_ = pattern_.legLine(rig_.p.sound_leg_offset_pct / 100.0 * T).value;
   psi_hs_ref_ = pattern_.legLine(0.0).value;

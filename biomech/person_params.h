@@ -7,6 +7,9 @@
 
 namespace mrknee::biomech {
 
+// walk.state.sound_lift; its words (vertical, along-leg) are soundLiftWords() (scenario.h).
+enum class SoundLift { Vertical, AlongLeg };
+
 struct PersonParams {
   double sample_s = 1e-3;  // the person's event detection: 1 kHz, far finer than a reflex loop (~30 ms)
   // Entrainment of tau to the mechanical phase: tau' = 1 + gain * (phi_mech - phi(tau)),
@@ -52,7 +55,7 @@ struct PersonParams {
   double stance_hip_gain = 0.5;
   // How the sound leg restores the hip's height (walk.state.sound_lift): a
   // spring along the leg whose rest length puts the hip at its height
-  // ("along-leg"), or a vertical spring on the height error ("vertical").
+  // (along-leg), or a vertical spring on the height error (vertical).
   // Uphill a lift along the leg from a foot ahead of and above the body also
   // brakes it, and the body stalled on its next prosthetic stance: the rig gate's
   // trips and falls at +7.5 and +10 deg, 62 clean runs of 99 against 79 lifted
@@ -61,7 +64,7 @@ struct PersonParams {
   // vertically, a walk whose MR knee fails (fsm at 1.33 m/s) ran away to 2.1 m/s
   // on an 18 % stance instead of falling, in 9 of the 70 MR runs of
   // walking_speed.yaml and terrain_ramps.yaml. So along-leg stays the default.
-  std::string sound_lift = "along-leg";
+  SoundLift sound_lift = SoundLift::AlongLeg;
 };
 
 }  // namespace mrknee::biomech

@@ -220,12 +220,15 @@ class Recorder : public controllers::SampleObserver {
   bool beyond_ = false;
 };
 
-std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const MultibodySystem& sys) {
-  if (name == "rk3") return std::make_unique<RungeKutta3Integrator>(sys);
-  if (name == "rk-feldberg") return std::make_unique<RungeKuttaFeldbergIntegrator>(sys);
-  if (name == "verlet") return std::make_unique<VerletIntegrator>(sys);
-  if (name == "cpodes") return std::make_unique<CPodesIntegrator>(sys);
-  return std::make_unique<RungeKuttaMersonIntegrator>(sys);
+// Simbody's error-controlled integrators; RK-Merson also stands by, unused, for the fixed-step schemes.
+std::unique_ptr<SimTK::Integrator> makeIntegrator(IntegratorKind kind, const MultibodySystem& sys) {
+  switch (kind) {
+    case IntegratorKind::Rk3: return std::make_unique<RungeKutta3Integrator>(sys);
+    case IntegratorKind::RkFeldberg: return std::make_unique<RungeKuttaFeldbergIntegrator>(sys);
+    case IntegratorKind::Verlet: return std::make_unique<VerletIntegrator>(sys);
+    case IntegratorKind::Cpodes: return std::make_unique<CPodesIntegrator>(sys);
+    default: return std::make_unique<RungeKuttaMersonIntegrator>(sys);
+  }
 }
 
 // An outside controller (controllers/external_law.h) raised, returned NaN or an error status.

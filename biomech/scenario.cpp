@@ -76,12 +76,13 @@ Scenario withModeDefaults(const Scenario& in) {
   if (s.sim.cycles == 0) s.sim.cycles = walk ? 12 : 3;
   if (s.sim.eval_cycles == 0) s.sim.eval_cycles = std::min(s.sim.cycles, walk ? 10 : 1);
   if (s.knee_stops.stiffness_nm_per_rad == 0) s.knee_stops.stiffness_nm_per_rad = walk ? 5000.0 : 500.0;
-  if (s.walk.thigh_catch_start_pct == 0) s.walk.thigh_catch_start_pct = s.walk.person == "state" ? 96.0 : 85.0;
+  if (s.walk.thigh_catch_start_pct == 0) s.walk.thigh_catch_start_pct = s.walk.person == Person::State ? 96.0 : 85.0;
   // The bench's fast path, where its accuracy contract holds (tests/test_fast_integrator.cpp); Bouc-Wen's
   // stiff z needs 0.1 ms sub-steps there, no faster than RK-Merson, and walking's contact and stop 0.1 ms too.
-  if (s.sim.integrator == "default")
-    s.sim.integrator =
-        s.mode == Mode::Bench && s.damper.model != actuators::DamperModel::BoucWen ? "fixed-rk2" : "rk-merson";
+  if (s.sim.integrator == IntegratorKind::Default)
+    s.sim.integrator = s.mode == Mode::Bench && s.damper.model != actuators::DamperModel::BoucWen
+                           ? IntegratorKind::FixedRk2
+                           : IntegratorKind::RkMerson;
   return s;
 }
 
@@ -134,29 +135,54 @@ static void validateRate(const Scenario& s, double cycle_s) {
   require(s.controller.rate_hz * cycle_s >= 10, "controller.rate_hz", "fewer than 10 samples per gait cycle");
 }
 
-const std::vector<std::pair<std::string, Actuator>>& actuatorWords() {
-  static const std::vector<std::pair<std::string, Actuator>> words{
+const EnumWords<Actuator>& actuatorWords() {
+  static const EnumWords<Actuator> words{
       {"mr-damper", Actuator::MrDamper}, {"ideal-torque", Actuator::IdealTorque}, {"ideal-damper", Actuator::IdealDamper}};
   return words;
 }
 
-const std::vector<std::pair<std::string, Mode>>& modeWords() {
-  static const std::vector<std::pair<std::string, Mode>> words{
-      {"bench", Mode::Bench}, {"walk", Mode::Walk}, {"swing", Mode::Swing}};
+const EnumWords<Mode>& modeWords() {
+  static const EnumWords<Mode> words{{"bench", Mode::Bench}, {"walk", Mode::Walk}, {"swing", Mode::Swing}};
   return words;
 }
 
-std::string modeName(Mode m) {
-  for (const auto& w : modeWords())
-    if (w.second == m) return w.first;
-  return "?";
+// In the order the key's help and its error message list them (scenario_keys.cpp).
+const EnumWords<IntegratorKind>& integratorWords() {
+  using I = IntegratorKind;
+  static const EnumWords<I> words{{"default", I::Default},         {"rk-merson", I::RkMerson},  {"rk3", I::Rk3},
+                                  {"rk-feldberg", I::RkFeldberg},  {"verlet", I::Verlet},       {"cpodes", I::Cpodes},
+                                  {"fixed-euler", I::FixedEuler},  {"fixed-rk2", I::FixedRk2}, {"fixed-rk3", I::FixedRk3},
+                                  {"fixed-rk4", I::FixedRk4}};
+  return words;
 }
 
-std::string actuatorName(Actuator a) {
-  for (const auto& w : actuatorWords())
-    if (w.second == a) return w.first;
+const EnumWords<HipDrive>& hipDriveWords() {
+  static const EnumWords<HipDrive> words{{"motion", HipDrive::Motion}, {"torque", HipDrive::Torque}};
+  return words;
+}
+
+const EnumWords<Person>& personWords() {
+  static const EnumWords<Person> words{{"clock", Person::Clock}, {"state", Person::State}};
+  return words;
+}
+
+const EnumWords<SoundLift>& soundLiftWords() {
+  static const EnumWords<SoundLift> words{{"vertical", SoundLift::Vertical}, {"along-leg", SoundLift::AlongLeg}};
+  return words;
+}
+
+namespace {
+template <typename E>
+std::string wordOf(const EnumWords<E>& words, E e) {
+  for (const auto& w : words)
+    if (w.second == e) return w.first;
   return "?";
 }
+}  // namespace
+
+std::string modeName(Mode m) { return wordOf(modeWords(), m); }
+std::string actuatorName(Actuator a) { return wordOf(actuatorWords(), a); }
+std::string integratorName(IntegratorKind i) { return wordOf(integratorWords(), i); }
 
 void validate(const Scenario& input) {
   const Scenario s = withModeDefaults(input);

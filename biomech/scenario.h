@@ -27,6 +27,11 @@ struct SegmentParams {
   double mass_kg, length_m, com_m, inertia_kgm2;  // inertia about the COM (MODEL.md)
 };
 
+// sim.integrator; its words (default, rk-merson, rk3, rk-feldberg, verlet, cpodes,
+// fixed-euler, fixed-rk2, fixed-rk3, fixed-rk4) are integratorWords(). Default is
+// the mode's, resolved by withModeDefaults.
+enum class IntegratorKind { Default, RkMerson, Rk3, RkFeldberg, Verlet, Cpodes, FixedEuler, FixedRk2, FixedRk3, FixedRk4 };
+
 struct SimParams {
   // 0: the mode's default. The bench: 3 cycles, metrics over the last (the first
   // let the controller settle). Walking: 12 strides, metrics over the last 10 (the
@@ -34,12 +39,12 @@ struct SimParams {
   int cycles = 0;
   int eval_cycles = 0;
   double accuracy = 1e-6;   // docs/ARCHITECTURE.md, "Platform facts" 3: RK-Merson at 1e-6 met 1e-10 rad knee error
-  // "default": the mode's. The bench: fixed-rk2, which meets the bench's
+  // Default: the mode's. The bench: fixed-rk2, which meets the bench's
   // statistical accuracy contract (tests/test_fast_integrator.cpp) at about 3x
   // RK-Merson's speed (rk-merson with the Bouc-Wen damper, whose stiff z needs
   // 0.1 ms sub-steps). Walking and swing: rk-merson, as no fast path meets the
   // walking contract at the steps that would make it fast.
-  std::string integrator = "default";
+  IntegratorKind integrator = IntegratorKind::Default;
   // The fixed-step schemes (fixed-*, biomech/fixed_step.h) split each controller
   // period into equal sub-steps of at most this.
   double fixed_step_s = 1e-3;
@@ -145,6 +150,11 @@ struct KneeStops {
   double dissipation_s_per_rad = 2.0;       // Hunt-Crossley-like (Force::MobilityLinearStop)
 };
 
+// walk.hip_drive; its words (motion, torque) are hipDriveWords().
+enum class HipDrive { Motion, Torque };
+// walk.person; its words (clock, state) are personWords().
+enum class Person { Clock, State };
+
 // Walking over the ground (modes walk and swing): the hip moves forward at the walking
 // speed with the vertical excursion of walking, along the terrain's mean slope. Walk
 // simulates whole strides from start_pct; swing each stride's swing phase alone.
@@ -180,16 +190,16 @@ struct WalkParams {
   std::string stance_thigh = "leg-line";
   double thigh_release_start_pct = 50, thigh_release_end_pct = 65, thigh_catch_start_pct = 0;
   // How the person drives the prosthetic thigh toward that angle (hip_drive.h):
-  // "motion" prescribes it against the clock; "torque" is a stiff PD of limited
+  // motion prescribes it against the clock; torque is a stiff PD of limited
   // strength. Gains: about 50 rad/s on the leg's ~0.35 kg m^2 about the hip;
   // strength 1.5 N m/kg of the 77.6 kg person (walking's peak hip moments are
   // about 1 N m/kg, Winter 2009).
-  std::string hip_drive = "motion";
-  // Who walks (person.h): "clock" plays the gait against time (the rig's thigh,
-  // its sound leg's heel strikes); "state" takes its timing from the body's
+  HipDrive hip_drive = HipDrive::Motion;
+  // Who walks (person.h): clock plays the gait against time (the rig's thigh,
+  // its sound leg's heel strikes); state takes its timing from the body's
   // state (events on leg load and angle, a gait clock entrained to the legs'
   // phase, a hip of limited strength, capture-point foot placement).
-  std::string person = "clock";
+  Person person = Person::Clock;
   double hip_stiffness_nm_per_rad = 900, hip_damping_nms_per_rad = 35, hip_strength_nm = 115;
 };
 
@@ -284,13 +294,20 @@ struct Scenario {
   std::array<RenderPart, kRenderParts.size()> render;
 };
 
-// Checks ranges and combinations; throws InputError naming the key.
-// The YAML's and the command line's words for an actuator, and back.
-const std::vector<std::pair<std::string, Actuator>>& actuatorWords();
+// The YAML's and the command line's words for a key stored as an enum, and back.
+template <typename E>
+using EnumWords = std::vector<std::pair<std::string, E>>;
+const EnumWords<Actuator>& actuatorWords();
 std::string actuatorName(Actuator a);
-const std::vector<std::pair<std::string, Mode>>& modeWords();
+const EnumWords<Mode>& modeWords();
 std::string modeName(Mode m);
+const EnumWords<IntegratorKind>& integratorWords();
+std::string integratorName(IntegratorKind i);
+const EnumWords<HipDrive>& hipDriveWords();
+const EnumWords<Person>& personWords();
+const EnumWords<SoundLift>& soundLiftWords();
 
+// Checks ranges and combinations; throws InputError naming the key.
 void validate(const Scenario& s);
 
 // The keys whose 0 means "the mode's default" (or the person's) filled in; the

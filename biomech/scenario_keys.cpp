@@ -165,13 +165,11 @@ std::vector<KeyDef> makeKeys() {
                       [](Scenario& s) -> int& { return s.sim.eval_cycles; }));
   k.push_back(real("sim.accuracy", "integrator relative accuracy", 1e-14, 1e-1, 1,
                    [](Scenario& s) -> double& { return s.sim.accuracy; }));
-  k.push_back(text("sim.integrator",
+  k.push_back(choice<IntegratorKind>("sim.integrator",
                    "Simbody's error-controlled integrators, or a fixed-step scheme with steps on the controller's "
                    "samples and the coil current in closed form (fixed-euler: semi-explicit Euler; fixed-rk2/3/4); "
                    "default = the mode's (bench fixed-rk2, with damper.model bouc-wen rk-merson; walk and swing rk-merson)",
-                   {"default", "rk-merson", "rk3", "rk-feldberg", "verlet", "cpodes", "fixed-euler", "fixed-rk2", "fixed-rk3",
-                    "fixed-rk4"},
-                   [](Scenario& s) -> std::string& { return s.sim.integrator; }));
+                   integratorWords(), [](Scenario& s) -> IntegratorKind& { return s.sim.integrator; }));
   k.push_back(real("sim.fixed_step_s", "largest sub-step of the fixed-step schemes (s; each controller period is "
                    "split into equal sub-steps of at most this)", 1e-6, 0.1, 1,
                    [](Scenario& s) -> double& { return s.sim.fixed_step_s; }));
@@ -253,8 +251,8 @@ std::vector<KeyDef> makeKeys() {
                    "leg-line thigh: gait percent where the retraction to heel strike starts; 0 = the person's "
                    "default (clock 85, state 96)",
                    0, 99, 1, [](Scenario& s) -> double& { return s.walk.thigh_catch_start_pct; }));
-  k.push_back(text("walk.hip_drive", "mode walk: the thigh's drive: motion (prescribed) | torque (a hip of limited strength)",
-                   {"motion", "torque"}, [](Scenario& s) -> std::string& { return s.walk.hip_drive; }));
+  k.push_back(choice<HipDrive>("walk.hip_drive", "mode walk: the thigh's drive: motion (prescribed) | torque (a hip of limited strength)",
+                   hipDriveWords(), [](Scenario& s) -> HipDrive& { return s.walk.hip_drive; }));
   k.push_back(real("walk.hip_stiffness_nm_per_rad", "hip_drive torque: stiffness (N m/rad)", 1, 1e6, 1,
                    [](Scenario& s) -> double& { return s.walk.hip_stiffness_nm_per_rad; }));
   k.push_back(real("walk.hip_damping_nms_per_rad", "hip_drive torque: damping (N m s/rad)", 0, 1e5, 1,
@@ -273,8 +271,8 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.rig.sound_leg_damping_ns_per_m; }));
   k.push_back(real("walk.sound_leg_offset_pct", "gait percent of the sound leg's heel strike", 30, 70, 1,
                    [](Scenario& s) -> double& { return s.rig.sound_leg_offset_pct; }));
-  k.push_back(text("walk.person", "who walks: clock (the gait played against time) or state (experimental: timing from the body's state; README Walking)",
-                   {"clock", "state"}, [](Scenario& s) -> std::string& { return s.walk.person; }));
+  k.push_back(choice<Person>("walk.person", "who walks: clock (the gait played against time) or state (experimental: timing from the body's state; README Walking)",
+                   personWords(), [](Scenario& s) -> Person& { return s.walk.person; }));
   k.push_back(text("walk.regulator", "what the hip regulator holds: height over the terrain under the hip, or the clock's path",
                    {"height", "path"}, [](Scenario& s) -> std::string& { return s.rig.regulator; }));
   k.push_back(real("walk.sound_leg_capture_s", "sound foot placement: capture-point gain on the body's speed error (s)", 0, 2, 1,
@@ -289,8 +287,8 @@ std::vector<KeyDef> makeKeys() {
   person("push_max_bw", "state person: largest push of the speed regulator (body weights)", 0, 2, &PersonParams::push_max_bw);
   person("stance_extension_nm_per_kg", "state person: the stance hip's early extension feed-forward, peak (N m per kg of body mass)", 0, 5,
          &PersonParams::stance_extension_nm_per_kg);
-  k.push_back(text("walk.state.sound_lift", "state person: how the sound leg restores the hip's height: vertical | along-leg",
-                   {"vertical", "along-leg"}, [](Scenario& s) -> std::string& { return s.rig.person.sound_lift; }));
+  k.push_back(choice<SoundLift>("walk.state.sound_lift", "state person: how the sound leg restores the hip's height: vertical | along-leg",
+                   soundLiftWords(), [](Scenario& s) -> SoundLift& { return s.rig.person.sound_lift; }));
   person("stance_hip_gain", "state person: hip drive's gain in stance, as a fraction of its swing gain", 0, 1,
          &PersonParams::stance_hip_gain);
   k.push_back(real("walk.regulator_time_s", "time constant of the regulator toward the nominal hip path (s)", 0.05, 1e3, 1,

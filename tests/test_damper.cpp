@@ -83,7 +83,7 @@ TEST(DamperLag, StepResponseIsTheExponential) {
   s.damper.initial_current_a = 0.0;
   s.damper.tau_s = 0.010;
   s.sim.cycles = 1;
-  s.sim.integrator = "rk-merson";  // error-controlled, at the accuracy below (the bench's default is fixed-rk2)
+  s.sim.integrator = biomech::IntegratorKind::RkMerson;  // error-controlled, at the accuracy below (the bench's default is fixed-rk2)
   s.sim.accuracy = 1e-10;
   const auto r = biomech::run(s);
   ASSERT_TRUE(r.complete) << r.failure;

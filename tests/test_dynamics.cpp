@@ -155,7 +155,7 @@ b::Scenario passiveScenario(double current_a, bool damper_enabled) {
   s.name = "dynamics-test";
   s.sim.cycles = 2;  // 2 s at the 1 s cycle
   s.sim.eval_cycles = 1;
-  s.sim.integrator = "rk-merson";  // error-controlled, at the accuracy below (the bench's default is fixed-rk2)
+  s.sim.integrator = b::IntegratorKind::RkMerson;  // error-controlled, at the accuracy below (the bench's default is fixed-rk2)
   s.sim.accuracy = 1e-10;
   s.knee_stops.enabled = false;  // not part of MODEL.md's equation
   s.damper.enabled = damper_enabled;

@@ -38,12 +38,12 @@ namespace {
 constexpr double kKneeContractDeg = 0.05;
 constexpr double kMeanCurrentContractA = 0.01;  // 1/200 of Imax, on average over the samples
 
-b::RunResult runWith(b::Scenario s, const std::string& integrator, double step_s = 1e-3) {
+b::RunResult runWith(b::Scenario s, b::IntegratorKind integrator, double step_s = 1e-3) {
   s.sim.integrator = integrator;
   s.sim.fixed_step_s = step_s;
-  if (integrator == "rk-merson") s.sim.accuracy = 1e-8;
+  if (integrator == b::IntegratorKind::RkMerson) s.sim.accuracy = 1e-8;
   b::RunResult r = b::run(s);
-  EXPECT_TRUE(r.complete) << integrator << ": " << r.failure;
+  EXPECT_TRUE(r.complete) << b::integratorName(integrator) << ": " << r.failure;
   return r;
 }
 
@@ -146,8 +146,8 @@ void expectContract(const b::Scenario& s, const b::RunResult& ref, const b::RunR
 }
 
 void contractCase(b::Scenario s, double step_s = 1e-3) {
-  const b::RunResult ref = runWith(s, "rk-merson");
-  const b::RunResult fast = runWith(s, "fixed-rk2", step_s);
+  const b::RunResult ref = runWith(s, b::IntegratorKind::RkMerson);
+  const b::RunResult fast = runWith(s, b::IntegratorKind::FixedRk2, step_s);
   expectContract(s, ref, fast);
 }
 
@@ -162,7 +162,7 @@ TEST(FastIntegrator, CoilCurrentIsTheLagsExactSolution) {
   s.damper.initial_current_a = 0.0;
   s.sim.cycles = 1;
   s.sim.eval_cycles = 1;
-  const b::RunResult r = runWith(s, "fixed-euler");
+  const b::RunResult r = runWith(s, b::IntegratorKind::FixedEuler);
   ASSERT_GT(r.rows.size(), 900u);
   for (const b::SampleRow& row : r.rows)
     ASSERT_NEAR(row.current_a, 1.0 - std::exp(-row.time_s / s.damper.tau_s), 1e-12) << row.time_s;
@@ -175,8 +175,8 @@ TEST(FastIntegrator, SamplesAtTheTimesOfTheEventHandler) {
   s.sim.cycles = 1;
   s.sim.eval_cycles = 1;
   s.controller.rate_hz = 300;  // a period that is not a binary fraction
-  const b::RunResult ref = runWith(s, "rk-merson");
-  const b::RunResult fast = runWith(s, "fixed-rk2");
+  const b::RunResult ref = runWith(s, b::IntegratorKind::RkMerson);
+  const b::RunResult fast = runWith(s, b::IntegratorKind::FixedRk2);
   ASSERT_EQ(ref.rows.size(), fast.rows.size());
   for (size_t i = 0; i < ref.rows.size(); ++i) EXPECT_EQ(ref.rows[i].time_s, fast.rows[i].time_s);
 }
@@ -209,9 +209,9 @@ TEST(FastIntegrator, ContractWithBoucWenAtTenthMillisecondSteps) {
 // model), the contract above should run with the default sensor too.
 TEST(FastIntegrator, TwelveBitLoopAmplifiesAMicrodegree) {
   b::Scenario s;
-  const b::RunResult ref = runWith(s, "rk-merson");
+  const b::RunResult ref = runWith(s, b::IntegratorKind::RkMerson);
   s.initial_knee_offset_rad = 1e-6 * M_PI / 180;
-  const b::RunResult nudged = runWith(s, "rk-merson");
+  const b::RunResult nudged = runWith(s, b::IntegratorKind::RkMerson);
   EXPECT_GT(maxKneeDeviationDeg(ref, nudged), kKneeContractDeg);
 }
 
@@ -256,10 +256,10 @@ constexpr double kNoiseFloorContractZ = 3.0;
 }  // namespace
 
 TEST(FastIntegrator, DefaultSensorMetricsWithinTheReferencesNoiseFloor) {
-  for (const char* integrator : {"fixed-rk2", "fixed-rk3"}) {
+  for (const b::IntegratorKind integrator : {b::IntegratorKind::FixedRk2, b::IntegratorKind::FixedRk3}) {
     const b::RunResult r = runWith(b::Scenario{}, integrator);
     const auto [z, name] = worstZ(r.metrics);
-    EXPECT_LE(z, kNoiseFloorContractZ) << integrator << ": " << name;
+    EXPECT_LE(z, kNoiseFloorContractZ) << b::integratorName(integrator) << ": " << name;
   }
 }
 
@@ -268,6 +268,6 @@ TEST(FastIntegrator, DefaultSensorMetricsWithinTheReferencesNoiseFloor) {
 TEST(FastIntegrator, NoiseFloorTellsAFivePercentCoilLagApart) {
   b::Scenario s;
   s.damper.tau_s *= 1.05;
-  EXPECT_GT(worstZ(runWith(s, "fixed-rk2").metrics).first, kNoiseFloorContractZ);
-  EXPECT_GT(worstZ(runWith(b::Scenario{}, "fixed-euler").metrics).first, kNoiseFloorContractZ);
+  EXPECT_GT(worstZ(runWith(s, b::IntegratorKind::FixedRk2).metrics).first, kNoiseFloorContractZ);
+  EXPECT_GT(worstZ(runWith(b::Scenario{}, b::IntegratorKind::FixedEuler).metrics).first, kNoiseFloorContractZ);
 }

@@ -137,7 +137,7 @@ TEST(RigGate, ThePathIsReferencedToTheTerrainUnderTheHip) {
 // to 1.3 BW (caught from 85 %: 24 mm, -0.53 BW at 1.1 m/s).
 TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
   biomech::Scenario s = idealKneeWalk(1.16);
-  s.walk.person = "state";
+  s.walk.person = biomech::Person::State;
   // The gate's accuracy (examples/sweeps/rig_gate_state.yaml): at the default
   // 1e-6 the ledger's residual is 1.8 to 2.6e-6 J a stride, at 1e-7 under 1e-6.
   s.sim.accuracy = 1e-7;
@@ -195,7 +195,7 @@ TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
 // still vary (stride-time SD 14 % here): docs/GAIT_RIG.md, "The sound leg lifts vertically".
 TEST(RigGate, UphillTheStatePersonsCatchWaitsForThePatternsOwnLanding) {
   biomech::Scenario s = idealKneeWalk(1.1);
-  s.walk.person = "state";
+  s.walk.person = biomech::Person::State;
   s.terrain.type = "ramp";
   s.terrain.incline_rad = 5.0 * M_PI / 180;
   const biomech::RunResult r = biomech::run(s);
@@ -218,21 +218,21 @@ TEST(RigGate, UphillTheStatePersonsCatchWaitsForThePatternsOwnLanding) {
 // (docs/GAIT_RIG.md, "The sound leg lifts vertically"; not the default, for the
 // reason given there and in person_params.h).
 TEST(RigGate, UphillTheSoundLegLiftsTheBodyWithoutBrakingIt) {
-  auto uphill = [](const std::string& lift) {
+  auto uphill = [](biomech::SoundLift lift) {
     biomech::Scenario s = idealKneeWalk(1.2);
-    s.walk.person = "state";
+    s.walk.person = biomech::Person::State;
     s.rig.person.sound_lift = lift;
     s.terrain.type = "ramp";
     s.terrain.incline_rad = 7.5 * M_PI / 180;
     return biomech::run(s);
   };
-  const biomech::RunResult vertical = uphill("vertical");
+  const biomech::RunResult vertical = uphill(biomech::SoundLift::Vertical);
   ASSERT_TRUE(vertical.complete) << vertical.failure;
   ASSERT_TRUE(vertical.gait);
   EXPECT_EQ(vertical.gait->falls, 0);
   EXPECT_EQ(vertical.gait->mean.trips, 0);
   // The control: the same walk lifted along the leg trips or falls.
-  const biomech::RunResult along = uphill("along-leg");
+  const biomech::RunResult along = uphill(biomech::SoundLift::AlongLeg);
   ASSERT_TRUE(along.gait);
   EXPECT_GT(along.gait->mean.trips + along.gait->falls, 0);
 }

@@ -126,7 +126,7 @@ TEST(WalkCycle, HipAccelerationEntersTheNominalModelLikeGravity) {
   EXPECT_NEAR(law.torque(m, mem), nom.shank_mass_kg * nom.shank_com_m * m.hip_ax, 1e-12);
 }
 
-class StrideEnergy : public ::testing::TestWithParam<const char*> {};
+class StrideEnergy : public ::testing::TestWithParam<biomech::HipDrive> {};
 
 TEST_P(StrideEnergy, EveryStrideBalancesItsEnergy) {
   // Work-energy theorem: over any interval the change of kinetic plus
@@ -157,7 +157,7 @@ TEST_P(StrideEnergy, EveryStrideBalancesItsEnergy) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(HipDrives, StrideEnergy, ::testing::Values("motion", "torque"));
+INSTANTIATE_TEST_SUITE_P(HipDrives, StrideEnergy, ::testing::Values(biomech::HipDrive::Motion, biomech::HipDrive::Torque));
 
 // Level ground at Camargo's normal speed, 10 evaluated strides, at the defaults:
 // what the issue asks to hold. The SOSMC's slip is the exception (README,
