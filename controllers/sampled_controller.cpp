@@ -1,5 +1,8 @@
 #include "controllers/sampled_controller.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace mrknee::controllers {
 
 using namespace SimTK;
@@ -22,8 +25,24 @@ double leadCompensate(double wanted_a, double last_wanted_a, double tau_s, doubl
   return lead < 0 ? 0 : lead > i_max_a ? i_max_a : lead;
 }
 
+namespace {
+// The parts a sample reads unconditionally (sample() below).
+const SampledControllerParts& required(const SampledControllerParts& p) {
+  const char* unset = !(p.period_s > 0)      ? "period_s"
+                      : !p.law               ? "law"
+                      : !p.reference         ? "reference"
+                      : !p.thigh_truth       ? "thigh_truth"
+                      : !p.actuator          ? "actuator"
+                      : !p.memory            ? "memory"
+                      : p.shank.isEmptyHandle() ? "shank"
+                                             : nullptr;
+  if (unset) throw std::invalid_argument(std::string("SampledControllerParts: ") + unset + " is not set");
+  return p;
+}
+}  // namespace
+
 SampledController::SampledController(const SampledControllerParts& parts)
-    : PeriodicEventHandler(parts.period_s), parts_(parts) {}
+    : PeriodicEventHandler(required(parts).period_s), parts_(parts) {}
 
 void SampledController::handleEvent(State& s, Real, bool& should_terminate) const {
   if (!sample(s)) should_terminate = true;

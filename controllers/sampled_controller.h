@@ -81,15 +81,20 @@ struct ReferenceClock {
 };
 using ClockReading = std::function<ReferenceClock(const SimTK::State& s)>;
 
+// What a sampled controller is wired to. Set each field by name after default
+// construction (parts.law = ...), so that no reordering of the fields can swap
+// two of them; the constructor refuses parts whose required fields are unset.
 struct SampledControllerParts {
-  double period_s;
-  const ControlLaw* law;                       // owned by the caller, outlives the system
+  // Required.
+  double period_s = 0.0;
+  const ControlLaw* law = nullptr;             // owned by the caller, outlives the system
   SensorParams sensor;
-  const gaits::GaitReference* reference;       // the shank reference and the gait clock
+  const gaits::GaitReference* reference = nullptr;  // the shank reference and the gait clock
   ThighTruth thigh_truth;                      // what the thigh sensor reads
-  const ActuatorPort* actuator;
-  const ControllerMemoryElement* memory;
+  const ActuatorPort* actuator = nullptr;
+  const ControllerMemoryElement* memory = nullptr;
   SimTK::MobilizedBody shank;                  // for the true knee angle the sensor reads
+  // Optional.
   SampleObserver* observer = nullptr;
   double lag_compensation_tau_s = 0.0;  // 0: off
   double i_max_a = 0.0;
@@ -102,6 +107,7 @@ struct SampledControllerParts {
 
 class SampledController : public SimTK::PeriodicEventHandler {
  public:
+  // Throws std::invalid_argument naming the first required part left unset.
   explicit SampledController(const SampledControllerParts& parts);
   void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& should_terminate) const override;
   // One sample: sense, compute, hold. Returns false when the observer asked to stop.

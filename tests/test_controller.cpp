@@ -1,7 +1,9 @@
-// The SOSMC law (seed eq. 16-19) and the sensor, without Simbody.
+// The SOSMC law (seed eq. 16-19) and the sensor, without Simbody; the sampled controller's wiring.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "controllers/tracking_laws.h"
 #include "controllers/sampled_controller.h"
@@ -89,4 +91,46 @@ TEST(LagCompensation, LeadCancelsTheCoilLagOnARamp) {
   EXPECT_LT(err_comp, ramp * T);                                        // within one sample of ramp
   EXPECT_EQ(leadCompensate(1.9, 1.0, tau, T, 2.0), 2.0);                // clamped to Imax
   EXPECT_EQ(leadCompensate(0.1, 1.0, tau, T, 2.0), 0.0);                // and to 0
+}
+
+// The controller's wiring is set field by field, by name (sampled_controller.h):
+// a required part left unset is refused with its name when the controller is
+// made, instead of a null dereference at the first sample of a run.
+TEST(SampledControllerParts, ARequiredPartLeftUnsetIsRefusedByName) {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  const SimTK::MobilizedBody::Pin shank(matter.Ground(), SimTK::Transform(),
+                                        SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
+                                        SimTK::Transform());
+  const ControllerMemoryElement memory(forces);
+  const PdLaw law(PdGains{30, 1}, NominalModel{});
+  const mrknee::gaits::GaitReference reference(mrknee::gaits::GaitCurves{}, 1.0);
+  struct NoActuator : ActuatorPort {
+    void hold(SimTK::State&, const ControlOutput&) const override {}
+  } actuator;
+  SampledControllerParts p;
+  auto refusal = [&p]() -> std::string {
+    try {
+      const SampledController controller(p);
+      return "";
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+  };
+  EXPECT_EQ(refusal(), "SampledControllerParts: period_s is not set");
+  p.period_s = 1e-3;
+  EXPECT_EQ(refusal(), "SampledControllerParts: law is not set");
+  p.law = &law;
+  EXPECT_EQ(refusal(), "SampledControllerParts: reference is not set");
+  p.reference = &reference;
+  EXPECT_EQ(refusal(), "SampledControllerParts: thigh_truth is not set");
+  p.thigh_truth = [](SimTK::State&) { return mrknee::gaits::FourierSeries::Eval{}; };
+  EXPECT_EQ(refusal(), "SampledControllerParts: actuator is not set");
+  p.actuator = &actuator;
+  EXPECT_EQ(refusal(), "SampledControllerParts: memory is not set");
+  p.memory = &memory;
+  EXPECT_EQ(refusal(), "SampledControllerParts: shank is not set");
+  p.shank = shank;
+  EXPECT_EQ(refusal(), "");  // the optional parts (observer, walking's sensing, the clock) may stay unset
 }
