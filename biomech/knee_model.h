@@ -1,7 +1,11 @@
-// The Simbody system of the seed's bench: a thigh on a pin hip whose angle is
-// prescribed (Motion::Custom from the reference gait, exact derivatives), the
-// shank (shell, pylon and foot lumped) on a free pin knee at C, gravity, the MR
-// damper between stations B and D, and the sampled controller.
+// The Simbody system of one run, built in named stages by mode (the constructor,
+// knee_model.cpp; the walking stages in knee_model_walking.cpp). The seed's bench:
+// a thigh on a pin hip whose angle is prescribed (Motion::Custom from the
+// reference gait, exact derivatives), the shank (shell, pylon and foot lumped) on
+// a free pin knee at C, gravity, the knee's stops, the MR damper between stations
+// B and D, and the sampled controller. Swing replays add the terrain and the
+// foot's contact on a planar hip; walking whole cycles adds the body on its
+// socket, the person or the sound leg, and the work ledger (docs/GAIT_RIG.md).
 #pragma once
 
 #include <Simbody.h>
@@ -120,8 +124,21 @@ class KneeModel {
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   SimTK::Force::Gravity gravity_;
-  void setUpWalking();
-  void setUpRig();
+  // The constructor's stages, in the order they add to the system. Each custom
+  // element is added through biomech/simbody_adopt.h and kept by reference here.
+  void addBodies(Mode mode);  // the thigh (a pin on the bench, planar in swing, on the carrier walking), the shank
+  void addWalkingBodies();    // walk: the body and the massless carrier the thigh hangs from
+  void addHipDrive();         // the thigh's prescribed motion, or the torque of a hip of limited strength
+  void addKneeStops();
+  void addDamper();           // between stations B and D; disabled under an ideal actuator
+  void addGroundContact();    // walk and swing: the terrain, the foot's contact, the hip's path
+  void addWalkingRig();       // walk: the socket, the person or the sound leg, the hip's regulator
+  void addPerson();           // walk.person state: the person and its sampler
+  void addSoundLeg();         // walk.person clock: the sound leg and its heel strikes
+  void addWorkLedger();       // walk: the work of every force, for the stride's energy balance
+  void addKneeActuator();     // the ideal actuator's torque and the scenario's disturbance on the knee
+  void addController(controllers::SampleObserver* observer, const controllers::ControlLaw* law);
+  bool idealActuator() const;  // controller.actuator other than mr-damper
   SimTK::State initialWalkState(double t0) const;
   SimTK::MobilizedBody body_, carrier_;  // whole-cycle walking
   RigSetup rig_{};

@@ -23,7 +23,8 @@ Impl& adopt(HandOver hand_over, Args&&... args) {
 }
 }  // namespace detail
 
-// A Force::Custom::Implementation added to the forces.
+// A Force::Custom::Implementation added to the forces; args are its constructor's
+// (the subsystem among them when the element keeps state in it, as most do).
 template <class Impl, class... Args>
 Impl& addCustomForce(SimTK::GeneralForceSubsystem& forces, Args&&... args) {
   return detail::adopt<Impl>([&forces](Impl* p) { SimTK::Force::Custom(forces, p); }, std::forward<Args>(args)...);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <ostream>
 
 #include <unistd.h>
 
@@ -125,6 +126,15 @@ TEST(WalkCycle, HipAccelerationEntersTheNominalModelLikeGravity) {
   m.shank_ref_rad = 0;
   EXPECT_NEAR(law.torque(m, mem), nom.shank_mass_kg * nom.shank_com_m * m.hip_ax, 1e-12);
 }
+
+namespace mrknee::biomech {
+// The tests' names show the drive's word, quoted as a string parameter would be
+// (HipDrives/StrideEnergy.EveryStrideBalancesItsEnergy/"motion").
+void PrintTo(HipDrive d, std::ostream* os) {
+  for (const auto& w : hipDriveWords())
+    if (w.second == d) *os << '"' << w.first << '"';
+}
+}  // namespace mrknee::biomech
 
 class StrideEnergy : public ::testing::TestWithParam<biomech::HipDrive> {};
 
