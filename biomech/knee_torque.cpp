@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controllers/state_value.h"
+
 namespace mrknee::biomech {
 
 using namespace SimTK;
@@ -21,7 +23,7 @@ double passiveTorque(double wanted, double rate, double max_damping) {
 
 void KneeTorqueElement::realizeTopology(State& s) const {
   // The held torque enters the forces, so changing it invalidates Dynamics.
-  torque_dv_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<Real>(0.0));
+  torque_dv_ = controllers::allocateValue<Real>(forces_, s, Stage::Dynamics, 0.0);
 }
 
 void KneeTorqueElement::holdTorque(State& s, double torque_nm) const {

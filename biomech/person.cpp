@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "biomech/grf_data.h"
+#include "controllers/state_value.h"
 
 namespace mrknee::biomech {
 
@@ -57,7 +58,7 @@ PersonElement::PersonElement(const GeneralForceSubsystem& forces, const Mobilize
 void PersonElement::realizeTopology(State& s) const {
   Vector init(kFieldCount, 0.0);
   init[kWaitStart] = -1;
-  dv_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<Vector>(init));
+  dv_ = controllers::allocateValue(forces_, s, Stage::Dynamics, init);
   z_ = forces_.allocateZ(s, Vector(1, 0.0));
 }
 

@@ -85,8 +85,8 @@ struct WalkRow {
   double socket_energy_j, contact_energy_j, stop_energy_j;  // elastic stores
   // The hook of the cause extension-timeout (walk_failures.h): true from the
   // sample at which the person's terminal catch, having waited for the knee to
-  // extend, gave up. Nothing sets it yet; the rig will, in Recorder::recordWalk
-  // (run.cpp), from its own state. Each onset is a failure of kind "catch".
+  // extend, gave up: walkRow (sample_rows.cpp) reads it from the person's state.
+  // Each onset is a failure of kind "catch".
   bool extension_timeout = false;
   double tau_s = NAN;  // the person's gait clock (walk.person state), else NaN: strides are the clock's
 };
