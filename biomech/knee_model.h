@@ -125,7 +125,8 @@ class KneeModel {
   SimTK::GeneralForceSubsystem forces_;
   SimTK::Force::Gravity gravity_;
   // The constructor's stages, in the order they add to the system. Each custom
-  // element is added through biomech/simbody_adopt.h and kept by reference here.
+  // element is added through biomech/simbody_adopt.h, which returns a reference
+  // to it; the members below keep its address (null when the mode has none).
   void addBodies(Mode mode);  // the thigh (a pin on the bench, planar in swing, on the carrier walking), the shank
   void addWalkingBodies();    // walk: the body and the massless carrier the thigh hangs from
   void addHipDrive();         // the thigh's prescribed motion, or the torque of a hip of limited strength

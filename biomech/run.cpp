@@ -16,7 +16,7 @@ using namespace SimTK;
 
 namespace {
 
-// Each controller sample: its rows (sample_rows.h), the swing replays' foot
+// Each controller sample: its rows (sample_rows.h), the swing replays' foot metrics
 // (swing_foot_watch.h), and what ends a run early (run_guards.h), whose message
 // it prefixes with the time.
 class Recorder : public controllers::SampleObserver {
