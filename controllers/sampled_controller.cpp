@@ -1,4 +1,8 @@
 #include "controllers/sampled_controller.h"
+#include "controllers/state_value.h"
+
+#include <stdexcept>
+#include <string>
 
 namespace mrknee::controllers {
 
@@ -6,7 +10,7 @@ using namespace SimTK;
 
 void ControllerMemoryElement::realizeTopology(State& s) const {
   // Memory changes nothing the integrator computes, so it invalidates only Report.
-  memory_dv_ = forces_.allocateDiscreteVariable(s, Stage::Report, new Value<ControllerMemory>());
+  memory_dv_ = allocateValue<ControllerMemory>(forces_, s, Stage::Report);
 }
 
 const ControllerMemory& ControllerMemoryElement::get(const State& s) const {
@@ -22,8 +26,24 @@ double leadCompensate(double wanted_a, double last_wanted_a, double tau_s, doubl
   return lead < 0 ? 0 : lead > i_max_a ? i_max_a : lead;
 }
 
+namespace {
+// The parts a sample reads unconditionally (sample() below).
+const SampledControllerParts& required(const SampledControllerParts& p) {
+  const char* unset = !(p.period_s > 0)      ? "period_s"
+                      : !p.law               ? "law"
+                      : !p.reference         ? "reference"
+                      : !p.thigh_truth       ? "thigh_truth"
+                      : !p.actuator          ? "actuator"
+                      : !p.memory            ? "memory"
+                      : p.shank.isEmptyHandle() ? "shank"
+                                             : nullptr;
+  if (unset) throw std::invalid_argument(std::string("SampledControllerParts: ") + unset + " is not set");
+  return p;
+}
+}  // namespace
+
 SampledController::SampledController(const SampledControllerParts& parts)
-    : PeriodicEventHandler(parts.period_s), parts_(parts) {}
+    : PeriodicEventHandler(required(parts).period_s), parts_(parts) {}
 
 void SampledController::handleEvent(State& s, Real, bool& should_terminate) const {
   if (!sample(s)) should_terminate = true;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <ostream>
 
 #include <unistd.h>
 
@@ -126,7 +127,16 @@ TEST(WalkCycle, HipAccelerationEntersTheNominalModelLikeGravity) {
   EXPECT_NEAR(law.torque(m, mem), nom.shank_mass_kg * nom.shank_com_m * m.hip_ax, 1e-12);
 }
 
-class StrideEnergy : public ::testing::TestWithParam<const char*> {};
+namespace mrknee::biomech {
+// The tests' names show the drive's word, quoted as a string parameter would be
+// (HipDrives/StrideEnergy.EveryStrideBalancesItsEnergy/"motion").
+void PrintTo(HipDrive d, std::ostream* os) {
+  for (const auto& w : hipDriveWords())
+    if (w.second == d) *os << '"' << w.first << '"';
+}
+}  // namespace mrknee::biomech
+
+class StrideEnergy : public ::testing::TestWithParam<biomech::HipDrive> {};
 
 TEST_P(StrideEnergy, EveryStrideBalancesItsEnergy) {
   // Work-energy theorem: over any interval the change of kinetic plus
@@ -157,7 +167,7 @@ TEST_P(StrideEnergy, EveryStrideBalancesItsEnergy) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(HipDrives, StrideEnergy, ::testing::Values("motion", "torque"));
+INSTANTIATE_TEST_SUITE_P(HipDrives, StrideEnergy, ::testing::Values(biomech::HipDrive::Motion, biomech::HipDrive::Torque));
 
 // Level ground at Camargo's normal speed, 10 evaluated strides, at the defaults:
 // what the issue asks to hold. The SOSMC's slip is the exception (README,
