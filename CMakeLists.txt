@@ -95,7 +95,6 @@ add_subdirectory(viz)
 add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(studies)
-add_subdirectory(sweeps)
 add_subdirectory(api)
 add_subdirectory(cli)
 # The example C controller plugin (issue 26), which tests and the README's runs load.

@@ -28,7 +28,7 @@
 #include "biomech/scenario.h"
 #include "studies/geometry_study.h"
 #include "controllers/external_law.h"
-#include "sweeps/engine.h"
+#include "studies/sweeps/engine.h"
 #include "viz/viz.h"
 
 namespace mrknee::api {

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <map>
 
-#include "sweeps/engine.h"
+#include "studies/sweeps/engine.h"
 
 using namespace mrknee::sweeps;
 

@@ -48,8 +48,8 @@ set(MRKNEE_PUBLIC_HEADERS
   geometry/variants.h
   io/variants_file.h
   studies/geometry_study.h
-  sweeps/engine.h
-  sweeps/results.h
-  sweeps/spec.h
+  studies/sweeps/engine.h
+  studies/sweeps/results.h
+  studies/sweeps/spec.h
   viz/viz.h
 )

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "base/errors.h"
-#include "sweeps/spec.h"
+#include "studies/sweeps/spec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

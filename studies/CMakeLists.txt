@@ -6,3 +6,4 @@ target_include_directories(mrknee_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrknee_studies PUBLIC mrknee_geometry mrknee_biomech mrknee_io
                       PRIVATE fmt::fmt mrknee_warnings)
 mrknee_use_pch(mrknee_studies)
+add_subdirectory(sweeps)

@@ -12,7 +12,7 @@
 #include "biomech/scenario.h"
 #include "io/scenario_yaml.h"
 #include "program_run.h"
-#include "sweeps/spec.h"
+#include "studies/sweeps/spec.h"
 
 namespace fs = std::filesystem;
 using mrknee::InputError;

@@ -15,7 +15,7 @@
 #include "io/plot.h"
 #include "io/run_plots.h"
 #include "program_run.h"
-#include "sweeps/plots.h"
+#include "studies/sweeps/plots.h"
 
 namespace fs = std::filesystem;
 using mrknee::testing::runProgram;

@@ -20,7 +20,7 @@
 #include "io/outputs.h"
 #include "io/scenario_yaml.h"
 #include "program_run.h"
-#include "sweeps/engine.h"
+#include "studies/sweeps/engine.h"
 
 namespace fs = std::filesystem;
 using namespace mrknee;

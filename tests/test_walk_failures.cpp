@@ -17,7 +17,7 @@
 #include "biomech/walk_contacts.h"
 #include "io/outputs.h"
 #include "program_run.h"
-#include "sweeps/engine.h"
+#include "studies/sweeps/engine.h"
 
 using namespace mrknee;
 namespace fs = std::filesystem;

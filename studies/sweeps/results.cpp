@@ -1,4 +1,4 @@
-#include "sweeps/results.h"
+#include "studies/sweeps/results.h"
 
 #include <fmt/format.h>
 

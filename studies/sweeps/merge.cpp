@@ -7,7 +7,7 @@
 
 #include "base/errors.h"
 #include "io/outputs.h"
-#include "sweeps/engine.h"
+#include "studies/sweeps/engine.h"
 
 namespace mrknee::sweeps {
 

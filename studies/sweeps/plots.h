@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sweeps/results.h"
+#include "studies/sweeps/results.h"
 
 namespace mrknee::sweeps {
 

@@ -1,5 +1,5 @@
 #include <cmath>
-#include "sweeps/plots.h"
+#include "studies/sweeps/plots.h"
 
 #include <fmt/format.h>
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "sweeps/results.h"
-#include "sweeps/spec.h"
+#include "studies/sweeps/results.h"
+#include "studies/sweeps/spec.h"
 
 namespace mrknee::sweeps {
 

@@ -1,4 +1,4 @@
-#include "sweeps/spec.h"
+#include "studies/sweeps/spec.h"
 #include "io/input_file.h"
 
 #include <fmt/format.h>

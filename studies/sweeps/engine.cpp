@@ -1,4 +1,4 @@
-#include "sweeps/engine.h"
+#include "studies/sweeps/engine.h"
 
 #include "bound/bound.h"
 
@@ -18,7 +18,7 @@
 #include "base/parallel.h"
 #include "biomech/run.h"
 #include "io/outputs.h"
-#include "sweeps/plots.h"
+#include "studies/sweeps/plots.h"
 
 namespace mrknee::sweeps {
 
