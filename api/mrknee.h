@@ -160,6 +160,8 @@ struct GaitRequest {
 // incline asked for), as `mrknee gait show` prints it. Throws InputError (or
 // std::invalid_argument from the gait library) naming what is wrong.
 biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning = nullptr);
+// The gait a scenario's run follows (its gait.* keys resolved, biomech::resolveGait).
+biomech::ResolvedGait scenarioGait(const biomech::Scenario& s);
 
 // ---- Damper laws (actuators/) ---------------------------------------------------
 

@@ -57,6 +57,8 @@ double boundCostOfRun(const bound::BoundResult& b, const biomech::RunResult& run
   return bound::costOfRun(b.scenario, run);
 }
 
+biomech::ResolvedGait scenarioGait(const biomech::Scenario& s) { return biomech::resolveGait(s); }
+
 biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning) {
   // In the words of both callers (`gait show --speed`, Python's gait(speed=)):
   // a speed or incline only the library uses is refused, not silently ignored.

@@ -3,12 +3,10 @@ add_library(mrknee_cli_lib STATIC summary.cpp compare.cpp gait_command.cpp comma
             geometry_command.cpp damper_command.cpp render_command.cpp bound_command.cpp)
 target_include_directories(mrknee_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-# The library API first; the command files still call some layers below it
-# directly (their tables, progress and the damper and bound commands), listed
-# PRIVATE so that nothing above the program sees them.
+# Over the library API alone (docs/ARCHITECTURE.md, "Layers"): every file,
+# figure and picture of the commands goes through api/; base/ for the errors.
 target_link_libraries(mrknee_cli_lib PUBLIC mrknee_api
-                      PRIVATE mrknee_io mrknee_sweeps mrknee_studies mrknee_render mrknee_bound mrknee_biomech mrknee_viz
-                      mrknee_base Threads::Threads yaml-cpp CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json mrknee_warnings)
+                      PRIVATE mrknee_base Threads::Threads CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json mrknee_warnings)
 mrknee_use_pch(mrknee_cli_lib)
 
 add_executable(mrknee main.cpp)

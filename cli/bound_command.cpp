@@ -10,18 +10,19 @@
 #include <memory>
 #include <variant>
 
+#include "api/files.h"
+#include "api/keys.h"
 #include "api/mrknee.h"
+#include "api/plots.h"
 #include "base/errors.h"
-#include "biomech/scenario_keys.h"
-#include "io/metric_fields.h"
-#include "io/outputs.h"
-#include "io/plot.h"
-#include "io/run_plots.h"
-#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
 
-using namespace io;
+using namespace api;
+using io::PlotError;
+using io::PlotSeries;
+using io::PlotSpec;
+using io::PlotStyle;
 
 namespace {
 
@@ -72,7 +73,7 @@ std::string statement(const bound::BoundResult& b) {
 // Every bound.* key as the run used it (the key table's words and units).
 nlohmann::json boundSettings(const biomech::Scenario& s) {
   nlohmann::json j = nlohmann::json::object();
-  for (const biomech::KeyDef& def : biomech::scenarioKeys()) {
+  for (const biomech::KeyDef& def : api::scenarioKeys()) {
     if (def.key.rfind("bound.", 0) != 0) continue;
     std::visit([&](const auto& v) { j[def.key.substr(6)] = v; }, def.get(s));
   }
@@ -84,7 +85,7 @@ nlohmann::json metricsOf(const biomech::Metrics& m) {
   nlohmann::json j;
   for (const char* name : {"rms_error_deg", "max_pos_error_deg", "max_neg_error_deg", "swing_rms_error_deg",
                            "swing_max_pos_error_deg", "swing_max_neg_error_deg", "saturated_fraction"})
-    j[name] = m.*io::metricField(name).member;
+    j[name] = metricValue(m, name);
   return j;
 }
 
@@ -135,7 +136,7 @@ void writeControllerPlots(const std::string& dir, const bound::BoundResult& b) {
     spec.series.push_back(std::move(line));
   }
   try {
-    plotLines(spec, (std::filesystem::path(plots) / "command").string());
+    api::plotLines(spec, (std::filesystem::path(plots) / "command").string());
   } catch (const PlotError& e) {
     std::cerr << "mrknee: warning: " << plots << ": " << e.what() << "\n";
   }
@@ -288,7 +289,7 @@ std::string boundScenarioYaml(const biomech::Scenario& resolved) {
   return "# The scenario of a passivity bound (mrknee bound), every key resolved. Rerun the bound with\n"
          "#   mrknee bound scenario.yaml\n"
          "# which writes the same bound.json. `mrknee simulate scenario.yaml` runs controller.type instead.\n" +
-         scenarioToYaml(resolved);
+         scenarioYaml(resolved);
 }
 
 std::string boundRunJson(const bound::BoundResult& b, const std::string& start_time_utc) {

@@ -9,9 +9,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "api/files.h"
+#include "api/keys.h"
+#include "base/errors.h"
 #include "base/version.h"
-#include "biomech/biomech.h"
-#include "biomech/simbody_build.h"
 #include "cli/bound_command.h"
 #include "cli/compare.h"
 #include "cli/damper_command.h"
@@ -20,24 +21,20 @@
 #include "cli/render_command.h"
 #include "cli/summary.h"
 #include "cli/sweep_command.h"
-#include "io/outputs.h"
-#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
-
-using namespace io;
 
 int simulateCommand(const SimulateOptions& o) {
   biomech::Scenario s;
   biomech::RunResult r;
   std::string dir;
   try {
-    s = o.scenario_file.empty() ? biomech::Scenario{} : loadScenario(o.scenario_file);
-    for (const auto& set : o.sets) applySet(s, set);
+    s = o.scenario_file.empty() ? biomech::Scenario{} : api::loadScenario(o.scenario_file);
+    for (const auto& set : o.sets) api::applySet(s, set);
     const api::PreparedScenario prepared = api::prepareScenario(s, o.scenario_file);
     for (const auto& w : prepared.warnings) std::cerr << "mrknee: warning: " << w << "\n";
     s = prepared.scenario;
-    dir = o.out_dir.empty() ? freshRunDirectory("runs/" + s.name) : o.out_dir;
+    dir = o.out_dir.empty() ? api::freshRunDirectory("runs/" + s.name) : o.out_dir;
     // Refused before the run, so nobody waits for a result that cannot be written.
     if (!o.out_dir.empty() && !o.force && std::filesystem::exists(dir))
       throw InputError("--out " + dir + ": exists; nothing was overwritten (use --force to replace it)");
@@ -45,7 +42,7 @@ int simulateCommand(const SimulateOptions& o) {
     r = sim.result;
     api::saveRun(sim, dir, o.force);
   } catch (const InputError& e) {
-    std::cerr << "mrknee: " << locateKeyError(o.scenario_file, e.what()) << "\n";
+    std::cerr << "mrknee: " << api::locateKeyError(o.scenario_file, e.what()) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {  // from the libraries' own checks (gait names, ...)
     std::cerr << "mrknee: " << (o.scenario_file.empty() ? "scenario" : o.scenario_file) << ": " << e.what() << "\n";
@@ -64,12 +61,12 @@ int simulateCommand(const SimulateOptions& o) {
 int scenarioShowCommand() {
   std::cout << "# mrknee default scenario: the seed's bench test (Zuo et al. 2021). Edit and run with\n"
                "#   mrknee simulate FILE.yaml\n"
-            << scenarioToYaml(biomech::Scenario{});
+            << api::scenarioYaml(biomech::Scenario{});
   return 0;
 }
 
 int scenarioKeysCommand() {
-  for (const auto& k : biomech::scenarioKeys()) std::cout << fmt::format("{:<34} {}\n", k.key, k.doc);
+  for (const auto& k : api::scenarioKeys()) std::cout << fmt::format("{:<34} {}\n", k.key, k.doc);
   return 0;
 }
 
@@ -78,12 +75,12 @@ namespace {
 // words (not as the controller.type key it sets): "" or what is wrong.
 std::string controllersProblem(const std::vector<std::string>& names) {
   std::string choices;
-  for (const std::string& n : biomech::controllerNames()) choices += (choices.empty() ? "" : ", ") + n;
+  for (const std::string& n : api::controllerNames()) choices += (choices.empty() ? "" : ", ") + n;
   for (size_t i = 0; i < names.size(); ++i) {
     const bool plugin = names[i].rfind(kPluginPrefix, 0) == 0;
     if (plugin && names[i].size() == kPluginPrefix.size()) return names[i] + ": expected plugin:PATH, a shared library";
-    if (!plugin && !biomech::findController(names[i])) {
-      const std::string hint = biomech::closestChoice(names[i], biomech::controllerNames());
+    if (!plugin && !api::isController(names[i])) {
+      const std::string hint = api::closestChoice(names[i], api::controllerNames());
       return "no controller " + names[i] + (hint.empty() ? "" : " (did you mean " + hint + "?)") + "; expected " + choices +
              " or plugin:PATH";
     }
@@ -113,7 +110,7 @@ int main(int argc, char** argv) {
 
 int run(int argc, char** argv) {
   CLI::App app{"mrknee: a simulator of magnetorheological prosthetic knees"};
-  app.set_version_flag("--version", std::string(kVersion) + " (" + biomech::simbodyBuild() + ")");
+  app.set_version_flag("--version", std::string(kVersion) + " (" + api::simbodyBuild() + ")");
   app.require_subcommand(1);
 
   SimulateOptions sim;
@@ -128,7 +125,7 @@ int run(int argc, char** argv) {
   auto* compare = app.add_subcommand("compare", "run one scenario under several controllers and tabulate them");
   compare->add_option("scenario", cmp.scenario_file, "scenario YAML file")->check(CLI::ExistingFile);
   std::string law_names;
-  for (const std::string& n : biomech::controllerNames()) law_names += (law_names.empty() ? "" : ",") + n;
+  for (const std::string& n : api::controllerNames()) law_names += (law_names.empty() ? "" : ",") + n;
   compare->add_option("--controllers", cmp.controllers, "comma-separated: " + law_names + ", plugin:PATH (a C plugin)")
       ->delimiter(',');
   compare->add_option("--set", cmp.sets, "override a key for every controller (repeatable)");

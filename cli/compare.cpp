@@ -7,17 +7,15 @@
 #include <iostream>
 #include <string_view>
 
+#include "api/files.h"
 #include "api/mrknee.h"
+#include "api/plots.h"
 #include "base/errors.h"
 #include "cli/bound_command.h"
-#include "io/metric_fields.h"
-#include "io/outputs.h"
-#include "io/run_plots.h"
-#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
 
-using namespace io;
+using namespace api;
 
 namespace {
 // The columns of the comparison: metrics of the one table (io/metric_fields.h).
@@ -99,7 +97,7 @@ void applyCompareEntry(biomech::Scenario& s, const std::string& entry) {
 
 std::string compareTitle(const biomech::Scenario& s) {
   const std::string what = s.mode == biomech::Mode::Walk ? "strides" : "cycles";
-  return fmt::format("{} ({} mode): the last {} of {} {} evaluated, {}\n", s.name, biomech::modeName(s.mode),
+  return fmt::format("{} ({} mode): the last {} of {} {} evaluated, {}\n", s.name, api::modeName(s.mode),
                      s.sim.eval_cycles, s.sim.cycles, what,
                      s.mode == biomech::Mode::Walk ? "mean over the strides (+/- SD)" : "errors in deg");
 }
@@ -116,7 +114,7 @@ std::string compareCsv(const std::vector<CompareRow>& rows) {
     s += r.controller + (r.result.complete ? ",ok," : ",failed,") + (walk ? "walk" : r.result.walk ? "swing" : "bench");
     for (const char* c : kColumns) {
       const bool absent = std::string_view(c) == "desired_torque_tv_per_cycle_Nm" && !wantsTorque(r.result);
-      s += r.result.complete && !absent ? fmt::format(",{:.6g}", r.result.metrics.*metricField(c).member) : ",";
+      s += r.result.complete && !absent ? fmt::format(",{:.6g}", metricValue(r.result.metrics, c)) : ",";
     }
     // A walk that fell has the figures of the strides it completed (metrics.json alike).
     if (walk)

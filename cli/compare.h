@@ -7,15 +7,15 @@
 #include <string_view>
 #include <vector>
 
-#include "biomech/controller_registry.h"
-#include "biomech/run.h"
+#include "api/keys.h"
+#include "api/mrknee.h"
 
 namespace mrknee::cli {
 
 struct CompareOptions {
   std::string scenario_file;
   std::vector<std::string> sets;
-  std::vector<std::string> controllers = biomech::comparedByDefault();
+  std::vector<std::string> controllers = api::comparedByDefault();
   std::string out_dir;  // "" = runs/compare-<scenario name>
   int jobs = 1;
   bool force = false;  // replace an existing --out directory

@@ -8,19 +8,20 @@
 #include <iostream>
 #include <memory>
 
+#include "api/files.h"
+#include "api/keys.h"
 #include "api/mrknee.h"
+#include "api/plots.h"
 #include "base/errors.h"
 #include "base/version.h"
-#include "biomech/scenario.h"
-#include "biomech/scenario_keys.h"
-#include "io/damper_data.h"
-#include "io/outputs.h"
-#include "io/plot.h"
-#include "io/scenario_yaml.h"
 
 namespace mrknee::cli {
 
-using namespace io;
+using namespace api;
+using io::DamperRecord;
+using io::PlotError;
+using io::PlotSeries;
+using io::PlotSpec;
 
 namespace {
 
@@ -59,8 +60,8 @@ void plotCurves(const DamperCurveOptions& o, const api::DamperTest& r, const std
     fx.series.push_back(a);
     fv.series.push_back(b);
   }
-  plotLines(fx, dir + "/force_displacement");
-  plotLines(fv, dir + "/force_velocity");
+  api::plotLines(fx, dir + "/force_displacement");
+  api::plotLines(fv, dir + "/force_velocity");
 }
 
 // The fitted law as a scenario's damper section: every key of the model below
@@ -80,11 +81,11 @@ std::string damperSection(const DamperIdentifyOptions& o, const actuators::Ident
       m.size(), levels, r.rms_n,
       r.max_abs_n, lines[r.worst_row], m.t_s[r.worst_row], m.current_a[r.worst_row]);
   y += fmt::format("damper:\n  model: {}\n  {}:\n", model, prefix.substr(7, prefix.size() - 8));
-  for (const auto& def : biomech::scenarioKeys()) {
+  for (const auto& def : api::scenarioKeys()) {
     if (def.key.rfind(prefix, 0) != 0) continue;
     const std::string name = def.key.substr(prefix.size());
     const biomech::KeyValue v = def.get(s);
-    std::string text = biomech::formatValue(v);
+    std::string text = api::formatValue(v);
     if (const auto* d = std::get_if<double>(&v)) text = fmt::format("{:.10g}", *d);
     std::string note = def.doc;
     for (const auto& f : r.values)
@@ -189,7 +190,7 @@ int damperIdentifyCommand(const DamperIdentifyOptions& o) {
     opt.joint_only = o.joint_only;
     // The fit stays inside the ranges simulate accepts (biomech/scenario_keys.cpp).
     opt.bounds = [](const std::string& key, double& lo, double& hi) {
-      const biomech::KeyDef* def = biomech::findKey("damper." + key);
+      const biomech::KeyDef* def = api::findKey("damper." + key);
       if (!def || def->kind != biomech::KeyKind::Real) return false;
       lo = def->min, hi = def->max;
       return true;

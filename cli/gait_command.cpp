@@ -5,14 +5,13 @@
 #include <cmath>
 #include <iostream>
 
+#include "api/files.h"
 #include "api/mrknee.h"
 #include "base/errors.h"
-#include "biomech/scenario.h"
-#include "io/outputs.h"
 
 namespace mrknee::cli {
 
-using namespace io;
+using namespace api;
 
 namespace {
 // A gait by name (built-in, zuo2021-table2, library) or file path, as a walking

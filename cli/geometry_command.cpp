@@ -10,15 +10,15 @@
 #include <iostream>
 #include <memory>
 
+#include "api/files.h"
 #include "api/mrknee.h"
 #include "base/errors.h"
-#include "io/outputs.h"
 
 namespace fs = std::filesystem;
 
 namespace mrknee::cli {
 
-using namespace io;
+using namespace api;
 
 namespace {
 std::string toggleText(const geometry::VariantReport& r) {

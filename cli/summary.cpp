@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "api/keys.h"
 #include "api/mrknee.h"
-#include "biomech/scenario.h"
 
 #include <cmath>
 
@@ -19,7 +19,7 @@ constexpr int kLabelWidth = 40, kValueWidth = 14;
 // Camargo normal), over 1000 points of its cycle.
 std::string referencePeak(const biomech::Scenario& s, const biomech::RunResult& r) {
   gaits::GaitCurves resolved;  // only for a result without its description
-  const gaits::GaitCurves& g = r.model ? r.model->gait : (resolved = biomech::resolveGait(s).curves);
+  const gaits::GaitCurves& g = r.model ? r.model->gait : (resolved = api::scenarioGait(s).curves);
   double peak = -INFINITY, at = 0;
   for (int i = 0; i < 1000; ++i)
     if (const double k = g.knee_deg.value(i / 1000.0); k > peak) peak = k, at = i / 10.0;
@@ -32,7 +32,7 @@ std::string failureLines(const biomech::WalkSummary& g, size_t most) {
   if (g.failures.empty()) return out;
   out += fmt::format("  knee causes of falls, trips and buckling ({}; every stride, warm-up too):\n", g.failures.size());
   for (size_t i = 0; i < g.failures.size() && i < most; ++i)
-    out += "    " + biomech::describeFailure(g.failures[i]) + "\n";
+    out += "    " + api::describeFailure(g.failures[i]) + "\n";
   if (g.failures.size() > most) out += fmt::format("    ... and {} more (metrics.json: failures)\n", g.failures.size() - most);
   return out;
 }
@@ -43,7 +43,7 @@ std::string walkFailureSummary(const biomech::Scenario& s, const biomech::RunRes
   const biomech::WalkSummary& g = *r.gait;
   std::string out = fmt::format("{} | walk stopped: strides completed {}, evaluated {} | {} at {:g} Hz\n", s.name,
                                 g.strides_completed, g.strides.size(), s.controller.type, s.controller.rate_hz);
-  if (const biomech::FailureEvent* f = g.fall()) out += "  " + biomech::describeFailure(*f) + "\n";
+  if (const biomech::FailureEvent* f = g.fall()) out += "  " + api::describeFailure(*f) + "\n";
   if (!g.strides.empty())
     out += fmt::format("  over the {} evaluated strides: swing RMS error {:.2f} deg, trips / buckling {} / {}\n",
                        g.strides.size(), g.mean.swing_rms_error_deg, g.mean.trips, g.mean.buckling_events);

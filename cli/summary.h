@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "biomech/run.h"
+#include "api/mrknee.h"
 
 namespace mrknee::cli {
 // The metrics beside the seed's figures (Zuo et al. 2021), as a printed table.

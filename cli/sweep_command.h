@@ -1,5 +1,5 @@
 // `mrknee sweep` and `mrknee merge`: the options, the progress and the summary
-// lines; the sweep itself is sweeps/engine.h.
+// lines; the sweep itself is studies/sweeps/engine.h (through api::sweep).
 #pragma once
 
 #include <string>

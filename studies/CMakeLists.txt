@@ -6,4 +6,5 @@ target_include_directories(mrknee_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrknee_studies PUBLIC mrknee_geometry mrknee_biomech mrknee_io
                       PRIVATE fmt::fmt mrknee_warnings)
 mrknee_use_pch(mrknee_studies)
+# The sweeps (studies/sweeps/, target mrknee_sweeps): many conditions of one scenario.
 add_subdirectory(sweeps)

@@ -1,5 +1,6 @@
-# sweeps/: grid, list and Monte Carlo expansion, the parallel runner, shards,
-# resume, merge, the results table and its plots.
+# studies/sweeps/ (a study, docs/ARCHITECTURE.md "Layers"): grid, list and Monte
+# Carlo expansion, the parallel runner, shards, resume, merge, the results table
+# and its plots.
 add_library(mrknee_sweeps STATIC spec.cpp results.cpp engine.cpp merge.cpp plots.cpp)
 target_include_directories(mrknee_sweeps PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
