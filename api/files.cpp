@@ -36,6 +36,7 @@ std::string locateKeyError(const std::string& path, const std::string& message) 
 
 double metricValue(const biomech::Metrics& m, const std::string& name) { return m.*io::metricField(name).member; }
 double walkFigure(const biomech::WalkSummary& g, const std::string& name) { return io::walkFigure(g, name); }
+std::vector<std::string> compareWalkColumns() { return io::compareWalkColumns(); }
 
 io::DamperRecord readDamperRecord(const std::string& path) { return io::readDamperRecord(path); }
 std::string damperRecordCsv(const actuators::DamperMotion& m, const std::vector<double>& force_n) {

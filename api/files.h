@@ -35,6 +35,8 @@ std::string locateKeyError(const std::string& path, const std::string& message);
 double metricValue(const biomech::Metrics& m, const std::string& name);
 // A whole-cycle walk's figure of metrics.json by its name there; NaN where the file has null.
 double walkFigure(const biomech::WalkSummary& g, const std::string& name);
+// compare's walking columns, as the table orders them.
+std::vector<std::string> compareWalkColumns();
 
 // A damper test record (t, x, current, force; io/damper_data.h), and one as CSV.
 io::DamperRecord readDamperRecord(const std::string& path);

@@ -24,25 +24,6 @@ const char* const kColumns[] = {"max_pos_error_deg", "max_neg_error_deg", "rms_e
                                 "error_at_62pct_deg", "error_at_77pct_deg", "saturated_fraction",
                                 "electrical_energy_per_cycle_J", "current_cmd_tv_per_cycle_A",
                                 "desired_torque_tv_per_cycle_Nm"};
-// Whole-cycle walking adds its headline figures, by their names in metrics.json
-// (io::walkFigure): falls, trips and buckling, the ground reaction's peaks, the
-// stance flexion, the toe clearance, the slip and how much the strides vary.
-const char* const kWalkColumns[] = {"falls",
-                                    "trips",
-                                    "buckling_events",
-                                    "strides_completed",
-                                    "grf_vertical_peak_bw",
-                                    "grf_vertical_peak_pct",
-                                    "grf_vertical_max_bw",
-                                    "heel_strike_impact_bw",
-                                    "stance_peak_flexion_deg",
-                                    "stance_pct",
-                                    "min_toe_clearance_mm",
-                                    "foot_slip_mm",
-                                    "speed_mps",
-                                    "stride_time_sd_pct",
-                                    "stride_swing_rms_error_sd_deg"};
-
 bool walking(const std::vector<CompareRow>& rows) {
   return std::any_of(rows.begin(), rows.end(), [](const CompareRow& r) { return r.result.gait.has_value(); });
 }
@@ -103,11 +84,15 @@ std::string compareTitle(const biomech::Scenario& s) {
 }
 
 std::string compareCsv(const std::vector<CompareRow>& rows) {
+  // Whole-cycle walking adds its headline figures (falls, trips and buckling, the
+  // ground reaction's peaks, the stance flexion, the toe clearance, the slip and
+  // how much the strides vary), chosen and ordered by their table (io/metric_fields.h).
   const bool walk = walking(rows);
+  const std::vector<std::string> walk_columns = compareWalkColumns();
   std::string s = "controller,status,mode";
   for (const char* c : kColumns) s += std::string(",") + c;
   if (walk)
-    for (const char* c : kWalkColumns) s += std::string(",") + c;
+    for (const std::string& c : walk_columns) s += "," + c;
   s += ",bound_cost_deg2_s,efficiency\n";
   auto number = [](double v) { return std::isfinite(v) ? fmt::format(",{:.6g}", v) : std::string(","); };
   for (const auto& r : rows) {
@@ -118,7 +103,7 @@ std::string compareCsv(const std::vector<CompareRow>& rows) {
     }
     // A walk that fell has the figures of the strides it completed (metrics.json alike).
     if (walk)
-      for (const char* c : kWalkColumns) s += r.result.gait ? number(walkFigure(*r.result.gait, c)) : ",";
+      for (const std::string& c : walk_columns) s += r.result.gait ? number(walkFigure(*r.result.gait, c)) : ",";
     s += number(r.cost_deg2_s) + number(r.efficiency) + "\n";
   }
   return s;

@@ -101,46 +101,10 @@ nlohmann::ordered_json failureJson(const biomech::FailureEvent& e) {
 // name), then each stride, and the mean and SD over the evaluated strides. A walk
 // that fell has figures only of the strides it completed (none evaluated: null).
 void walkJson(nlohmann::ordered_json& j, const biomech::WalkSummary& g) {
-  const auto& m = g.mean;
   const bool any = !g.strides.empty();
-  double worst_slip = 0, min_clear = INFINITY, max_grf = 0, max_hyper = 0;
-  for (const auto& s : g.strides) {
-    worst_slip = std::max(worst_slip, s.foot_slip_mm);
-    min_clear = std::min(min_clear, s.min_toe_clearance_mm);
-    max_grf = std::max(max_grf, s.grf_vertical_max_bw);
-    max_hyper = std::max(max_hyper, s.hyperextension_deg);
-  }
-  auto stride = [any](double x) { return any ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
-  j["strides_evaluated"] = g.strides.size();
-  j["body_weight_N"] = g.body_weight_n;
-  j["falls"] = g.falls;
-  j["strides_completed"] = g.strides_completed;
-  if (const biomech::FailureEvent* f = g.fall()) {
-    j["fall_time_s"] = f->time_s;
-    j["fall_cause"] = biomech::kneeCauseName(f->cause);
-  }
-  j["buckling_events"] = m.buckling_events;
-  j["trips"] = m.trips;
-  j["min_toe_clearance_mm"] = std::isfinite(min_clear) ? nlohmann::ordered_json(min_clear) : nlohmann::ordered_json();
-  j["foot_slip_mm"] = stride(worst_slip);
-  j["grf_vertical_peak_bw"] = stride(m.grf_first_peak_bw);
-  j["grf_vertical_peak_pct"] = stride(m.grf_first_peak_pct);
-  j["grf_vertical_max_bw"] = stride(max_grf);
-  j["heel_strike_impact_bw"] = stride(m.heel_strike_impact_bw);
-  j["heel_strike_knee_velocity_deg_s"] = stride(m.heel_strike_knee_velocity_deg_s);
-  j["stance_peak_flexion_deg"] = stride(m.stance_peak_flexion_deg);
-  j["stance_peak_flexion_pct"] = stride(m.stance_peak_flexion_pct);
-  j["stance_pct"] = stride(m.stance_pct);
-  // The realised speed (the hip's travel over the evaluated strides' time) and how
-  // much the strides' durations vary (the rig gate's bounds: +-5 % and 2 %).
-  j["speed_mps"] = stride(m.speed_mps);
-  j["stride_time_sd_pct"] = stride(m.stride_time_s > 0 ? 100 * g.sd.stride_time_s / m.stride_time_s : 0.0);
-  j["hyperextension_deg"] = stride(max_hyper);
-  j["damper_work_per_stride_J"] = stride(m.work_j[static_cast<int>(biomech::WorkChannel::Damper)]);
-  j["thigh_drive_work_per_stride_J"] = stride(m.work_j[static_cast<int>(biomech::WorkChannel::ThighDrive)]);
-  j["compensation_work_j"] = stride(m.compensation_work_j);
-  j["stride_rms_error_sd_deg"] = stride(g.sd.rms_error_deg);
-  j["stride_swing_rms_error_sd_deg"] = stride(g.sd.swing_rms_error_deg);
+  // The headline figures, from their one table (io/metric_fields.h).
+  for (const WalkFigureField& f : walkFigureFields())
+    if (nlohmann::ordered_json v = f.value(g); !v.is_discarded()) j[f.name] = std::move(v);
   // Every stride's (warm-up ones too), so that a fall's cause is there to see.
   auto failures = nlohmann::ordered_json::array();
   for (const auto& e : g.failures) failures.push_back(failureJson(e));
@@ -153,14 +117,6 @@ void walkJson(nlohmann::ordered_json& j, const biomech::WalkSummary& g) {
 }
 
 }  // namespace
-
-double walkFigure(const biomech::WalkSummary& g, const std::string& name) {
-  nlohmann::ordered_json j;
-  walkJson(j, g);
-  const auto it = j.find(name);
-  if (it == j.end()) throw std::logic_error("walkFigure: metrics.json has no walking figure " + name);
-  return it->is_number() ? it->get<double>() : NAN;
-}
 
 namespace {
 // Each evaluated cycle's errors: the aggregate's own computation over a window of
@@ -264,18 +220,8 @@ std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r)
   j["evaluated_cycles"] = s.sim.eval_cycles;
   for (const MetricField& f : metricFields()) j[f.name] = m.*f.member;
   if (r.walk) {
-    const auto& w = *r.walk;
-    auto finite = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
-    j["min_toe_clearance_mm"] = finite(w.min_toe_clearance_mm);
-    j["min_toe_clearance_pct"] = w.min_toe_clearance_pct;
-    j["min_heel_clearance_mm"] = finite(w.min_heel_clearance_mm);
-    auto trips = nlohmann::ordered_json::array();
-    for (const auto& t : w.trips)
-      trips.push_back({{"time_s", t.time_s}, {"gait_percent", t.gait_percent}, {"x_m", t.x_m}, {"where", t.where}});
-    j["trips"] = trips;
-    j["heel_strike_knee_velocity_deg_s"] = w.heel_struck ? nlohmann::ordered_json(w.heel_strike_knee_velocity_deg_s)
-                                                         : nlohmann::ordered_json();
-    j["peak_contact_force_N"] = w.peak_contact_force_n;
+    // A swing replay's foot, from the one table (io/metric_fields.h).
+    for (const SwingFigureField& f : swingFigureFields()) j[f.name] = f.value(*r.walk);
   }
   if (r.gait) walkJson(j, *r.gait);
   if (r.bpnn) {

@@ -17,10 +17,6 @@ std::string motionMot(const biomech::RunResult& r);
 // Whole-cycle walking: knee torque, damper force, pylon load and the ground reaction on the
 // prosthetic foot as an OpenSim ExternalForce (force, point, torque; OpenSim .sto).
 std::string loadsSto(const biomech::RunResult& r);
-// A whole-cycle walk's headline figure of metrics.json's top level by its name
-// there (falls, trips, grf_vertical_peak_bw, stride_time_sd_pct, ...): NaN where
-// the file has null; std::logic_error for a name it does not have.
-double walkFigure(const biomech::WalkSummary& g, const std::string& name);
 std::string metricsJson(const biomech::Scenario& s, const biomech::RunResult& r);
 std::string runJson(const biomech::RunResult& r, const std::string& start_time_utc);
 

@@ -17,22 +17,12 @@ namespace fs = std::filesystem;
 using biomech::KeyValue;
 
 const std::vector<std::string>& sweepMetricColumns() {
-  // metrics.json's flat numbers (io/outputs.cpp metricsJson), in its order.
-  // A test checks that a run's metrics.json has no flat number missing here.
-  // The run's scalar metrics come from their one table (io/metric_fields.h).
+  // metrics.json's figures, in its order, from their one table (io/metric_fields.h:
+  // the scalar metrics, a swing replay's foot, whole-cycle walking). A test
+  // (tests/test_metric_table.cpp) checks that metrics.json has no figure missing here.
   static const std::vector<std::string> columns = [] {
-    std::vector<std::string> c{"evaluated_cycles"};
-    for (const io::MetricField& f : io::metricFields()) c.push_back(f.name);
+    std::vector<std::string> c = io::metricColumns();
     c.insert(c.end(), {
-      "min_toe_clearance_mm", "min_toe_clearance_pct", "min_heel_clearance_mm",
-      "heel_strike_knee_velocity_deg_s", "peak_contact_force_N",
-      // mode walk (stride means; falls, trips and buckling summed over the strides)
-      "strides_evaluated", "body_weight_N", "falls", "strides_completed", "fall_time_s", "buckling_events", "trips", "foot_slip_mm",
-      "grf_vertical_peak_bw", "grf_vertical_peak_pct", "grf_vertical_max_bw", "heel_strike_impact_bw",
-      "stance_peak_flexion_deg", "stance_peak_flexion_pct", "stance_pct", "speed_mps", "stride_time_sd_pct",
-      "hyperextension_deg",
-      "damper_work_per_stride_J", "thigh_drive_work_per_stride_J", "compensation_work_j", "stride_rms_error_sd_deg",
-      "stride_swing_rms_error_sd_deg",
       // `bound: true` sweeps (bound/bound.h): the condition's own cost under the
       // bound's cost, the bound's cost and errors (its Simbody replay), and the
       // efficiency (the bound's cost over the condition's). Empty otherwise.
