@@ -49,3 +49,8 @@ gtest_discover_tests(mrknee_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT MR
 add_test(NAME layers.includes COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_includes.py ${PROJECT_SOURCE_DIR})
 add_test(NAME layers.include_check_rejects
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/include_check_test.py ${PROJECT_SOURCE_DIR})
+# No C++ file over 400 lines unless tools/large_files.txt says why it is one
+# concept (issue 24); the check itself fails on a planted 401-line file.
+add_test(NAME layers.file_sizes COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_file_sizes.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.file_size_check_rejects
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/file_size_check_test.py ${PROJECT_SOURCE_DIR})

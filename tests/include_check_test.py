@@ -7,43 +7,18 @@ deliberately bad include at a time, and over the copy as it is (which passes).
 """
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
-root = os.path.abspath(sys.argv[1])
-checker = os.path.join(root, "tools", "check_includes.py")
+from check_tree import TreeCheck
 
-
-def copy_tree(dest):
-    for dirpath, dirnames, filenames in os.walk(root):
-        rel = os.path.relpath(dirpath, root)
-        top = rel.split(os.sep)[0]
-        dirnames[:] = [d for d in dirnames if not d.startswith(".") and not (rel == "." and d.startswith("build"))]
-        for name in filenames:
-            if name.endswith((".h", ".hpp", ".cpp", ".cc")) or (top == "tools" and name == "include_edges.txt"):
-                os.makedirs(os.path.join(dest, rel), exist_ok=True)
-                shutil.copy(os.path.join(dirpath, name), os.path.join(dest, rel, name))
-
-
-def check(tree):
-    r = subprocess.run([sys.executable, checker, tree], capture_output=True, text=True)
-    return r.returncode, r.stdout + r.stderr
-
-
-failures = []
-
-
-def expect(what, ok):
-    if not ok:
-        failures.append(what)
-
+t = TreeCheck(sys.argv[1], "check_includes.py", ("include_edges.txt",))
 
 with tempfile.TemporaryDirectory() as tmp:
     tree = os.path.join(tmp, "src")
-    copy_tree(tree)
-    rc, out = check(tree)
-    expect(f"the unchanged copy passes (rc {rc}):\n{out}", rc == 0)
+    t.copy(tree)
+    rc, out = t.run(tree)
+    t.expect(f"the unchanged copy passes (rc {rc}):\n{out}", rc == 0)
 
     # An upward include: base/ (layer 0) reaching the program (layer 9).
     units = os.path.join(tree, "base", "units.h")
@@ -52,9 +27,9 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(units, "a") as f:
         f.write('#include "cli/commands.h"\n')
     line = original.count("\n") + 1
-    rc, out = check(tree)
-    expect(f"an upward include fails (rc {rc})", rc == 1)
-    expect(f"the message names the file, line and edge:\n{out}",
+    rc, out = t.run(tree)
+    t.expect(f"an upward include fails (rc {rc})", rc == 1)
+    t.expect(f"the message names the file, line and edge:\n{out}",
            f"base/units.h:{line}: base/ includes cli/" in out)
     with open(units, "w") as f:
         f.write(original)
@@ -63,8 +38,8 @@ with tempfile.TemporaryDirectory() as tmp:
     module = os.path.join(tree, "python", "module.cpp")
     with open(module, "a") as f:
         f.write('#include "io/outputs.h"\n')
-    rc, out = check(tree)
-    expect(f"python/ including io/ fails (rc {rc}):\n{out}", rc == 1 and "python/ includes io/" in out)
+    rc, out = t.run(tree)
+    t.expect(f"python/ including io/ fails (rc {rc}):\n{out}", rc == 1 and "python/ includes io/" in out)
     os.remove(module)
 
     # A climb out of the folder hides an edge; a folder the edges do not list has none.
@@ -73,8 +48,8 @@ with tempfile.TemporaryDirectory() as tmp:
     os.makedirs(os.path.join(tree, "newfolder"))
     with open(os.path.join(tree, "newfolder", "x.cpp"), "w") as f:
         f.write("int x;\n")
-    rc, out = check(tree)
-    expect(f"'../' and an unlisted folder fail (rc {rc}):\n{out}",
+    rc, out = t.run(tree)
+    t.expect(f"'../' and an unlisted folder fail (rc {rc}):\n{out}",
            rc == 1 and "geometry/sneaky.cpp:1" in out and "folder newfolder/ is not in" in out)
 
     # The edges themselves must not allow a cycle (geometry <-> biomech was one).
@@ -83,11 +58,7 @@ with tempfile.TemporaryDirectory() as tmp:
     os.remove(os.path.join(tree, "geometry", "sneaky.cpp"))
     with open(edges, "a") as f:
         f.write("geometry: base biomech\n")
-    rc, out = check(tree)
-    expect(f"edges with a cycle fail (rc {rc}):\n{out}", rc == 1 and "allows a cycle of folders" in out)
+    rc, out = t.run(tree)
+    t.expect(f"edges with a cycle fail (rc {rc}):\n{out}", rc == 1 and "allows a cycle of folders" in out)
 
-for f in failures:
-    print("FAILED:", f)
-print(f"include_check_test: {len(failures)} check(s) failed" if failures else
-      "include_check_test: the check passes the tree and fails each bad include")
-sys.exit(1 if failures else 0)
+t.finish("include_check_test", "the check passes the tree and fails each bad include")

@@ -7,7 +7,7 @@ find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 
-add_library(mrknee_viz STATIC part_frames.cpp body.cpp camera.cpp mesh.cpp renderer.cpp overlay.cpp png.cpp video.cpp timeseries.cpp
+add_library(mrknee_viz STATIC part_frames.cpp body.cpp camera.cpp mesh.cpp renderer.cpp gl_programs.cpp scene_geometry.cpp overlay.cpp png.cpp video.cpp timeseries.cpp
             lazy_libs.cpp)
 target_include_directories(mrknee_viz PUBLIC ${PROJECT_SOURCE_DIR})
 # OSMesa and assimp are opened on first use (lazy_libs.h: they were most of the

@@ -5,7 +5,7 @@
 // the kernel mapping them), though only rendering uses them. docs/ARCHITECTURE.md, "Platform facts" 2
 // holds: libOSMesa is the only GL library opened.
 //
-// renderer.cpp and mesh.cpp include this after the GL and assimp headers; each
+// renderer.cpp, gl_programs.h and mesh.cpp include this after the GL and assimp headers; each
 // function they call is a macro that goes through the table, loaded once.
 #pragma once
 

@@ -7,216 +7,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "viz/gl_programs.h"
+#include "viz/scene_geometry.h"
 #include "viz/viz.h"
 
 namespace mrknee::viz {
 
 namespace {
 
-const char* const kVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-uniform mat4 mvp;
-uniform mat3 normal_to_eye;
-out vec3 n_eye;
-void main() {
-  n_eye = normal_to_eye * normal;
-  gl_Position = mvp * vec4(position, 1.0);
-})";
-
-// A key light from above the viewer's left shoulder and a little fill from the
-// viewer, as a headlight (MuJoCo's default scene lights the same way).
-const char* const kFragmentShader = R"(#version 330 core
-in vec3 n_eye;
-uniform vec4 color;
-uniform bool lit;
-out vec4 frag;
-void main() {
-  if (!lit) { frag = color; return; }
-  vec3 n = normalize(n_eye);
-  if (!gl_FrontFacing) n = -n;
-  const vec3 key = normalize(vec3(-0.35, 0.55, 1.0));
-  float shade = 0.30 + 0.55 * max(dot(n, key), 0.0) + 0.15 * max(n.z, 0.0);
-  frag = vec4(color.rgb * shade, color.a);
-})";
-
-// The multisample resolve: each pixel the mean of its samples. On llvmpipe this
-// draw is about four times faster than glBlitFramebuffer's resolve (measured
-// here at 1280x720 4x: 5 ms against 17 to 20 ms for clear, resolve and read).
-const char* const kResolveVertexShader = R"(#version 330 core
-void main() {  // one triangle over the whole viewport
-  vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
-  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
-})";
-std::string resolveFragmentShader(int samples) {
-  return "#version 330 core\n#define SAMPLES " + std::to_string(samples) + R"(
-uniform sampler2DMS image;
-out vec4 frag;
-void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  vec4 sum = vec4(0.0);
-  for (int i = 0; i < SAMPLES; ++i) sum += texelFetch(image, p, i);
-  frag = sum / float(SAMPLES);
-})";
-}
-
-GLuint compile(GLenum kind, const char* source) {
-  const GLuint s = glCreateShader(kind);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("viz: shader does not compile: ") + log);
-  }
-  return s;
-}
-
-GLuint link(const char* vertex, const char* fragment) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("viz: shaders do not link");
-  return program;
-}
-
-Eigen::Matrix4d lookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
-  const Vec3 f = (target - eye).normalized();
-  const Vec3 s = f.cross(up).normalized();
-  const Vec3 u = s.cross(f);
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<1, 3>(0, 0) = s.transpose();
-  m.block<1, 3>(1, 0) = u.transpose();
-  m.block<1, 3>(2, 0) = -f.transpose();
-  m(0, 3) = -s.dot(eye);
-  m(1, 3) = -u.dot(eye);
-  m(2, 3) = f.dot(eye);
-  return m;
-}
-
-// glOrtho and gluPerspective.
-Eigen::Matrix4d projection(const Camera& c, double aspect, double near_m, double far_m) {
-  const double half_h = c.distance_m * std::tan(c.fov_deg * M_PI / 360.0), half_w = half_h * aspect;
-  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
-  if (c.orthographic) {
-    p(0, 0) = 1 / half_w;
-    p(1, 1) = 1 / half_h;
-    p(2, 2) = -2 / (far_m - near_m);
-    p(2, 3) = -(far_m + near_m) / (far_m - near_m);
-    p(3, 3) = 1;
-  } else {
-    p(0, 0) = near_m / (half_w * near_m / c.distance_m);
-    p(1, 1) = near_m / (half_h * near_m / c.distance_m);
-    p(2, 2) = -(far_m + near_m) / (far_m - near_m);
-    p(2, 3) = -2 * far_m * near_m / (far_m - near_m);
-    p(3, 2) = -1;
-  }
-  return p;
-}
-
-// The terrain as slabs of the unit mesh, one per segment of the profile, with
-// the level ground beyond its ends drawn 20 m further.
-std::vector<Eigen::Affine3d> terrainSlabs(std::vector<Vec2> profile) {
-  constexpr double kBeyondM = 20.0, kDepthM = 0.3, kWidthM = 0.8;
-  std::vector<Eigen::Affine3d> slabs;
-  if (profile.empty()) return slabs;
-  profile.insert(profile.begin(), profile.front() - Vec2(kBeyondM, 0));
-  profile.push_back(profile.back() + Vec2(kBeyondM, 0));
-  for (size_t i = 0; i + 1 < profile.size(); ++i) {
-    const Vec2 d = profile[i + 1] - profile[i];
-    if (d.norm() < 1e-9) continue;
-    Eigen::Affine3d t = Eigen::Affine3d::Identity();
-    t.translate(Vec3(profile[i].x(), profile[i].y(), 0));
-    t.rotate(Eigen::AngleAxisd(std::atan2(d.y(), d.x()), Vec3::UnitZ()));
-    t.scale(Vec3(d.norm(), kDepthM, kWidthM));
-    slabs.push_back(t);
-  }
-  return slabs;
-}
-
 // The walking markers' meshes, beside the parts': a unit cylinder and cone
 // along +y (radius 1, y from 0 to 1; the arrow's shaft and head) and a unit
 // sphere (the hip's dot), drawn two-sided.
 constexpr int kShaft = kPartCount, kHead = kPartCount + 1, kDot = kPartCount + 2, kMeshSlots = kPartCount + 3;
-
-// Wound counter-clockwise seen from the side its normals point to, as the
-// built-in meshes are: the shader lights the front faces by their normals.
-void addTriangle(TriangleMesh& m, const Eigen::Vector3f (&p)[3], const Eigen::Vector3f (&n)[3]) {
-  const bool turned = (p[1] - p[0]).cross(p[2] - p[0]).dot(n[0] + n[1] + n[2]) < 0;
-  for (int k : {0, turned ? 2 : 1, turned ? 1 : 2}) {
-    m.positions.push_back(p[k]);
-    m.normals.push_back(n[k]);
-  }
-}
-
-TriangleMesh revolved(bool cone) {
-  constexpr int kSides = 16;
-  TriangleMesh m;
-  // The cone's side normal leans up by the half angle of a radius-1, height-1 cone.
-  const float up = cone ? 1.0f : 0.0f;
-  for (int i = 0; i < kSides; ++i) {
-    const float a0 = 2 * float(M_PI) * i / kSides, a1 = 2 * float(M_PI) * (i + 1) / kSides;
-    const Eigen::Vector3f r0(std::cos(a0), 0, std::sin(a0)), r1(std::cos(a1), 0, std::sin(a1));
-    const Eigen::Vector3f n0 = (r0 + Eigen::Vector3f(0, up, 0)).normalized(), n1 = (r1 + Eigen::Vector3f(0, up, 0)).normalized();
-    const Eigen::Vector3f top(0, 1, 0), bottom(0, 0, 0), down(0, -1, 0), yup(0, 1, 0);
-    const Eigen::Vector3f t0 = cone ? top : Eigen::Vector3f(r0 + top), t1 = cone ? top : Eigen::Vector3f(r1 + top);
-    addTriangle(m, {r0, t0, r1}, {n0, n0, n1});
-    if (!cone) {
-      addTriangle(m, {r1, t0, t1}, {n1, n0, n1});
-      addTriangle(m, {t0, top, t1}, {yup, yup, yup});
-    }
-    addTriangle(m, {r0, r1, bottom}, {down, down, down});
-  }
-  return m;
-}
-
-TriangleMesh sphere() {
-  constexpr int kAround = 16, kRings = 10;
-  TriangleMesh m;
-  auto at = [](int i, int j) {
-    const float a = 2 * float(M_PI) * i / kAround, b = float(M_PI) * j / kRings;
-    return Eigen::Vector3f(std::sin(b) * std::cos(a), std::cos(b), std::sin(b) * std::sin(a));
-  };
-  for (int j = 0; j < kRings; ++j)
-    for (int i = 0; i < kAround; ++i) {
-      const Eigen::Vector3f a = at(i, j), b = at(i + 1, j), c = at(i, j + 1), d = at(i + 1, j + 1);
-      addTriangle(m, {a, c, b}, {a, c, b});
-      addTriangle(m, {b, c, d}, {b, c, d});
-    }
-  return m;
-}
-
-Eigen::Affine3d placed(const Vec2& origin, double angle_rad, const Vec3& scale, double lift_m = 0) {
-  Eigen::Affine3d t = Eigen::Affine3d::Identity();
-  t.translate(Vec3(origin.x(), origin.y(), 0));
-  t.rotate(Eigen::AngleAxisd(angle_rad, Vec3::UnitZ()));
-  t.translate(Vec3(0, lift_m, 0));
-  t.scale(scale);
-  return t;
-}
-
-// The unit cylinder (kShaft) from a to b with radius r, and the unit sphere at c with radius r.
-Eigen::Affine3d segment(const Vec3& a, const Vec3& b, double r) {
-  Eigen::Affine3d t = Eigen::Affine3d::Identity();
-  t.translate(a);
-  t.rotate(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitY(), b - a));
-  t.scale(Vec3(r, (b - a).norm(), r));
-  return t;
-}
-Eigen::Affine3d ball(const Vec3& c, double r) {
-  Eigen::Affine3d t = Eigen::Affine3d::Identity();
-  t.translate(c);
-  t.scale(r);
-  return t;
-}
 
 }  // namespace
 
@@ -327,9 +129,9 @@ Renderer::Renderer(const SceneDesc& scene, int width, int height, int samples) :
   m.createContext();
   m.createFramebuffers();
 
-  m.program = link(kVertexShader, kFragmentShader);
+  m.program = meshProgram();
   if (samples > 1) {
-    m.resolve_program = link(kResolveVertexShader, resolveFragmentShader(samples).c_str());
+    m.resolve_program = resolveProgram(samples);
     glGenVertexArrays(1, &m.empty_vao);  // the resolve's triangle has no vertex data
   }
   m.u_mvp = glGetUniformLocation(m.program, "mvp");
