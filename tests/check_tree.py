@@ -29,6 +29,14 @@ class TreeCheck:
                     os.makedirs(os.path.join(dest, rel), exist_ok=True)
                     shutil.copy(os.path.join(dirpath, name), os.path.join(dest, rel, name))
 
+    def passing_copy(self, tmp):
+        """A copy under tmp (tmp/src), which the check is expected to pass as it is."""
+        tree = os.path.join(tmp, "src")
+        self.copy(tree)
+        rc, out = self.run(tree)
+        self.expect(f"the unchanged copy passes (rc {rc}):\n{out}", rc == 0)
+        return tree
+
     def run(self, tree):
         """(exit status, output) of the check over tree."""
         r = subprocess.run([sys.executable, self.checker, tree], capture_output=True, text=True)

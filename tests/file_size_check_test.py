@@ -16,10 +16,7 @@ from check_tree import TreeCheck
 t = TreeCheck(sys.argv[1], "check_file_sizes.py", ("large_files.txt",))
 
 with tempfile.TemporaryDirectory() as tmp:
-    tree = os.path.join(tmp, "src")
-    t.copy(tree)
-    rc, out = t.run(tree)
-    t.expect(f"the unchanged copy passes (rc {rc}):\n{out}", rc == 0)
+    tree = t.passing_copy(tmp)
 
     planted = os.path.join(tree, "io", "planted.cpp")
     with open(planted, "w") as f:

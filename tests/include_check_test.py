@@ -15,10 +15,7 @@ from check_tree import TreeCheck
 t = TreeCheck(sys.argv[1], "check_includes.py", ("include_edges.txt",))
 
 with tempfile.TemporaryDirectory() as tmp:
-    tree = os.path.join(tmp, "src")
-    t.copy(tree)
-    rc, out = t.run(tree)
-    t.expect(f"the unchanged copy passes (rc {rc}):\n{out}", rc == 0)
+    tree = t.passing_copy(tmp)
 
     # An upward include: base/ (layer 0) reaching the program (layer 9).
     units = os.path.join(tree, "base", "units.h")
