@@ -1,7 +1,7 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
-pybind11_add_module(_mrknee MODULE module.cpp scenario_binding.cpp)
+pybind11_add_module(_mrknee MODULE module.cpp scenario_binding.cpp tools_binding.cpp)
 # Over the library API only (no command-line code, no CLI11); base/ for the errors.
 target_link_libraries(_mrknee PRIVATE mrknee_api mrknee_base mrknee_warnings)
 mrknee_use_pch(_mrknee)

@@ -5,3 +5,5 @@
 
 // The Scenario class (python/scenario_binding.cpp).
 void bindScenario(pybind11::module_& m);
+// The gaits, damper laws, geometry and pictures (python/tools_binding.cpp).
+void bindTools(pybind11::module_& m);
