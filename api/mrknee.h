@@ -28,7 +28,7 @@
 #include "biomech/scenario.h"
 #include "studies/geometry_study.h"
 #include "controllers/external_law.h"
-#include "sweeps/engine.h"
+#include "studies/sweeps/engine.h"
 #include "viz/viz.h"
 
 namespace mrknee::api {
@@ -169,6 +169,8 @@ struct GaitRequest {
 // incline asked for), as `mrknee gait show` prints it. Throws InputError (or
 // std::invalid_argument from the gait library) naming what is wrong.
 biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning = nullptr);
+// The gait a scenario's run follows (its gait.* keys resolved, biomech::resolveGait).
+biomech::ResolvedGait scenarioGait(const biomech::Scenario& s);
 
 // ---- Damper laws (actuators/) ---------------------------------------------------
 
