@@ -717,7 +717,10 @@ size_t editDistanceBound(const WordCounts& word, const KeyCounts& key) {
 // the counts' bound tried first.
 size_t editDistanceBelow(std::string_view word, const WordCounts& word_counts, std::string_view key,
                          const KeyCounts& key_counts, size_t limit) {
-  return editDistanceBound(word_counts, key_counts) >= limit ? limit : editDistance(word, key, limit);
+  // The lengths' difference first: it bounds the distance too, and costs nothing.
+  const size_t gap = word.size() > key.size() ? word.size() - key.size() : key.size() - word.size();
+  if (gap >= limit || editDistanceBound(word_counts, key_counts) >= limit) return limit;
+  return editDistance(word, key, limit);
 }
 
 }  // namespace
