@@ -15,7 +15,7 @@ PreparedScenario prepareScenario(const biomech::Scenario& input, const std::stri
   // One resolution of the gait serves the checks, the stroke and the run.
   p.model = biomech::describe(input);
   if (const std::string stroke = biomech::strokeCoverage(*p.model); !stroke.empty()) {
-    if (input.stroke_limit == "error") throw InputError(stroke);
+    if (input.stroke_limit == biomech::StrokeLimit::Error) throw InputError(stroke);
     p.warnings.push_back(io::locateKeyError(origin, stroke));
   }
   p.scenario = p.model->scenario;
@@ -35,7 +35,7 @@ Simulation simulate(const PreparedScenario& p, std::shared_ptr<controllers::Exte
   const std::shared_ptr<const biomech::ModelDescription> model = p.model ? p.model : biomech::describe(p.scenario);
   // The inverse the scenario's torque laws would use (biomech/knee_model.cpp).
   const std::unique_ptr<actuators::BpnnInverse> bpnn =
-      p.scenario.controller.inverse == "bpnn" ? biomech::makeBpnn(p.scenario) : nullptr;
+      p.scenario.controller.inverse == biomech::Inverse::Bpnn ? biomech::makeBpnn(p.scenario) : nullptr;
   const controllers::ExternalLaw law(std::move(controller), biomech::nominalModel(p.scenario),
                                      controllers::InverseModel{bpnn.get()});
   sim.result = biomech::run(model, &law);

@@ -119,7 +119,7 @@ class SoundLegStepper : public SimTK::ScheduledEventHandler {
 class HipRegulatorElement : public SimTK::Force::Custom::Implementation {
  public:
   HipRegulatorElement(const SimTK::MobilizedBody& body, const RigSetup& rig, const HipPath& path)
-      : body_(body), rig_(rig), path_(path), clock_path_(rig.p.regulator == "path") {}
+      : body_(body), rig_(rig), path_(path), clock_path_(rig.p.regulator == HipRegulator::Path) {}
   // The gait clock the height's excursion follows (a person's own, person.h); null: t.
   void setGaitClock(std::function<double(const SimTK::State&)> clock) { gait_clock_ = std::move(clock); }
   SimTK::Vec3 force(const SimTK::State& s) const;

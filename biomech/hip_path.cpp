@@ -19,9 +19,9 @@ HipPath::HipPath(const Scenario& s, double speed_mps, double height0_m)
     : v_(speed_mps), cycle_(s.gait.cycle_s), h0_(height0_m), amp_(s.walk.hip_excursion_m),
       low_(s.walk.hip_excursion_low_pct / 100.0), slope_(0), xa_(0), xb_(0), ramp_(0) {
   const TerrainParams& t = s.terrain;
-  if (t.type == "ramp") {
+  if (t.type == TerrainType::Ramp) {
     ramp_ = std::tan(t.incline_rad);
-  } else if (t.type == "stairs") {
+  } else if (t.type == TerrainType::Stairs) {
     slope_ = TerrainProfile::stairSign(t) * t.stair_rise_m / t.stair_run_m;
     xa_ = t.feature_x_m;
     xb_ = t.feature_x_m + t.stair_count * t.stair_run_m;
@@ -32,7 +32,7 @@ HipPath walkingHipPath(const Scenario& sc, const gaits::GaitReference& reference
   const double speed = sc.walk.speed_mps;  // resolved by resolveDefaults
   const double t_hs = sc.gait.cycle_s;
   gaits::JointReference r = reference.at(t_hs);
-  if (sc.mode == Mode::Walk && sc.walk.stance_thigh == "leg-line") {
+  if (sc.mode == Mode::Walk && sc.walk.stance_thigh == StanceThigh::LegLine) {
     // The prosthetic lands on a straight knee along the healthy leg line.
     r.thigh = ProstheticThigh(sc, reference).at(t_hs).value;
     r.knee = sc.knee_stops.extension_rad;

@@ -112,7 +112,7 @@ KneeModel::KneeModel(std::shared_ptr<const ModelDescription> model, controllers:
       scenario_(model_->scenario),
       reference_(std::make_unique<gaits::GaitReference>(model_->gait, scenario_.gait.cycle_s)),
       walk_thigh_(scenario_.mode == Mode::Walk ? std::make_unique<ProstheticThigh>(scenario_, *reference_) : nullptr),
-      bpnn_(scenario_.controller.inverse == "bpnn" ? makeBpnn(scenario_) : nullptr),
+      bpnn_(scenario_.controller.inverse == Inverse::Bpnn ? makeBpnn(scenario_) : nullptr),
       law_(makeControlLaw(scenario_, controllers::InverseModel{bpnn_.get()})),
       matter_(system_),
       forces_(system_),
@@ -247,7 +247,7 @@ void KneeModel::addController(controllers::SampleObserver* observer, const contr
 PathPoint KneeModel::hipPath(double t) const { return path_ ? path_->at(t) : PathPoint{}; }
 
 gaits::FourierSeries::Eval KneeModel::hipDriveThigh(double t) const {
-  if (scenario_.hip.motion == "locked") return {scenario_.hip.locked_rad, 0, 0};
+  if (scenario_.hip.motion == HipMotionKind::Locked) return {scenario_.hip.locked_rad, 0, 0};
   if (walk_thigh_) return walk_thigh_->at(t);
   return reference_->thighAt(t);
 }

@@ -34,7 +34,7 @@ void KneeModel::addWalkingRig() {
   rig_.toe_off_fraction = sc.gait.toe_off_pct / 100.0;
   rig_.gravity_m_s2 = sc.gravity_m_s2;
   const bool state_person = sc.walk.person == Person::State;
-  if (state_person) rig_.p.regulator = "height";  // speed from placement and push-off (person.h)
+  if (state_person) rig_.p.regulator = HipRegulator::Height;  // speed from placement and push-off (person.h)
   socket_ = &addCustomForce<SocketElement>(forces_, body_, carrier_, sc.rig);
   if (state_person)
     addPerson();
@@ -147,7 +147,7 @@ State KneeModel::initialWalkState(double t0) const {
   const double w_body = scenario_.rig.body_mass_kg * scenario_.gravity_m_s2;
   const double squeeze = w_body / scenario_.rig.socket_stiffness_n_per_m;
   // A straight stance leg starts on its extension stop.
-  const bool straight = scenario_.walk.stance_thigh == "leg-line";
+  const bool straight = scenario_.walk.stance_thigh == StanceThigh::LegLine;
   shank_.setOneQ(s, MobilizerQIndex(0), straight ? -scenario_.knee_stops.extension_rad : -ref.knee);
   shank_.setOneU(s, MobilizerUIndex(0), straight ? 0.0 : -ref.knee_d);
   if (hip_drive_) {

@@ -17,7 +17,7 @@ Eval smoothstep(double u) {
 }  // namespace
 
 ProstheticThigh::ProstheticThigh(const Scenario& sc, const gaits::GaitReference& reference)
-    : ref_(reference), lt_(sc.thigh.length_m), ls_(sc.shank.length_m), enabled_(sc.walk.stance_thigh == "leg-line"),
+    : ref_(reference), lt_(sc.thigh.length_m), ls_(sc.shank.length_m), enabled_(sc.walk.stance_thigh == StanceThigh::LegLine),
       release0_(sc.walk.thigh_release_start_pct / 100), release1_(sc.walk.thigh_release_end_pct / 100),
       catch0_(withModeDefaults(sc).walk.thigh_catch_start_pct / 100) {}
 

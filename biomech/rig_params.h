@@ -7,6 +7,9 @@
 
 namespace mrknee::biomech {
 
+// walk.regulator; its words (height, path) are regulatorWords() (scenario.h).
+enum class HipRegulator { Height, Path };
+
 struct RigParams {
   // Camargo 2021's subject: 761.5 N = 77.6 kg (shared/data/grf summary), less the
   // prosthetic leg of seed Table 3 (1.02 + 2.36 kg).
@@ -26,7 +29,7 @@ struct RigParams {
   // stays the default: "height" alone lets the body fall behind the clock at speed
   // (0.89 m/s realised of 1.8 with the rig's ideal knee), README "Walking".
   double regulator_time_s = 1.0;
-  std::string regulator = "path";
+  HipRegulator regulator = HipRegulator::Path;
   // Capture-point feedback of the sound foot's placement (Hof 2005, J Biomech
   // 38:1: the extrapolated centre of mass x + x'/w0, w0 = sqrt(g/l)): the foot
   // lands c (x' - v) further ahead of a body that is faster than the nominal

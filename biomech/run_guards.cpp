@@ -28,7 +28,7 @@ std::string StrokeWatch::onSample(double t, double pct, double length_m, std::ve
   }
   if (!beyond_) events.push_back({t, pct, length_m * 1e3, limit});
   beyond_ = true;
-  if (scenario_.stroke_limit != "error") return "";
+  if (scenario_.stroke_limit != StrokeLimit::Error) return "";
   std::ostringstream o;
   o << "damper length " << length_m * 1e3 << " mm is beyond its stroke limit (" << limit << ' '
     << (limit[1] == 'i' ? dp.length_min_m : dp.length_max_m) * 1e3 << " mm)";

@@ -49,7 +49,7 @@ void validateWalk(const Scenario& s) {
   // Building codes cap risers at 0.20 m (IRC R311.7.5.1: 7 3/4 in); a step taller
   // than a third of the leg is climbed, not walked.
   const double leg = s.thigh.length_m + s.shank.length_m;
-  if (s.terrain.type == "stairs")
+  if (s.terrain.type == TerrainType::Stairs)
     require(s.terrain.stair_rise_m <= leg / 3, "terrain.stair_rise_mm",
             "a step of " + std::to_string(s.terrain.stair_rise_m * 1e3) + " mm is taller than the leg can clear (" +
                 std::to_string(leg / 3 * 1e3) + " mm, a third of the leg)");
@@ -104,7 +104,7 @@ static void validateBeforeGait(const Scenario& s) {
   require(d.length_min_m < d.length_max_m, "damper.length_min_mm", "must be below damper.length_max_mm");
   require(d.initial_current_a <= d.i_max_a, "damper.initial_current_a", "must not exceed damper.i_max_a");
   // The BP network is trained on the seed's law with Fm a line (section 3.4).
-  require(s.controller.inverse != "bpnn" ||
+  require(s.controller.inverse != Inverse::Bpnn ||
               (d.model == actuators::DamperModel::Sigmoid && d.law.fm_dependence == actuators::CurrentDependence::Linear),
           "controller.inverse", "bpnn is the seed's network for damper.model sigmoid with linear current dependence");
   require(d.model != actuators::DamperModel::BoucWen || d.bouc_wen.c0_a_ns_per_mm + d.bouc_wen.c1_a_ns_per_mm > 0,
@@ -135,55 +135,6 @@ static void validateRate(const Scenario& s, double cycle_s) {
   require(s.controller.rate_hz * cycle_s >= 10, "controller.rate_hz", "fewer than 10 samples per gait cycle");
 }
 
-const EnumWords<Actuator>& actuatorWords() {
-  static const EnumWords<Actuator> words{
-      {"mr-damper", Actuator::MrDamper}, {"ideal-torque", Actuator::IdealTorque}, {"ideal-damper", Actuator::IdealDamper}};
-  return words;
-}
-
-const EnumWords<Mode>& modeWords() {
-  static const EnumWords<Mode> words{{"bench", Mode::Bench}, {"walk", Mode::Walk}, {"swing", Mode::Swing}};
-  return words;
-}
-
-// In the order the key's help and its error message list them (scenario_keys.cpp).
-const EnumWords<IntegratorKind>& integratorWords() {
-  using I = IntegratorKind;
-  static const EnumWords<I> words{{"default", I::Default},         {"rk-merson", I::RkMerson},  {"rk3", I::Rk3},
-                                  {"rk-feldberg", I::RkFeldberg},  {"verlet", I::Verlet},       {"cpodes", I::Cpodes},
-                                  {"fixed-euler", I::FixedEuler},  {"fixed-rk2", I::FixedRk2}, {"fixed-rk3", I::FixedRk3},
-                                  {"fixed-rk4", I::FixedRk4}};
-  return words;
-}
-
-const EnumWords<HipDrive>& hipDriveWords() {
-  static const EnumWords<HipDrive> words{{"motion", HipDrive::Motion}, {"torque", HipDrive::Torque}};
-  return words;
-}
-
-const EnumWords<Person>& personWords() {
-  static const EnumWords<Person> words{{"clock", Person::Clock}, {"state", Person::State}};
-  return words;
-}
-
-const EnumWords<SoundLift>& soundLiftWords() {
-  static const EnumWords<SoundLift> words{{"vertical", SoundLift::Vertical}, {"along-leg", SoundLift::AlongLeg}};
-  return words;
-}
-
-namespace {
-template <typename E>
-std::string wordOf(const EnumWords<E>& words, E e) {
-  for (const auto& w : words)
-    if (w.second == e) return w.first;
-  return "?";
-}
-}  // namespace
-
-std::string modeName(Mode m) { return wordOf(modeWords(), m); }
-std::string actuatorName(Actuator a) { return wordOf(actuatorWords(), a); }
-std::string integratorName(IntegratorKind i) { return wordOf(integratorWords(), i); }
-
 void validate(const Scenario& input) {
   const Scenario s = withModeDefaults(input);
   validateBeforeGait(s);
@@ -194,8 +145,8 @@ void validate(const Scenario& input) {
 static double libraryIncline(const Scenario& s, std::string* warning) {
   if (s.mode == Mode::Bench || !s.gait.follow_terrain) return s.gait.incline_deg;
   const TerrainParams& t = s.terrain;
-  if (t.type == "ramp") return t.incline_rad * 180 / M_PI;
-  if (t.type != "stairs") return 0.0;
+  if (t.type == TerrainType::Ramp) return t.incline_rad * 180 / M_PI;
+  if (t.type != TerrainType::Stairs) return 0.0;
   const auto range = gaits::gaitForRange();
   const double slope_deg = std::atan2(TerrainProfile::stairSign(t) * t.stair_rise_m, t.stair_run_m) * 180 / M_PI;
   const double nearest = std::clamp(slope_deg, range.incline_min_deg, range.incline_max_deg);
@@ -218,7 +169,7 @@ static void requireInLibrary(const Scenario& s, double incline_deg) {
   require(s.gait.speed_mps >= r.speed_min_mps && s.gait.speed_mps <= r.speed_max_mps, "gait.speed_mps",
           number(s.gait.speed_mps) + " m/s is " +
               range(r.speed_min_mps, r.speed_max_mps, "m/s", "Camargo 2021 adult level-ground trials"));
-  const bool from_terrain = s.mode != Mode::Bench && s.gait.follow_terrain && s.terrain.type == "ramp";
+  const bool from_terrain = s.mode != Mode::Bench && s.gait.follow_terrain && s.terrain.type == TerrainType::Ramp;
   require(incline_deg >= r.incline_min_deg && incline_deg <= r.incline_max_deg,
           from_terrain ? "terrain.incline_deg" : "gait.incline_deg",
           number(incline_deg) + " deg is " +
@@ -299,7 +250,7 @@ Scenario resolveDefaults(const Scenario& s, const ResolvedGait& g, std::string* 
                             " Hz is at or above the Nyquist frequency of controller.rate_hz (" + number(nyquist_hz) +
                             " Hz), so the knee rate is effectively unfiltered");
   // A measured gait walks its own incline: on a ramp of another it does not follow the ramp.
-  if (r.mode != Mode::Bench && r.terrain.type == "ramp" && r.gait.file.empty() && !isLibraryGait(r.gait)) {
+  if (r.mode != Mode::Bench && r.terrain.type == TerrainType::Ramp && r.gait.file.empty() && !isLibraryGait(r.gait)) {
     const double ramp_deg = r.terrain.incline_rad * 180 / M_PI;
     // The gait list prints inclines to 0.1 deg (mrknee gait list).
     if (std::abs(ramp_deg - g.curves.incline_deg) > 0.05)

@@ -68,17 +68,22 @@ struct GaitParams {
   double toe_off_pct = 60;  // start of swing, for the swing metrics (MODEL.md: near 60 %)
 };
 
+// hip.motion; its words (gait, locked) are hipMotionWords().
+enum class HipMotionKind { Gait, Locked };
+
 struct HipParams {
-  std::string motion = "gait";  // gait: thigh follows the reference; locked: held at locked_rad
+  HipMotionKind motion = HipMotionKind::Gait;  // gait: thigh follows the reference; locked: held at locked_rad
   double locked_rad = 0.0;
 };
 
+// controller.inverse; its words (exact, bpnn) are inverseWords().
+enum class Inverse { Exact, Bpnn };
 // controller.actuator; its words (mr-damper, ideal-torque, ideal-damper) are actuatorWords().
 enum class Actuator { MrDamper, IdealTorque, IdealDamper };
 
 struct ControllerParams {
   std::string type = "sosmc";  // sosmc | smc | pd | pd-ct | impedance-ct | fsm | constant | plugin
-  std::string inverse = "exact";       // exact | bpnn (the seed's network, section 3.4)
+  Inverse inverse = Inverse::Exact;  // exact | bpnn (the seed's network, section 3.4)
   // mr-damper | ideal-torque (applies the wanted torque exactly) | ideal-damper
   // (a damper of any damping from 0 to ideal_damper_max_nms_per_rad, set at each
   // instant to give the wanted torque where it opposes the knee's motion, and
@@ -123,8 +128,10 @@ struct ControllerParams {
 };
 
 // An external torque on the knee (positive toward extension), for robustness studies.
+// disturbance.type; its words (none, step, pulse, sine) are disturbanceWords().
+enum class DisturbanceType { None, Step, Pulse, Sine };
 struct DisturbanceParams {
-  std::string type = "none";  // none | step | pulse | sine
+  DisturbanceType type = DisturbanceType::None;
   double amplitude_nm = 0.0, start_s = 0.0, duration_s = 0.05, frequency_hz = 1.0;
 };
 
@@ -150,6 +157,8 @@ struct KneeStops {
   double dissipation_s_per_rad = 2.0;       // Hunt-Crossley-like (Force::MobilityLinearStop)
 };
 
+// walk.stance_thigh; its words (leg-line, healthy) are stanceThighWords().
+enum class StanceThigh { LegLine, Healthy };
 // walk.hip_drive; its words (motion, torque) are hipDriveWords().
 enum class HipDrive { Motion, Torque };
 // walk.person; its words (clock, state) are personWords().
@@ -187,7 +196,7 @@ struct WalkParams {
   // gets there: caught from 85 % its retraction lowered the foot 12 mm early, and
   // the heel landed at 94 % of its clock with the knee still extending at 87 deg/s
   // (-0.53 BW fore-aft, 24 mm of slip at 1.1 m/s; docs/GAIT_RIG.md).
-  std::string stance_thigh = "leg-line";
+  StanceThigh stance_thigh = StanceThigh::LegLine;
   double thigh_release_start_pct = 50, thigh_release_end_pct = 65, thigh_catch_start_pct = 0;
   // How the person drives the prosthetic thigh toward that angle (hip_drive.h):
   // motion prescribes it against the clock; torque is a stiff PD of limited
@@ -256,6 +265,8 @@ struct BoundParams {
   double torque_limit_nm = 0;  // controller.actuator ideal-torque: |torque| bound; 0 = unconstrained
 };
 
+// damper.stroke_limit; its words (report, error) are strokeLimitWords().
+enum class StrokeLimit { Report, Error };
 // mode; its words (bench, walk, swing) are modeWords().
 enum class Mode { Bench, Walk, Swing };
 
@@ -274,7 +285,7 @@ struct Scenario {
   KneeStops knee_stops;
   geometry::LinkageParams linkage;
   actuators::DamperParams damper;
-  std::string stroke_limit = "report";  // report | error
+  StrokeLimit stroke_limit = StrokeLimit::Report;
   // Scales every force of the damper law (plant and nominal model): a
   // stance-capable damper. The seed's gives at most about 6 N m at 2 A
   // (GAIT_RIG.md); rotary MR knees of the Rheo class give tens of N m.
@@ -306,6 +317,14 @@ std::string integratorName(IntegratorKind i);
 const EnumWords<HipDrive>& hipDriveWords();
 const EnumWords<Person>& personWords();
 const EnumWords<SoundLift>& soundLiftWords();
+const EnumWords<HipMotionKind>& hipMotionWords();
+const EnumWords<StanceThigh>& stanceThighWords();
+const EnumWords<HipRegulator>& regulatorWords();
+const EnumWords<TerrainType>& terrainTypeWords();
+const EnumWords<Stairs>& stairDirectionWords();
+const EnumWords<StrokeLimit>& strokeLimitWords();
+const EnumWords<Inverse>& inverseWords();
+const EnumWords<DisturbanceType>& disturbanceWords();
 
 // Checks ranges and combinations; throws InputError naming the key.
 void validate(const Scenario& s);

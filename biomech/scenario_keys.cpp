@@ -203,8 +203,8 @@ std::vector<KeyDef> makeKeys() {
   k.push_back(real("gait.toe_off_pct", "gait percent where swing begins (swing metrics)", 1, 99, 1,
                    [](Scenario& s) -> double& { return s.gait.toe_off_pct; }));
   // hip
-  k.push_back(text("hip.motion", "gait: thigh follows the reference; locked: thigh held still", {"gait", "locked"},
-                   [](Scenario& s) -> std::string& { return s.hip.motion; }));
+  k.push_back(choice<HipMotionKind>("hip.motion", "gait: thigh follows the reference; locked: thigh held still", hipMotionWords(),
+                   [](Scenario& s) -> HipMotionKind& { return s.hip.motion; }));
   k.push_back(real("hip.locked_angle_deg", "thigh angle when locked (deg)", -90, 90, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.hip.locked_rad; }));
   // segments, seed Table 3
@@ -244,8 +244,8 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.walk.fall_drop_m; }));
   k.push_back(real("walk.contact_threshold_n", "foot contact onset for the stance metrics (N)", 0.1, 1000, 1,
                    [](Scenario& s) -> double& { return s.walk.contact_threshold_n; }));
-  k.push_back(text("walk.stance_thigh", "mode walk: prosthetic thigh in stance: leg-line (straight knee) | healthy",
-                   {"leg-line", "healthy"}, [](Scenario& s) -> std::string& { return s.walk.stance_thigh; }));
+  k.push_back(choice<StanceThigh>("walk.stance_thigh", "mode walk: prosthetic thigh in stance: leg-line (straight knee) | healthy",
+                   stanceThighWords(), [](Scenario& s) -> StanceThigh& { return s.walk.stance_thigh; }));
   k.push_back(real("walk.thigh_release_start_pct", "leg-line thigh: gait percent where the release to the healthy thigh starts",
                    1, 98, 1, [](Scenario& s) -> double& { return s.walk.thigh_release_start_pct; }));
   k.push_back(real("walk.thigh_release_end_pct", "leg-line thigh: gait percent where the release ends", 2, 99, 1,
@@ -276,8 +276,8 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.rig.sound_leg_offset_pct; }));
   k.push_back(choice<Person>("walk.person", "who walks: clock (the gait played against time) or state (experimental: timing from the body's state; README Walking)",
                    personWords(), [](Scenario& s) -> Person& { return s.walk.person; }));
-  k.push_back(text("walk.regulator", "what the hip regulator holds: height over the terrain under the hip, or the clock's path",
-                   {"height", "path"}, [](Scenario& s) -> std::string& { return s.rig.regulator; }));
+  k.push_back(choice<HipRegulator>("walk.regulator", "what the hip regulator holds: height over the terrain under the hip, or the clock's path",
+                   regulatorWords(), [](Scenario& s) -> HipRegulator& { return s.rig.regulator; }));
   k.push_back(real("walk.sound_leg_capture_s", "sound foot placement: capture-point gain on the body's speed error (s)", 0, 2, 1,
                    [](Scenario& s) -> double& { return s.rig.sound_leg_capture_s; }));
   auto person = [&k](const std::string& name, const std::string& doc, double lo, double hi, double PersonParams::*f) {
@@ -302,14 +302,14 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> geometry::Vec2& { return s.foot.toe_m; }));
   k.push_back(real("foot.radius_mm", "heel and toe sphere radius (mm)", 1, 200, 1e-3,
                    [](Scenario& s) -> double& { return s.foot.radius_m; }));
-  k.push_back(text("terrain.type", "level | ramp | stairs | obstacle", {"level", "ramp", "stairs", "obstacle"},
-                   [](Scenario& s) -> std::string& { return s.terrain.type; }));
+  k.push_back(choice<TerrainType>("terrain.type", "level | ramp | stairs | obstacle", terrainTypeWords(),
+                   [](Scenario& s) -> TerrainType& { return s.terrain.type; }));
   k.push_back(real("terrain.incline_deg", "ramp incline (deg, uphill positive)", -30, 30, kRadPerDeg,
                    [](Scenario& s) -> double& { return s.terrain.incline_rad; }));
   k.push_back(real("terrain.stair_rise_mm", "stair rise (mm)", 1, 500, 1e-3, [](Scenario& s) -> double& { return s.terrain.stair_rise_m; }));
   k.push_back(real("terrain.stair_run_mm", "stair run (mm)", 50, 1000, 1e-3, [](Scenario& s) -> double& { return s.terrain.stair_run_m; }));
-  k.push_back(text("terrain.stair_direction", "stairs: up | down", {"up", "down"},
-                   [](Scenario& s) -> std::string& { return s.terrain.stair_direction; }));
+  k.push_back(choice<Stairs>("terrain.stair_direction", "stairs: up | down", stairDirectionWords(),
+                   [](Scenario& s) -> Stairs& { return s.terrain.stair_direction; }));
   k.push_back(integer("terrain.stair_count", "number of steps", 1, 100, [](Scenario& s) -> int& { return s.terrain.stair_count; }));
   k.push_back(real("terrain.feature_x_mm", "where the stairs or the obstacle begin along the path (mm)", -1e5, 1e5, 1e-3,
                    [](Scenario& s) -> double& { return s.terrain.feature_x_m; }));
@@ -374,8 +374,8 @@ std::vector<KeyDef> makeKeys() {
                    [](Scenario& s) -> double& { return s.damper.ref_length_m; }));
   k.push_back(real("damper.coil_resistance_ohm", "coil resistance for I^2 R (ohm)", 0, 1e4, 1,
                    [](Scenario& s) -> double& { return s.damper.coil_resistance_ohm; }));
-  k.push_back(text("damper.stroke_limit", "report: an event in the metrics; error: stop the run (exit 3)",
-                   {"report", "error"}, [](Scenario& s) -> std::string& { return s.stroke_limit; }));
+  k.push_back(choice<StrokeLimit>("damper.stroke_limit", "report: an event in the metrics; error: stop the run (exit 3)",
+                   strokeLimitWords(), [](Scenario& s) -> StrokeLimit& { return s.stroke_limit; }));
   k.push_back(real("damper.sigmoid.a_s_per_mm", "sigmoid steepness a (s/mm)", 1e-9, 100, 1,
                    [](Scenario& s) -> double& { return s.damper.law.a_s_per_mm; }));
   k.push_back(real("damper.sigmoid.k_per_s", "hysteresis width k (1/s)", -1e3, 1e3, 1,
@@ -432,8 +432,8 @@ std::vector<KeyDef> makeKeys() {
   // controller
   k.push_back(text("controller.type", "control law", controllerNames(),
                    [](Scenario& s) -> std::string& { return s.controller.type; }));
-  k.push_back(text("controller.inverse", "force to current: exact closed form or the seed's BP network",
-                   {"exact", "bpnn"}, [](Scenario& s) -> std::string& { return s.controller.inverse; }));
+  k.push_back(choice<Inverse>("controller.inverse", "force to current: exact closed form or the seed's BP network",
+                   inverseWords(), [](Scenario& s) -> Inverse& { return s.controller.inverse; }));
   k.push_back(choice<Actuator>("controller.actuator",
                    "mr-damper, ideal-torque (applies the wanted torque exactly) or ideal-damper (the wanted torque "
                    "where it opposes the knee's motion, none where it would not: any passive knee's best)",
@@ -597,8 +597,8 @@ std::vector<KeyDef> makeKeys() {
   k.push_back(real("nominal.damper_tau_factor", "nominal coil lag / plant lag (used by lag compensation)", 1e-3, 1e3, 1,
                    [](Scenario& s) -> double& { return s.nominal.damper_tau; }));
   // disturbance torque on the knee
-  k.push_back(text("disturbance.type", "external knee torque profile", {"none", "step", "pulse", "sine"},
-                   [](Scenario& s) -> std::string& { return s.disturbance.type; }));
+  k.push_back(choice<DisturbanceType>("disturbance.type", "external knee torque profile", disturbanceWords(),
+                   [](Scenario& s) -> DisturbanceType& { return s.disturbance.type; }));
   k.push_back(real("disturbance.amplitude_nm", "its amplitude, positive toward extension (N m)", -1e3, 1e3, 1,
                    [](Scenario& s) -> double& { return s.disturbance.amplitude_nm; }));
   k.push_back(real("disturbance.start_s", "when it starts (s)", 0, 1e6, 1, [](Scenario& s) -> double& { return s.disturbance.start_s; }));

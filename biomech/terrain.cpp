@@ -16,10 +16,10 @@ constexpr double kFar = 1e3;  // metres: the profile's ends, far beyond any walk
 
 TerrainProfile::TerrainProfile(const TerrainParams& p) {
   const double x0 = p.feature_x_m;
-  if (p.type == "ramp") {
+  if (p.type == TerrainType::Ramp) {
     slope_ = std::tan(p.incline_rad);
     v_ = {Vec2(-kFar, -kFar * slope_), Vec2(kFar, kFar * slope_)};
-  } else if (p.type == "stairs") {
+  } else if (p.type == TerrainType::Stairs) {
     const double rise = stairSign(p) * p.stair_rise_m;
     v_ = {Vec2(-kFar, 0)};
     for (int i = 0; i < p.stair_count; ++i) {
@@ -30,7 +30,7 @@ TerrainProfile::TerrainProfile(const TerrainParams& p) {
     v_.push_back(Vec2(x0 + p.stair_count * p.stair_run_m, top));
     v_.push_back(Vec2(kFar, top));
     slope_ = rise / p.stair_run_m;
-  } else if (p.type == "obstacle") {
+  } else if (p.type == TerrainType::Obstacle) {
     const double h = p.obstacle_height_m, x1 = x0 + p.obstacle_length_m;
     v_ = {Vec2(-kFar, 0), Vec2(x0, 0), Vec2(x0, h), Vec2(x1, h), Vec2(x1, 0), Vec2(kFar, 0)};
   } else {

@@ -13,12 +13,17 @@
 
 namespace mrknee::biomech {
 
+// terrain.type and terrain.stair_direction; their words are terrainTypeWords()
+// and stairDirectionWords() (scenario.h).
+enum class TerrainType { Level, Ramp, Stairs, Obstacle };
+enum class Stairs { Up, Down };  // which way the stairs go (grf_data.h indexes its data by StairDirection)
+
 struct TerrainParams {
-  std::string type = "level";  // level | ramp | stairs | obstacle
+  TerrainType type = TerrainType::Level;
   double incline_rad = 0.0;    // ramp
   double stair_rise_m = 0.17, stair_run_m = 0.28;  // a common building-code step (17 cm by 28 cm)
   int stair_count = 4;
-  std::string stair_direction = "up";  // up | down (each step lower by the rise)
+  Stairs stair_direction = Stairs::Up;  // down: each step lower by the rise
   double feature_x_m = 1.0;    // where the stairs or the obstacle begin along the path
   double obstacle_height_m = 0.05, obstacle_length_m = 0.10;
 };
@@ -39,7 +44,7 @@ class TerrainProfile {
   // The slope dy/dx under a foot at x: the height's central difference over 2 cm
   // (a foot's contact patch), so a step's edge reads as a steep ramp, not a jump.
   double slopeUnder(double x) const;
-  static double stairSign(const TerrainParams& p) { return p.stair_direction == "down" ? -1.0 : 1.0; }
+  static double stairSign(const TerrainParams& p) { return p.stair_direction == Stairs::Down ? -1.0 : 1.0; }
   const std::vector<SimTK::Vec2>& vertices() const { return v_; }
 
  private:

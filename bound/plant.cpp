@@ -30,7 +30,7 @@ Plant::Plant(const biomech::Scenario& resolved, int substeps)
   if (s_.damper_force_scale != 1.0) actuators::scaleDamperForces(damper_, s_.damper_force_scale);
   damper_on_ = damper_.enabled && !ideal_torque_;
   const gaits::GaitReference ref(biomech::resolveGait(s_).curves, s_.gait.cycle_s);
-  const bool locked = s_.hip.motion == "locked";
+  const bool locked = s_.hip.motion == biomech::HipMotionKind::Locked;
   thigh_.resize(static_cast<size_t>(n_) * 2 * m_ + 1);
   disturb_.resize(thigh_.size());
   for (size_t j = 0; j < thigh_.size(); ++j) {

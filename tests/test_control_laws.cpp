@@ -227,7 +227,7 @@ TEST(ControlLaws, BpnnInverseRunsTheSosmcLikeTheExactInverse) {
   biomech::Scenario s;
   s.sim.cycles = 2;
   const auto exact = biomech::run(s);
-  s.controller.inverse = "bpnn";
+  s.controller.inverse = biomech::Inverse::Bpnn;
   const auto net = biomech::run(s);
   ASSERT_TRUE(exact.complete && net.complete);
   std::printf("  swing RMS error: exact inverse %.3f deg, bpnn %.3f deg\n", exact.metrics.swing_rms_error_deg,

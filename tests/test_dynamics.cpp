@@ -70,7 +70,7 @@ struct ShankOde {
   explicit ShankOde(const b::Scenario& s, const g::GaitReference* reference)
       : m1(s.thigh.mass_kg), r1(s.thigh.com_m), I1(s.thigh.inertia_kgm2),
         m2(s.shank.mass_kg), r2(s.shank.com_m), I2(s.shank.inertia_kgm2), l1(s.thigh.length_m),
-        g(s.gravity_m_s2), gait(reference), locked_thigh_rad(s.hip.locked_rad), hip_locked(s.hip.motion == "locked"),
+        g(s.gravity_m_s2), gait(reference), locked_thigh_rad(s.hip.locked_rad), hip_locked(s.hip.motion == b::HipMotionKind::Locked),
         damper_enabled(s.damper.enabled), law(s.damper.law), current_a(s.controller.constant_current_a),
         ref_length_m(s.damper.ref_length_m), l_cb(s.linkage.l_cb_m), l_cd(s.linkage.l_cd_m),
         psi0(s.linkage.psi0_rad) {}
@@ -225,7 +225,7 @@ TEST(DynamicsVsIndependentOde, DamperRemoved) { checkAgainstOde(passiveScenario(
 // non-trivial swing). Kinetic plus gravity potential energy must stay constant.
 TEST(DynamicsEnergyConserved, LockedThighUndampedPendulum) {
   b::Scenario s = passiveScenario(0.0, false);
-  s.hip.motion = "locked";
+  s.hip.motion = b::HipMotionKind::Locked;
   s.hip.locked_rad = 0.0;
   b::validate(s);
   b::KneeModel model(s);

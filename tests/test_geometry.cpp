@@ -27,7 +27,7 @@ actuators::DamperReading readAt(const biomech::KneeModel& m, double phi) {
 
 biomech::Scenario lockedThigh(double thigh_deg) {
   biomech::Scenario sc;
-  sc.hip.motion = "locked";
+  sc.hip.motion = biomech::HipMotionKind::Locked;
   sc.hip.locked_rad = thigh_deg * M_PI / 180;
   return sc;
 }

@@ -83,7 +83,7 @@ TEST(ProstheticThigh, StanceTakesTheLegLineAndMidSwingTheHealthyThigh) {
   EXPECT_NEAR(f.thigh.legLine(t).value, std::atan2(x, y), 1e-14);
   // With stance_thigh healthy, the healthy thigh throughout.
   biomech::Scenario h = f.sc;
-  h.walk.stance_thigh = "healthy";
+  h.walk.stance_thigh = biomech::StanceThigh::Healthy;
   biomech::ProstheticThigh healthy(h, f.ref);
   EXPECT_EQ(healthy.at(t).value, f.ref.thighAt(t).value);
 }

@@ -109,7 +109,7 @@ TEST(RigGate, TheIdealKneeWalksTheSpeedsTheFloatPhaseFelled) {
 TEST(RigGate, ThePathIsReferencedToTheTerrainUnderTheHip) {
   biomech::Scenario s;
   s.mode = biomech::Mode::Walk;
-  s.terrain.type = "ramp";
+  s.terrain.type = biomech::TerrainType::Ramp;
   s.terrain.incline_rad = 5 * M_PI / 180;
   s.gait.cycle_s = 1.1;  // the excursion's period (resolved from the gait in a run)
   const biomech::HipPath path(s, 1.2, 0.9);
@@ -196,7 +196,7 @@ TEST(RigGate, TheStatePersonWalksItsOwnRepeatingStrides) {
 TEST(RigGate, UphillTheStatePersonsCatchWaitsForThePatternsOwnLanding) {
   biomech::Scenario s = idealKneeWalk(1.1);
   s.walk.person = biomech::Person::State;
-  s.terrain.type = "ramp";
+  s.terrain.type = biomech::TerrainType::Ramp;
   s.terrain.incline_rad = 5.0 * M_PI / 180;
   const biomech::RunResult r = biomech::run(s);
   ASSERT_TRUE(r.complete) << r.failure;
@@ -222,7 +222,7 @@ TEST(RigGate, UphillTheSoundLegLiftsTheBodyWithoutBrakingIt) {
     biomech::Scenario s = idealKneeWalk(1.2);
     s.walk.person = biomech::Person::State;
     s.rig.person.sound_lift = lift;
-    s.terrain.type = "ramp";
+    s.terrain.type = biomech::TerrainType::Ramp;
     s.terrain.incline_rad = 7.5 * M_PI / 180;
     return biomech::run(s);
   };

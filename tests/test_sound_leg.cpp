@@ -51,7 +51,7 @@ TEST(SoundLeg, EveryFootLandsHalfAStanceAheadOfTheHipAtEverySpeed) {
 // the ground is at most mu times the part into it.
 TEST(SoundLeg, NeverPullsAndStaysInsideTheFrictionCone) {
   biomech::Scenario sc = libraryWalk(1.16);
-  sc.terrain.type = "ramp";
+  sc.terrain.type = biomech::TerrainType::Ramp;
   sc.terrain.incline_rad = 7.5 * M_PI / 180;  // a slope, so the cone is not the vertical's
   biomech::KneeModel model(sc);
   const biomech::Scenario& r = model.scenario();

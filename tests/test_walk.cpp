@@ -26,13 +26,13 @@ biomech::Scenario walking() {
 
 TEST(Walk, TerrainProfileHeights) {
   biomech::TerrainParams p;
-  p.type = "stairs";
+  p.type = biomech::TerrainType::Stairs;
   p.feature_x_m = 1.0;
   const biomech::TerrainProfile stairs(p);
   EXPECT_DOUBLE_EQ(stairs.height(0.5), 0.0);
   EXPECT_DOUBLE_EQ(stairs.height(1.0 + 0.5 * p.stair_run_m), p.stair_rise_m);
   EXPECT_DOUBLE_EQ(stairs.height(1.0 + 10 * p.stair_run_m), p.stair_count * p.stair_rise_m);
-  p.type = "ramp";
+  p.type = biomech::TerrainType::Ramp;
   p.incline_rad = 0.1;
   EXPECT_NEAR(biomech::TerrainProfile(p).height(2.0), 2.0 * std::tan(0.1), 1e-12);
   // A circle's nearest point on a step's edge is the corner.
@@ -65,7 +65,7 @@ TEST(Walk, ObstacleTallerThanTheClearanceTrips) {
   const double clearance = std::min(level.walk->min_toe_clearance_mm, level.walk->min_heel_clearance_mm) * 1e-3;
   const double x = level.walk->min_toe_clearance_x_m;
   auto s = walking();
-  s.terrain.type = "obstacle";
+  s.terrain.type = biomech::TerrainType::Obstacle;
   s.terrain.obstacle_length_m = 0.04;
   s.terrain.feature_x_m = x - 0.02;  // centred under the toe's lowest pass
   s.terrain.obstacle_height_m = clearance + 0.01;
@@ -86,7 +86,7 @@ TEST(Walk, ObstacleTallerThanTheClearanceTrips) {
 
 TEST(Walk, OnARampTheHeelStrikesAtTheSlopesHeight) {
   auto s = walking();
-  s.terrain.type = "ramp";
+  s.terrain.type = biomech::TerrainType::Ramp;
   s.terrain.incline_rad = 5 * M_PI / 180;
   const auto r = biomech::run(s);
   ASSERT_TRUE(r.complete) << r.failure;

@@ -87,7 +87,7 @@ TEST(WalkCycle, LoadedFootOnASlopeBelowTheFrictionAngleHolds) {
   // the same slope at the speed where mu f_n tanh(v / v_t) balances the load.
   const double m = 70, r = 0.02, slope = 15 * M_PI / 180;
   biomech::TerrainParams ramp;
-  ramp.type = "ramp";
+  ramp.type = biomech::TerrainType::Ramp;
   ramp.incline_rad = slope;
   biomech::ContactParams p;
   const SimTK::Vec3 along(std::cos(slope), std::sin(slope), 0);
