@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "actuators/state_value.h"
+
 namespace mrknee::actuators {
 
 using namespace SimTK;
@@ -25,9 +27,9 @@ void MrDamperElement::realizeTopology(State& s) const {
   // form the hold sets the current, hence the force: the dynamics stage (the
   // lowest it affects; Position and Velocity stay valid across a sample).
   if (coil_ == CoilModel::ClosedForm)
-    command_dv_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<CoilHold>(CoilHold{i0, i0, 0.0}));
+    command_dv_ = allocateValue(forces_, s, Stage::Dynamics, CoilHold{i0, i0, 0.0});
   else
-    command_dv_ = forces_.allocateDiscreteVariable(s, Stage::Acceleration, new Value<Real>(i0));
+    command_dv_ = allocateValue<Real>(forces_, s, Stage::Acceleration, i0);
 }
 
 void MrDamperElement::realizeAcceleration(const State& s) const {

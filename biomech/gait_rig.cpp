@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "biomech/grf_data.h"
-#include "controllers/state_value.h"
+#include "actuators/state_value.h"
 
 namespace mrknee::biomech {
 
@@ -48,7 +48,7 @@ Real SocketElement::calcPotentialEnergy(const State& s) const {
 
 void SoundLegElement::realizeTopology(State& s) const {
   // The centre of pressure changes the force: it invalidates Stage::Dynamics.
-  anchor_dv_ = controllers::allocateValue(forces_, s, Stage::Dynamics, Vec4(0, 0, -1, 0));
+  anchor_dv_ = actuators::allocateValue(forces_, s, Stage::Dynamics, Vec4(0, 0, -1, 0));
 }
 
 namespace {

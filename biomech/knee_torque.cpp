@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "controllers/state_value.h"
+#include "actuators/state_value.h"
 
 namespace mrknee::biomech {
 
 using namespace SimTK;
 
 double disturbanceTorque(const DisturbanceParams& d, double t) {
-  if (d.type == "none" || t < d.start_s) return 0.0;
-  if (d.type == "step") return d.amplitude_nm;
-  if (d.type == "pulse") return t < d.start_s + d.duration_s ? d.amplitude_nm : 0.0;
+  if (d.type == DisturbanceType::None || t < d.start_s) return 0.0;
+  if (d.type == DisturbanceType::Step) return d.amplitude_nm;
+  if (d.type == DisturbanceType::Pulse) return t < d.start_s + d.duration_s ? d.amplitude_nm : 0.0;
   return d.amplitude_nm * std::sin(2.0 * M_PI * d.frequency_hz * (t - d.start_s));  // sine
 }
 
@@ -23,7 +23,7 @@ double passiveTorque(double wanted, double rate, double max_damping) {
 
 void KneeTorqueElement::realizeTopology(State& s) const {
   // The held torque enters the forces, so changing it invalidates Dynamics.
-  torque_dv_ = controllers::allocateValue<Real>(forces_, s, Stage::Dynamics, 0.0);
+  torque_dv_ = actuators::allocateValue<Real>(forces_, s, Stage::Dynamics, 0.0);
 }
 
 void KneeTorqueElement::holdTorque(State& s, double torque_nm) const {

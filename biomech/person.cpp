@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "biomech/grf_data.h"
-#include "controllers/state_value.h"
+#include "actuators/state_value.h"
 
 namespace mrknee::biomech {
 
@@ -58,7 +58,7 @@ PersonElement::PersonElement(const GeneralForceSubsystem& forces, const Mobilize
 void PersonElement::realizeTopology(State& s) const {
   Vector init(kFieldCount, 0.0);
   init[kWaitStart] = -1;
-  dv_ = controllers::allocateValue(forces_, s, Stage::Dynamics, init);
+  dv_ = actuators::allocateValue(forces_, s, Stage::Dynamics, init);
   z_ = forces_.allocateZ(s, Vector(1, 0.0));
 }
 

@@ -1,5 +1,5 @@
 #include "controllers/sampled_controller.h"
-#include "controllers/state_value.h"
+#include "actuators/state_value.h"
 
 #include <stdexcept>
 #include <string>
@@ -10,7 +10,7 @@ using namespace SimTK;
 
 void ControllerMemoryElement::realizeTopology(State& s) const {
   // Memory changes nothing the integrator computes, so it invalidates only Report.
-  memory_dv_ = allocateValue<ControllerMemory>(forces_, s, Stage::Report);
+  memory_dv_ = actuators::allocateValue<ControllerMemory>(forces_, s, Stage::Report);
 }
 
 const ControllerMemory& ControllerMemoryElement::get(const State& s) const {
