@@ -9,6 +9,9 @@
 
 namespace mrknee::api {
 
+actuators::DamperModel damperModelNamed(const std::string& name) { return actuators::damperModelNamed(name); }
+std::string damperModelName(actuators::DamperModel m) { return actuators::damperModelName(m); }
+
 DamperTest damperTest(const actuators::DamperParams& d, const DamperTestRequest& o) {
   DamperTest r;
   r.motion = actuators::sinusoidalTests(o.amplitude_mm, o.frequency_hz, o.currents, o.cycles, o.samples_per_cycle);

@@ -171,6 +171,18 @@ struct GaitRequest {
 biomech::ResolvedGait resolveGait(const GaitRequest& g, std::string* warning = nullptr);
 // The gait a scenario's run follows (its gait.* keys resolved, biomech::resolveGait).
 biomech::ResolvedGait scenarioGait(const biomech::Scenario& s);
+// The built-in gaits (`mrknee gait list`), the library's speed and incline range,
+// and the name of the seed's own gait (eq. 1-2 with Table 2).
+std::vector<std::reference_wrapper<const gaits::GaitCurves>> builtinGaits();
+gaits::GaitForRange gaitLibraryRange();
+std::string seedGaitName();
+// The seed's six-sine form (eq. 1-2, Table 2 layout) refitted to gait g's thigh
+// and shank angles over 101 samples, x = 2 pi t / T (`mrknee gait sines`). The
+// seed's own gait (name seedGaitName()) is fitted to its sums, from its Table 2.
+struct GaitSines {
+  gaits::SumOfSinesFit thigh, shank;
+};
+GaitSines fitGaitSines(const biomech::ResolvedGait& g, const std::string& name);
 
 // ---- Damper laws (actuators/) ---------------------------------------------------
 
@@ -219,6 +231,10 @@ actuators::ForceExtremes damperTestExtremes(const actuators::DamperParams& d, do
 // for a record the fit cannot use.
 actuators::IdentifyResult identifyDamper(const actuators::DamperMotion& m, const std::vector<double>& force_n,
                                          const actuators::IdentifyOptions& o);
+// A damper model by its word (sigmoid, bingham, bouc-wen; std::invalid_argument
+// naming them for another), and back.
+actuators::DamperModel damperModelNamed(const std::string& name);
+std::string damperModelName(actuators::DamperModel m);
 
 // ---- Geometry (geometry/) -------------------------------------------------------
 
@@ -246,6 +262,9 @@ GeometryComparison compareGeometry(const biomech::Scenario& s);
 // plots were made.
 std::vector<std::string> saveGeometryComparison(const std::string& dir, const GeometryComparison& g,
                                                 bool* plotted = nullptr);
+// The comparison's geometry.csv and curves.csv as text (Python's compare_geometry).
+std::string geometrySummaryCsv(const GeometryComparison& g);
+std::string geometryCurvesCsv(const GeometryComparison& g);
 
 // ---- Rendering (viz/) -----------------------------------------------------------
 

@@ -182,4 +182,31 @@ std::vector<std::string> saveGeometryComparison(const std::string& dir, const Ge
   return studies::writeGeometryStudy(dir, g.file, g.reports, plotted);
 }
 
+std::string geometrySummaryCsv(const GeometryComparison& g) { return studies::geometrySummaryCsv(g.reports); }
+std::string geometryCurvesCsv(const GeometryComparison& g) { return studies::geometryCurvesCsv(g.reports); }
+
+std::vector<std::reference_wrapper<const gaits::GaitCurves>> builtinGaits() { return gaits::builtinGaits(); }
+gaits::GaitForRange gaitLibraryRange() { return gaits::gaitForRange(); }
+std::string seedGaitName() { return gaits::kSeedGaitName; }
+
+GaitSines fitGaitSines(const biomech::ResolvedGait& g, const std::string& name) {
+  // The seed's eq. 1-2: theta = sum a1 sin(a2 w t + a3), read with w t = 2 pi t / T
+  // (one cycle of 1 s at 1 Hz), fitted to theta1 and theta2 over 101 samples.
+  // The seed's own gait is already of this form: its samples are the sums
+  // themselves (not their Fourier projection, which does not close at 0/100 %),
+  // and the fit starts from its Table 2 (read with w = 2 pi rad/s, x = 2 pi t as
+  // here), not from a Fourier fit whose free frequencies run away on it.
+  const bool seed = name == gaits::kSeedGaitName;
+  const gaits::SumOfSinesGait table2 = gaits::zuo2021Table2(gaits::SeedTimeReading::kOmegaTwoPi);
+  std::vector<double> x, thigh, shank;
+  for (int i = 0; i <= 100; ++i) {
+    const double p = i / 100.0;
+    x.push_back(2 * M_PI * p);
+    thigh.push_back(seed ? table2.thigh(p).value : g.curves.thigh_deg.value(p));
+    shank.push_back(seed ? table2.shank(p).value : g.curves.thigh_deg.value(p) - g.curves.knee_deg.value(p));
+  }
+  return {gaits::fitSumOfSines(x, thigh, 6, 2 * M_PI, seed ? &table2.theta1_deg : nullptr),
+          gaits::fitSumOfSines(x, shank, 6, 2 * M_PI, seed ? &table2.theta2_deg : nullptr)};
+}
+
 }  // namespace mrknee::api

@@ -33,7 +33,7 @@ biomech::Scenario scenarioOf(const std::string& file, const std::vector<std::str
 
 actuators::DamperModel modelNamed(const std::string& name, const std::string& option) {
   try {
-    return actuators::damperModelNamed(name);
+    return api::damperModelNamed(name);
   } catch (const std::invalid_argument& e) {
     throw InputError(option + ": " + e.what());
   }
@@ -70,7 +70,7 @@ std::string damperSection(const DamperIdentifyOptions& o, const actuators::Ident
                           const actuators::DamperMotion& m, const std::vector<int>& lines, size_t levels) {
   biomech::Scenario s;
   s.damper = r.damper;
-  const std::string model = actuators::damperModelName(r.damper.model);
+  const std::string model = api::damperModelName(r.damper.model);
   const std::string prefix = "damper." + std::string(model == "bouc-wen" ? "bouc_wen" : model) + ".";
   std::string y = fmt::format(
       "# mrknee {} damper identify {} --model {}{}{}\n"
@@ -158,7 +158,7 @@ int damperCurveCommand(const DamperCurveOptions& o) {
       throw InputError("--out " + o.out_dir + ": exists; nothing was overwritten (use --force to replace it)");
     std::filesystem::create_directories(o.out_dir);
     writeFileAtomically(o.out_dir + "/curve.csv", csv);
-    const std::string model = o.table4 ? "Table 4 rows" : actuators::damperModelName(s.damper.model);
+    const std::string model = o.table4 ? "Table 4 rows" : api::damperModelName(s.damper.model);
     try {
       plotCurves(o, r, model, o.out_dir);
     } catch (const PlotError& e) {

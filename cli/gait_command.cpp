@@ -37,11 +37,11 @@ bool resolveNamed(const GaitShowOptions& o, biomech::ResolvedGait& g) {
 
 int gaitListCommand() {
   std::cout << fmt::format("{:<26} {:>9} {:>9} {:>9}  {}\n", "name", "speed m/s", "incline", "stride s", "source");
-  for (const gaits::GaitCurves& g : gaits::builtinGaits())
+  for (const gaits::GaitCurves& g : api::builtinGaits())
     std::cout << fmt::format("{:<26} {:>9.3f} {:>9.1f} {:>9.3f}  {}\n", g.name, g.speed_mps, g.incline_deg,
                              g.stride_time_s, g.citation.substr(0, 60));
-  const auto range = gaits::gaitForRange();
-  std::cout << fmt::format("{:<26} the seed's eq. 1-2 with Table 2 as printed (Zuo et al. 2021)\n", gaits::kSeedGaitName)
+  const auto range = api::gaitLibraryRange();
+  std::cout << fmt::format("{:<26} the seed's eq. 1-2 with Table 2 as printed (Zuo et al. 2021)\n", api::seedGaitName())
             << fmt::format("{:<26} interpolated: --speed {:.2f}..{:.2f} m/s, --incline {:.0f}..{:.0f} deg\n", "library",
                            range.speed_min_mps, range.speed_max_mps, range.incline_min_deg, range.incline_max_deg)
             << "or the path of a CSV or OpenSim .mot/.sto file\n";
@@ -69,23 +69,8 @@ int gaitShowCommand(const GaitShowOptions& o) {
 int gaitSinesCommand(const GaitShowOptions& o) {
   biomech::ResolvedGait g{};
   if (!resolveNamed(o, g)) return 2;
-  // The seed's eq. 1-2: theta = sum a1 sin(a2 w t + a3), read with w t = 2 pi t / T
-  // (one cycle of 1 s at 1 Hz), fitted to theta1 and theta2 over 101 samples.
-  // The seed's own gait is already of this form: its samples are the sums
-  // themselves (not their Fourier projection, which does not close at 0/100 %),
-  // and the fit starts from its Table 2 (read with w = 2 pi rad/s, x = 2 pi t as
-  // here), not from a Fourier fit whose free frequencies run away on it.
-  const bool seed = o.name == gaits::kSeedGaitName;
-  const gaits::SumOfSinesGait table2 = gaits::zuo2021Table2(gaits::SeedTimeReading::kOmegaTwoPi);
-  std::vector<double> x, thigh, shank;
-  for (int i = 0; i <= 100; ++i) {
-    const double p = i / 100.0;
-    x.push_back(2 * M_PI * p);
-    thigh.push_back(seed ? table2.thigh(p).value : g.curves.thigh_deg.value(p));
-    shank.push_back(seed ? table2.shank(p).value : g.curves.thigh_deg.value(p) - g.curves.knee_deg.value(p));
-  }
-  const auto a = gaits::fitSumOfSines(x, thigh, 6, 2 * M_PI, seed ? &table2.theta1_deg : nullptr);
-  const auto b = gaits::fitSumOfSines(x, shank, 6, 2 * M_PI, seed ? &table2.theta2_deg : nullptr);
+  const api::GaitSines fit = api::fitGaitSines(g, o.name);
+  const auto &a = fit.thigh, &b = fit.shank;
   std::string t = fmt::format("# {}: the seed's six-sine form (Zuo et al. 2021, eq. 1-2, Table 2 layout), w t = 2 pi t / T\n",
                               g.curves.name);
   t += "i,a1i,a2i,a3i,b1i,b2i,b3i\n";

@@ -79,7 +79,7 @@ void bindTools(py::module_& m) {
       },
       py::arg("scenario"), py::arg("knee_deg"));
   auto comparison = [](const api::GeometryComparison& g) {
-    return py::make_tuple(studies::geometrySummaryCsv(g.reports), studies::geometryCurvesCsv(g.reports), g.warnings);
+    return py::make_tuple(api::geometrySummaryCsv(g), api::geometryCurvesCsv(g), g.warnings);
   };
   m.def(
       "_geometry_file",
