@@ -36,7 +36,7 @@ Simulation simulate(const PreparedScenario& p, std::shared_ptr<controllers::Exte
   // The inverse the scenario's torque laws would use (biomech/knee_model.cpp).
   const std::unique_ptr<actuators::BpnnInverse> bpnn =
       p.scenario.controller.inverse == biomech::Inverse::Bpnn ? biomech::makeBpnn(p.scenario) : nullptr;
-  const controllers::ExternalLaw law(std::move(controller), biomech::nominalModel(p.scenario),
+  const controllers::ExternalLaw law(std::move(controller), model->nominal,
                                      controllers::InverseModel{bpnn.get()});
   sim.result = biomech::run(model, &law);
   sim.result.law_label = label;

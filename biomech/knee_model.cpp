@@ -226,12 +226,12 @@ void KneeModel::addController(controllers::SampleObserver* observer, const contr
   parts.memory = memory_;
   parts.shank = shank_;
   parts.observer = observer;
-  parts.lag_compensation_tau_s = sc.controller.lag_compensation ? nominalModel(sc).damper.tau_s : 0.0;
+  parts.lag_compensation_tau_s = sc.controller.lag_compensation ? model_->nominal.damper.tau_s : 0.0;
   parts.i_max_a = sc.damper.i_max_a;
   parts.damper = damper_;
   if (sc.mode == Mode::Walk) {
     if (sc.walk.person == Person::State) parts.clock = [this](const State& s) { return referenceClock(s); };
-    parts.body_weight_n = bodyWeight(sc);
+    parts.body_weight_n = model_->body_weight_n;
     parts.load_sensor = sc.load_sensor;
     parts.walk = [this](State& s) {
       // An accelerometer reads the hip's acceleration: the state's, at this instant.
@@ -267,10 +267,6 @@ gaits::FourierSeries::Eval KneeModel::thighTruth(State& s) const {
 double KneeModel::thighAngle(const State& s) const { return thigh_.getOneQ(s, MobilizerQIndex(0)); }
 double KneeModel::kneeFlexion(const State& s) const { return -shank_.getOneQ(s, MobilizerQIndex(0)); }
 double KneeModel::kneeFlexionRate(const State& s) const { return -shank_.getOneU(s, MobilizerUIndex(0)); }
-
-double bodyWeight(const Scenario& sc) {
-  return (sc.rig.body_mass_kg + sc.thigh.mass_kg + sc.shank.mass_kg) * sc.gravity_m_s2;
-}
 
 Vec3 KneeModel::hipLocation(const State& s) const {
   return carrier_.isEmptyHandle() ? thigh_.getBodyOriginLocation(s) : body_.getBodyOriginLocation(s);

@@ -163,9 +163,6 @@ class KneeModel {
   const controllers::SampledController* controller_ = nullptr;    // owned by system_
 };
 
-// The whole person's weight (N): the body and the prosthetic leg.
-double bodyWeight(const Scenario& sc);
-
 std::unique_ptr<controllers::ControlLaw> makeControlLaw(const Scenario& s, const controllers::InverseModel& inverse);
 // The seed's BP network for the scenario's nominal damper (trained, or loaded from the cache).
 std::unique_ptr<actuators::BpnnInverse> makeBpnn(const Scenario& s);

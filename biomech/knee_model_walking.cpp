@@ -30,7 +30,7 @@ void KneeModel::addWalkingRig() {
   rig_.cycle_s = sc.gait.cycle_s;
   rig_.speed_mps = sc.walk.speed_mps;
   rig_.stance_fraction = measuredStanceFraction(sc.walk.speed_mps);
-  rig_.body_weight_n = bodyWeight(sc);
+  rig_.body_weight_n = model_->body_weight_n;
   rig_.toe_off_fraction = sc.gait.toe_off_pct / 100.0;
   rig_.gravity_m_s2 = sc.gravity_m_s2;
   const bool state_person = sc.walk.person == Person::State;
@@ -169,7 +169,7 @@ State KneeModel::initialWalkState(double t0) const {
   place(nom.y + squeeze);
   double gap = INFINITY;
   for (int i = 0; i < foot_->sphereCount(); ++i) gap = std::min(gap, foot_->read(s, i).gap_m);
-  const double depth = std::pow(bodyWeight(scenario_) / scenario_.contact.stiffness_n_per_m15, 2.0 / 3.0);
+  const double depth = std::pow(model_->body_weight_n / scenario_.contact.stiffness_n_per_m15, 2.0 / 3.0);
   place(nom.y + squeeze - gap - depth);
   damper_->startInternalState(s);
   if (person_) person_->start(s);

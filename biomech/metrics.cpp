@@ -7,8 +7,9 @@ namespace mrknee::biomech {
 
 Metrics computeMetrics(const Scenario& s, const std::vector<SampleRow>& rows) {
   Metrics m{};
-  m.eval_end_s = s.sim.cycles * s.gait.cycle_s;
-  m.eval_start_s = (s.sim.cycles - s.sim.eval_cycles) * s.gait.cycle_s;
+  const EvaluationWindow window = evaluationWindow(s);
+  m.eval_end_s = window.end_s;
+  m.eval_start_s = window.start_s;
   // Half a sample of slack so a sample at the boundary counts once.
   const double slack = 0.5 / s.controller.rate_hz;
   m.max_pos_error_deg = -INFINITY;

@@ -261,12 +261,30 @@ Scenario resolveDefaults(const Scenario& s, const ResolvedGait& g, std::string* 
   return r;
 }
 
+EvaluationWindow evaluationWindow(const Scenario& s) {
+  EvaluationWindow w;
+  w.first_cycle = s.sim.cycles - s.sim.eval_cycles;
+  w.cycles = s.sim.eval_cycles;
+  // The products as metrics.cpp has always formed them (int times double), so
+  // that every figure read from here is the same to the bit.
+  w.end_s = s.sim.cycles * s.gait.cycle_s;
+  w.start_s = (s.sim.cycles - s.sim.eval_cycles) * s.gait.cycle_s;
+  return w;
+}
+
+double bodyWeight(const Scenario& sc) {
+  return (sc.rig.body_mass_kg + sc.thigh.mass_kg + sc.shank.mass_kg) * sc.gravity_m_s2;
+}
+
 namespace {
 std::shared_ptr<const ModelDescription> describeResolved(const Scenario& input, ResolvedGait g, std::string warning) {
   auto m = std::make_shared<ModelDescription>();
   m->scenario = resolveDefaults(input, g, &warning);
   m->gait = std::move(g.curves);
   m->warning = std::move(warning);
+  m->eval = evaluationWindow(m->scenario);
+  m->nominal = nominalModel(m->scenario);
+  m->body_weight_n = bodyWeight(m->scenario);
   return m;
 }
 }  // namespace

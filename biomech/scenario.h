@@ -352,6 +352,26 @@ Scenario resolveDefaults(const Scenario& s, std::string* warning = nullptr);
 // The same with the gait already resolved (g = resolveGait(s)).
 Scenario resolveDefaults(const Scenario& s, const ResolvedGait& g, std::string* warning = nullptr);
 
+// The cycles the metrics cover: the last sim.eval_cycles of sim.cycles, on the
+// reference gait's clock (a walk's strides start at their heel strikes, but
+// which strides count is this). Every consumer (metrics, walk strides, the
+// bound's cost and orbit, the plots' shade) takes it from here, so they agree.
+struct EvaluationWindow {
+  int first_cycle = 0;  // 0-based index of the first evaluated cycle
+  int cycles = 0;       // how many are evaluated (sim.eval_cycles)
+  double start_s = 0;   // first_cycle * gait.cycle_s (metrics.json eval_start_s)
+  double end_s = 0;     // sim.cycles * gait.cycle_s (metrics.json eval_end_s)
+  int endCycle() const { return first_cycle + cycles; }  // one past the last evaluated cycle
+};
+// Of a resolved scenario (gait.cycle_s and sim.eval_cycles filled in).
+EvaluationWindow evaluationWindow(const Scenario& s);
+
+// The whole person's weight (N): the body and the prosthetic leg.
+double bodyWeight(const Scenario& sc);
+
+// The model the controller believes in, from the plant and the factors.
+controllers::NominalModel nominalModel(const Scenario& s);
+
 // The immutable description of one run, resolved once (MuJoCo's mjModel beside
 // its mjData): the scenario with its mode's defaults filled in and the reference
 // gait read, interpolated or loaded once. The simulation (KneeModel), the
@@ -361,14 +381,15 @@ struct ModelDescription {
   Scenario scenario;        // resolveDefaults(input): what the run uses and scenario.yaml records
   gaits::GaitCurves gait;   // resolveGait(input).curves
   std::string warning;      // what resolveDefaults(input, &warning) says ("" when nothing)
+  // Derived once from scenario, so that no consumer recomputes them its own way.
+  EvaluationWindow eval;                // evaluationWindow(scenario)
+  controllers::NominalModel nominal;    // nominalModel(scenario)
+  double body_weight_n = 0;             // bodyWeight(scenario)
 };
 // Validates (InputError as validate) and resolves, the gait once.
 std::shared_ptr<const ModelDescription> describe(const Scenario& input);
 // The same without validate's checks (resolveDefaults' own still throw).
 std::shared_ptr<const ModelDescription> describeUnchecked(const Scenario& input);
 std::string strokeCoverage(const ModelDescription& m);
-
-// The model the controller believes in, from the plant and the factors.
-controllers::NominalModel nominalModel(const Scenario& s);
 
 }  // namespace mrknee::biomech

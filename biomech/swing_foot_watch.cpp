@@ -22,7 +22,7 @@ void SwingFootWatch::onSample(const KneeModel& model, const State& s, double t, 
     struck_ = false;
   }
   const double t_hs = (stride + 1) * T, window = scenario_.walk.heel_strike_window_pct / 100.0 * T;
-  const bool evaluated = stride >= scenario_.sim.cycles - scenario_.sim.eval_cycles;
+  const bool evaluated = stride >= evaluationWindow(scenario_).first_cycle;
   if (!cleared_) {
     cleared_ = f.heel_gap > 0 && f.toe_gap > 0;
     if (!cleared_) return;

@@ -89,7 +89,8 @@ WalkSummary computeWalkSummary(const Scenario& sc, const std::vector<SampleRow>&
        ++k)
     ++out.strides_completed;
   out.failures = walkFailures(sc, rows, w, fall_time_s);
-  for (int k = sc.sim.cycles - sc.sim.eval_cycles; k < sc.sim.cycles; ++k) {
+  const EvaluationWindow window = evaluationWindow(sc);
+  for (int k = window.first_cycle; k < window.endCycle(); ++k) {
     const double t0 = contacts::strideStart(rows, w, k, T), t1 = contacts::strideStart(rows, w, k + 1, T);
     if (t1 > t_last + 1.5 / sc.controller.rate_hz) break;  // the run ended before this stride did
     StrideMetrics m;

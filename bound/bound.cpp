@@ -61,7 +61,8 @@ const std::vector<std::string>& shippedControllers() {
 std::vector<double> sampleWeights(const biomech::Scenario& s, const std::vector<double>& pct) {
   // computeMetrics' window: t in [eval_start, eval_end), half a sample of slack.
   const double dt = 1.0 / s.controller.rate_hz, slack = 0.5 * dt;
-  const double end = s.sim.cycles * s.gait.cycle_s, start = (s.sim.cycles - s.sim.eval_cycles) * s.gait.cycle_s;
+  const biomech::EvaluationWindow window = biomech::evaluationWindow(s);
+  const double end = window.end_s, start = window.start_s;
   std::vector<double> w(pct.size(), 0.0);
   for (size_t k = 0; k < pct.size(); ++k) {
     const double t = k * dt;
@@ -158,9 +159,8 @@ BoundResult computeBound(const biomech::Scenario& s, const BoundProgress& progre
   for (double& x : w) x *= kDegPerRad * kDegPerRad;
   const int seg = std::max(1, static_cast<int>(std::lround(s.bound.segment_s * s.controller.rate_hz)));
   // The orbit starts with the evaluated cycles (computeMetrics' eval_start_s).
-  const int orbit = s.bound.periodic ? static_cast<int>(std::lround((s.sim.cycles - s.sim.eval_cycles) *
-                                                                     s.gait.cycle_s * s.controller.rate_hz))
-                                     : -1;
+  const int orbit =
+      s.bound.periodic ? static_cast<int>(std::lround(biomech::evaluationWindow(s).start_s * s.controller.rate_hz)) : -1;
   const ShootingProblem problem(plant, w, s.bound.current_change_weight, seg, orbit);
   out.segments = problem.segments();
   out.variables = problem.variables();

@@ -124,7 +124,8 @@ namespace {
 // evaluated cycle the entry equals the top-level figures.
 nlohmann::ordered_json cycleJson(const biomech::Scenario& s, const biomech::RunResult& r) {
   auto list = nlohmann::ordered_json::array();
-  for (int k = s.sim.cycles - s.sim.eval_cycles; k < s.sim.cycles; ++k) {
+  const biomech::EvaluationWindow window = biomech::evaluationWindow(s);
+  for (int k = window.first_cycle; k < window.endCycle(); ++k) {
     biomech::Scenario one = s;
     one.sim.cycles = k + 1, one.sim.eval_cycles = 1;
     const biomech::Metrics m = biomech::computeMetrics(one, r.rows);

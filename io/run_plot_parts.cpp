@@ -28,7 +28,8 @@ std::vector<Cycle> evaluatedCycles(const biomech::Scenario& s, const biomech::Ru
   const bool own_clock = r.walk_rows.size() == r.rows.size() && !r.walk_rows.empty() && !std::isnan(r.walk_rows[0].tau_s);
   const double bw = r.gait && r.gait->body_weight_n > 0 ? r.gait->body_weight_n : 1.0;
   std::vector<Cycle> out;
-  for (int k = s.sim.cycles - s.sim.eval_cycles; k < s.sim.cycles; ++k) {
+  const biomech::EvaluationWindow window = biomech::evaluationWindow(s);
+  for (int k = window.first_cycle; k < window.endCycle(); ++k) {
     Cycle c;
     double last = NAN;
     for (size_t i = 0; i < r.rows.size(); ++i) {

@@ -25,7 +25,7 @@ std::string runLabel(const biomech::Scenario& s, const biomech::RunResult& r) {
 }
 std::string cyclesLabel(size_t n, const biomech::RunResult& r, const biomech::Scenario& s) {
   const double T = cycleSeconds(s);
-  const double a = (s.sim.cycles - s.sim.eval_cycles) * T, b = s.sim.cycles * T;
+  const double a = biomech::evaluationWindow(s).first_cycle * T, b = s.sim.cycles * T;
   (void)r;
   return fmt::format("{} evaluated cycle{} of {}, t = {:.3g} to {:.3g} s", n, n == 1 ? "" : "s", s.sim.cycles, a, b);
 }
@@ -94,7 +94,7 @@ std::string shownSpan(const biomech::Scenario& s) {
 // metrics leave out (biomech/metrics.cpp; for a bound, the schedule that
 // brings the knee onto its periodic orbit, whose error the cost does not count).
 std::string evalNote(const biomech::Scenario& s) {
-  const double a = (s.sim.cycles - s.sim.eval_cycles) * cycleSeconds(s);
+  const double a = biomech::evaluationWindow(s).first_cycle * cycleSeconds(s);
   if (a <= shownFrom(s)) return "; every cycle shown is evaluated";
   return fmt::format("; shaded: the evaluated cycle{}; before, the run settles (not evaluated)",
                      s.sim.eval_cycles == 1 ? "" : "s");
@@ -103,7 +103,7 @@ std::string evalNote(const biomech::Scenario& s) {
 // The time axis (what shownFrom says) and the evaluated cycles shaded.
 std::string evalWindow(const biomech::Scenario& s) {
   const double T = cycleSeconds(s), from = shownFrom(s), end = s.sim.cycles * T;
-  const double a = std::max(from, (s.sim.cycles - s.sim.eval_cycles) * T);
+  const double a = std::max(from, biomech::evaluationWindow(s).first_cycle * T);
   std::string w = from > 0 ? fmt::format("set xrange [{}:{}]\n", from, end) : "";
   if (a <= from) return w;  // all of it evaluated: no shade
   return w + fmt::format("set object 1 rect from {}, graph 0 to {}, graph 1 behind fc rgb \"#E8E8E8\" fs solid 1.0 noborder\n",
