@@ -189,11 +189,10 @@ bool KneeModel::idealActuator() const { return scenario_.controller.actuator != 
 
 void KneeModel::addDamper() {
   const Scenario& sc = scenario_;
-  const geometry::Stations st = geometry::stationsOf(sc.linkage);
+  const geometry::Stations& st = model_->stations;
   const Vec3 station_b(st.b_thigh.x(), -sc.thigh.length_m + st.b_thigh.y(), 0);
   const Vec3 station_d(st.d_shank.x(), st.d_shank.y(), 0);
-  actuators::DamperParams damper_params = sc.damper;
-  if (sc.damper_force_scale != 1.0) actuators::scaleDamperForces(damper_params, sc.damper_force_scale);
+  actuators::DamperParams damper_params = model_->damper;
   // The ideal actuator replaces the damper: the knee then feels only what the law asks for.
   if (idealActuator()) damper_params.enabled = false;
   // The fixed-step path takes the coil current in closed form (fixed_step.h).

@@ -276,6 +276,12 @@ double bodyWeight(const Scenario& sc) {
   return (sc.rig.body_mass_kg + sc.thigh.mass_kg + sc.shank.mass_kg) * sc.gravity_m_s2;
 }
 
+actuators::DamperParams scaledDamper(const Scenario& s) {
+  actuators::DamperParams d = s.damper;
+  if (s.damper_force_scale != 1.0) actuators::scaleDamperForces(d, s.damper_force_scale);
+  return d;
+}
+
 namespace {
 std::shared_ptr<const ModelDescription> describeResolved(const Scenario& input, ResolvedGait g, std::string warning) {
   auto m = std::make_shared<ModelDescription>();
@@ -285,6 +291,8 @@ std::shared_ptr<const ModelDescription> describeResolved(const Scenario& input, 
   m->eval = evaluationWindow(m->scenario);
   m->nominal = nominalModel(m->scenario);
   m->body_weight_n = bodyWeight(m->scenario);
+  m->damper = scaledDamper(m->scenario);
+  m->stations = geometry::stationsOf(m->scenario.linkage);
   return m;
 }
 }  // namespace

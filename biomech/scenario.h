@@ -369,6 +369,10 @@ EvaluationWindow evaluationWindow(const Scenario& s);
 // The whole person's weight (N): the body and the prosthetic leg.
 double bodyWeight(const Scenario& sc);
 
+// The plant's damper: damper with damper.force_scale applied (the Simbody
+// element, the bound's plant and the geometry comparison brake with it).
+actuators::DamperParams scaledDamper(const Scenario& s);
+
 // The model the controller believes in, from the plant and the factors.
 controllers::NominalModel nominalModel(const Scenario& s);
 
@@ -385,6 +389,8 @@ struct ModelDescription {
   EvaluationWindow eval;                // evaluationWindow(scenario)
   controllers::NominalModel nominal;    // nominalModel(scenario)
   double body_weight_n = 0;             // bodyWeight(scenario)
+  actuators::DamperParams damper;       // scaledDamper(scenario)
+  geometry::Stations stations;          // geometry::stationsOf(scenario.linkage): B, C, D
 };
 // Validates (InputError as validate) and resolves, the gait once.
 std::shared_ptr<const ModelDescription> describe(const Scenario& input);

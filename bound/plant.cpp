@@ -20,14 +20,13 @@ double valueOf(const Ad& v) { return v.value(); }
 
 Plant::Plant(const biomech::Scenario& resolved, int substeps)
     : s_(resolved), m_(std::max(1, substeps)), stations_(geometry::stationsOf(resolved.linkage)),
-      damper_(resolved.damper) {
+      damper_(biomech::scaledDamper(resolved)) {
   dt_ = 1.0 / s_.controller.rate_hz;
   h_ = dt_ / m_;
   const double duration = s_.sim.cycles * s_.gait.cycle_s;
   // run() records the samples before the end: t_k = k dt < duration.
   n_ = static_cast<int>(std::ceil(duration * s_.controller.rate_hz - 1e-9));
   ideal_torque_ = s_.controller.actuator == biomech::Actuator::IdealTorque;
-  if (s_.damper_force_scale != 1.0) actuators::scaleDamperForces(damper_, s_.damper_force_scale);
   damper_on_ = damper_.enabled && !ideal_torque_;
   const gaits::GaitReference ref(biomech::resolveGait(s_).curves, s_.gait.cycle_s);
   const bool locked = s_.hip.motion == biomech::HipMotionKind::Locked;

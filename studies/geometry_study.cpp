@@ -31,8 +31,7 @@ VariantReport analyzeScenarioVariant(const io::GeometryVariant& v, std::string* 
   if (s.damper.model == actuators::DamperModel::BoucWen)
     throw InputError("variant " + v.name + ": key damper.model: bouc-wen has memory, so its braking torque at a "
                      "point of the gait is not defined; the geometry comparison takes sigmoid or bingham");
-  actuators::DamperParams damper = s.damper;
-  if (s.damper_force_scale != 1.0) actuators::scaleDamperForces(damper, s.damper_force_scale);
+  const actuators::DamperParams damper = biomech::scaledDamper(s);
   GaitContext g{[&knee](double p) {
                   const auto e = knee.eval(p);
                   return KneeAtPhase{e.value, e.d1};
