@@ -368,14 +368,12 @@ EvaluationWindow evaluationWindow(const Scenario& s);
 
 // The whole person's weight (N): the body and the prosthetic leg.
 double bodyWeight(const Scenario& sc);
-
 // The plant's damper: damper with damper.force_scale applied (the Simbody
 // element, the bound's plant and the geometry comparison brake with it).
 actuators::DamperParams scaledDamper(const Scenario& s);
 
 // The model the controller believes in, from the plant and the factors.
 controllers::NominalModel nominalModel(const Scenario& s);
-
 // The immutable description of one run, resolved once (MuJoCo's mjModel beside
 // its mjData): the scenario with its mode's defaults filled in and the reference
 // gait read, interpolated or loaded once. The simulation (KneeModel), the
