@@ -44,6 +44,11 @@ TEST_P(EvaluationWindow, IsWhatTheRunReports) {
   EXPECT_EQ(w.first_cycle, c.cycles - c.eval_cycles);
   EXPECT_EQ(w.cycles, c.eval_cycles);
   EXPECT_EQ(w.endCycle(), c.cycles);
+  // The definition, independently of the function: the last eval_cycles cycles of the resolved cycle time.
+  const double T = model->scenario.gait.cycle_s;
+  ASSERT_GT(T, 0.0);
+  EXPECT_DOUBLE_EQ(w.end_s, c.cycles * T);
+  EXPECT_DOUBLE_EQ(w.end_s - w.start_s, c.eval_cycles * T);
   // Exact: the window and metrics.json's figures are the same products.
   EXPECT_EQ(w.start_s, j.at("eval_start_s").get<double>());
   EXPECT_EQ(w.end_s, j.at("eval_end_s").get<double>());
